@@ -1,0 +1,44 @@
+#include "registry.hpp"
+
+#include "brute/brute.hpp"
+
+namespace cb {
+
+const std::vector<StrategyEntry>& strategy_registry() {
+  // One line per strategy family; the order is the order `cullbench accels` lists them in.
+  static const std::vector<StrategyEntry> entries = {
+      brute_entry(),
+  };
+  return entries;
+}
+
+const StrategyEntry& find_strategy(const std::string& name) {
+  for (const StrategyEntry& e : strategy_registry())
+    if (e.name == name) return e;
+  std::string known;
+  for (const StrategyEntry& e : strategy_registry()) known += (known.empty() ? "" : ", ") + e.name;
+  throw UsageError("unknown strategy '" + name + "' (known: " + known + ")");
+}
+
+std::unique_ptr<Strategy> make_strategy(const std::string& name, const nlohmann::json& params,
+                                        const PrimitiveSet& prims) {
+  const StrategyEntry& e = find_strategy(name);
+  return e.build(prims, Params(name, e.params, params));
+}
+
+nlohmann::json registry_json() {
+  nlohmann::json out = nlohmann::json::array();
+  for (const StrategyEntry& e : strategy_registry()) {
+    nlohmann::json params = nlohmann::json::array();
+    for (const ParamSpec& p : e.params) {
+      nlohmann::json j = {{"name", p.name}, {"default", p.default_value},
+                          {"description", p.description}};
+      if (!p.choices.empty()) j["choices"] = p.choices;
+      params.push_back(j);
+    }
+    out.push_back({{"name", e.name}, {"description", e.description}, {"params", params}});
+  }
+  return out;
+}
+
+}  // namespace cb

@@ -1,0 +1,31 @@
+// The registry: every strategy by name, with a one-line description and its parameters; builds
+// a strategy from a name and a JSON parameter object. An unknown name or parameter is an error.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "params.hpp"
+#include "strategy.hpp"
+
+namespace cb {
+
+struct StrategyEntry {
+  std::string name;
+  std::string description;
+  std::vector<ParamSpec> params;
+  std::function<std::unique_ptr<Strategy>(const PrimitiveSet&, const Params&)> build;
+};
+
+const std::vector<StrategyEntry>& strategy_registry();
+const StrategyEntry& find_strategy(const std::string& name);  // throws UsageError
+
+// Builds the named strategy; the PrimitiveSet must outlive it.
+std::unique_ptr<Strategy> make_strategy(const std::string& name, const nlohmann::json& params,
+                                        const PrimitiveSet& prims);
+
+nlohmann::json registry_json();
+
+}  // namespace cb

@@ -1,0 +1,69 @@
+#include "scene/primitive_set.hpp"
+
+#include "core/error.hpp"
+#include "scene/triangulate.hpp"
+
+namespace cb {
+
+PrimitiveSet::PrimitiveSet(const Scene& scene) {
+  const uint32_t n = uint32_t(scene.prims.size());
+  if (n > kIndexMask) throw InputError("scene has more primitives than ids can address");
+  code_.resize(n);
+  bounds_.resize(n);
+  centroids_.resize(n);
+  for (uint32_t id = 0; id < n; ++id) {
+    const PrimRef ref = scene.prims[id];
+    uint32_t index = 0;
+    switch (ref.type) {
+      case PrimType::sphere: {
+        const Sphere& s = scene.spheres[ref.index];
+        index = uint32_t(spheres_.size());
+        spheres_.push_back({s.center, s.radius, s.side});
+        centroids_[id] = s.center;
+        break;
+      }
+      case PrimType::triangle: {
+        const Triangle& t = scene.triangles[ref.index];
+        index = uint32_t(triangles_.size());
+        triangles_.push_back({t.v[0], t.v[1], t.v[2], t.side});
+        centroids_[id] = (t.v[0] + t.v[1] + t.v[2]) / 3.0f;
+        break;
+      }
+      case PrimType::polygon: {
+        const Polygon& p = scene.polygons[ref.index];
+        std::span<const Vec3> verts(scene.polygon_vertices.data() + p.first_vertex,
+                                    p.vertex_count);
+        const auto tris = triangulate_polygon(verts);
+        if (tris.empty())
+          throw InputError("primitive " + std::to_string(id) + ": polygon has zero area");
+        index = uint32_t(polygons_.size());
+        polygons_.push_back({uint32_t(poly_triangles_.size()), uint32_t(tris.size())});
+        for (const auto& t : tris)
+          poly_triangles_.push_back({verts[t[0]], verts[t[1]], verts[t[2]], p.side});
+        Vec3 c(0.0f);
+        for (const Vec3& v : verts) c += v;
+        centroids_[id] = c / float(verts.size());
+        break;
+      }
+      case PrimType::cone: {
+        const Cone& c = scene.cones[ref.index];
+        index = uint32_t(cones_.size());
+        cones_.push_back(make_cone_frame(c));
+        centroids_[id] = (c.base + c.apex) * 0.5f;
+        break;
+      }
+    }
+    code_[id] = (uint32_t(ref.type) << kTypeShift) | index;
+    bounds_[id] = scene.bounds_of(id);
+    scene_bounds_.extend(bounds_[id]);
+  }
+}
+
+std::size_t PrimitiveSet::bytes() const {
+  return code_.size() * sizeof(uint32_t) + bounds_.size() * sizeof(Box3) +
+         centroids_.size() * sizeof(Vec3) + spheres_.size() * sizeof(SphereData) +
+         triangles_.size() * sizeof(TriangleData) + polygons_.size() * sizeof(PolygonData) +
+         poly_triangles_.size() * sizeof(TriangleData) + cones_.size() * sizeof(ConeFrame);
+}
+
+}  // namespace cb

@@ -1,0 +1,28 @@
+# GoogleTest suites, mirroring the source tree (tests/<dir>/<file>_test.cpp). Each folder is one
+# executable; CTest labels: `smoke` (fast, run while working), `full` (everything else),
+# `golden` (count regression). A test file may set its own labels with a "// ctest-labels:" line.
+include(GoogleTest)
+
+function(cb_test_dir dir label)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
+  if(NOT srcs)
+    return()
+  endif()
+  string(REPLACE "/" "_" name ${dir})
+  add_executable(test_${name} ${srcs} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
+  target_include_directories(test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_link_libraries(test_${name} PRIVATE cullbench_lib GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(test_${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+cb_test_dir(core smoke)
+cb_test_dir(scene smoke)
+cb_test_dir(io smoke)
+cb_test_dir(gen smoke)
+cb_test_dir(render smoke)
+cb_test_dir(accel smoke)
+cb_test_dir(cli smoke)
+cb_test_dir(harness smoke)
+cb_test_dir(parity full)
+cb_test_dir(stability full)
+cb_test_dir(regression golden)
