@@ -1,0 +1,179 @@
+#include "parity.hpp"
+
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include "registry.hpp"
+#include "scene/primitive_set.hpp"
+
+namespace cb::test {
+namespace {
+
+Vec3 rand_vec(std::mt19937& rng, float lo, float hi) {
+  std::uniform_real_distribution<float> u(lo, hi);
+  const float x = u(rng), y = u(rng), z = u(rng);
+  return {x, y, z};
+}
+
+std::string describe(const Ray& r) {
+  std::ostringstream s;
+  s.precision(9);
+  s << "ray org (" << r.org.x << ", " << r.org.y << ", " << r.org.z << ") dir (" << r.dir.x
+    << ", " << r.dir.y << ", " << r.dir.z << ") [" << r.tmin << ", " << r.tmax << "]";
+  return s.str();
+}
+
+}  // namespace
+
+Scene random_scene(uint32_t seed, uint32_t n) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  Scene s;
+  s.name = "random-" + std::to_string(seed);
+  s.add_material(Material{});
+  const Side sides[3] = {Side::front, Side::back, Side::both};
+  for (uint32_t i = 0; i < n; ++i) {
+    const Vec3 c = rand_vec(rng, -1.0f, 1.0f);
+    const float size = 0.02f + 0.3f * u(rng) * u(rng);
+    const Side side = sides[std::uniform_int_distribution<int>(0, 2)(rng)];
+    switch (i % 5) {
+      case 0:
+        s.add(Sphere{c, size, 0, side});
+        break;
+      case 1: {
+        Triangle t;
+        for (Vec3& v : t.v) v = c + rand_vec(rng, -size, size) * 2.0f;
+        t.side = side;
+        s.add(t);
+        break;
+      }
+      case 2: {  // convex quad in a random plane
+        const Vec3 a = glm::normalize(rand_vec(rng, -1, 1) + Vec3(1e-3f));
+        const Vec3 b = glm::normalize(glm::cross(a, glm::normalize(rand_vec(rng, -1, 1) + Vec3(0, 0, 2))));
+        const Vec3 q[4] = {c - a * size - b * size, c + a * size - b * size,
+                           c + a * size + b * size, c - a * size + b * size};
+        s.add_polygon(q, 4, 0, side);
+        break;
+      }
+      case 3: {  // concave star in an axis plane
+        Vec3 q[10];
+        for (int k = 0; k < 10; ++k) {
+          const float ang = kPi * float(k) / 5.0f, r = (k % 2) ? size : size * 0.4f;
+          q[k] = c + Vec3(r * std::cos(ang), r * std::sin(ang), 0.0f);
+        }
+        s.add_polygon(q, 10, 0, side);
+        break;
+      }
+      case 4: {
+        const Vec3 axis = rand_vec(rng, -1, 1) * size * 3.0f + Vec3(0, 0, 1e-3f);
+        const float rb = size * 0.5f, ra = (u(rng) < 0.5f) ? rb : rb * u(rng);
+        s.add(Cone{c, rb, c + axis, ra, 0, side});
+        break;
+      }
+    }
+  }
+  s.camera.from = {0.3f, -3.5f, 1.2f};
+  s.camera.at = {0, 0, 0};
+  s.camera.up = {0, 0, 1};
+  return s;
+}
+
+std::vector<Ray> random_rays(const Scene& scene, uint32_t seed, uint32_t n) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  const Box3 box = scene.bounds();
+  const Vec3 lo = box.lo, ext = box.extent();
+  std::vector<Ray> rays;
+  rays.reserve(n);
+  for (uint32_t i = 0; i < n; ++i) {
+    Ray r;
+    const Vec3 inside = lo + Vec3(u(rng), u(rng), u(rng)) * ext;
+    switch (i % 6) {
+      case 0:  // from outside towards a point inside
+      case 1: {
+        const Vec3 far = box.center() + glm::normalize(rand_vec(rng, -1, 1) + Vec3(1e-4f)) *
+                                            glm::length(ext) * 1.5f;
+        r.org = far;
+        r.dir = glm::normalize(inside - far);
+        break;
+      }
+      case 2:  // from inside, random direction
+        r.org = inside;
+        r.dir = glm::normalize(rand_vec(rng, -1, 1) + Vec3(1e-4f));
+        break;
+      case 3: {  // axis-parallel, with 0 and -0 components
+        r.org = inside;
+        const int axis = int(u(rng) * 3) % 3;
+        r.dir = Vec3(u(rng) < 0.5f ? 0.0f : -0.0f);
+        r.dir[axis] = u(rng) < 0.5f ? 1.0f : -1.0f;
+        break;
+      }
+      case 4: {  // starting on the box boundary
+        r.org = inside;
+        const int axis = int(u(rng) * 3) % 3;
+        r.org[axis] = u(rng) < 0.5f ? box.lo[axis] : box.hi[axis];
+        r.dir = glm::normalize(rand_vec(rng, -1, 1) + Vec3(1e-4f));
+        break;
+      }
+      case 5:  // finite segment (shadow-ray like)
+        r.org = inside;
+        r.dir = glm::normalize(rand_vec(rng, -1, 1) + Vec3(1e-4f));
+        r.tmax = u(rng) * glm::length(ext) * 0.5f;
+        break;
+    }
+    rays.push_back(r);
+  }
+  return rays;
+}
+
+std::vector<Ray> camera_rays(const Scene& scene, int width, int height) {
+  const CameraFrame frame(scene.camera, width, height);
+  std::vector<Ray> rays;
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) rays.push_back(frame.eye_ray(float(x), float(y)));
+  return rays;
+}
+
+ParityReport check_parity(const Scene& scene, const std::vector<Ray>& rays,
+                          const std::string& strategy, const nlohmann::json& params) {
+  const PrimitiveSet prims(scene);
+  const auto reference = make_strategy("brute", nullptr, prims);
+  const auto tested = make_strategy(strategy, params, prims);
+  ParityReport rep;
+  auto fail = [&](uint64_t& counter, const std::string& what) {
+    if (counter++ == 0 && rep.first_failure.empty()) rep.first_failure = what;
+  };
+  for (const Ray& r : rays) {
+    ++rep.rays;
+    Hit want, got, got_counted;
+    Counters c1, c2;
+    const bool w = reference->intersect(r, want);
+    rep.hits += w;
+    const bool g = tested->intersect(r, got);
+    const bool gc = tested->intersect(r, got_counted, c1);
+    if (w != g || (w && (want.prim != got.prim || want.t != got.t))) {
+      std::ostringstream s;
+      s.precision(9);
+      s << describe(r) << ": brute " << (w ? std::to_string(want.prim) : "miss") << " t=" << want.t
+        << ", " << strategy << " " << (g ? std::to_string(got.prim) : "miss") << " t=" << got.t;
+      fail(rep.closest_mismatch, s.str());
+    }
+    if (g != gc || got.prim != got_counted.prim || got.t != got_counted.t)
+      fail(rep.count_mismatch, describe(r) + ": counting and timing variants disagree");
+    // Counting is deterministic: the same ray counted twice gives the same counts.
+    tested->intersect(r, got_counted, c2);
+    if (!(c1 == c2)) fail(rep.count_mismatch, describe(r) + ": counts differ between runs");
+    const bool wo = reference->occluded(r);
+    const bool go = tested->occluded(r);
+    Counters c3;
+    const bool goc = tested->occluded(r, c3);
+    if (wo != go || go != goc)
+      fail(rep.occluded_mismatch, describe(r) + ": occluded brute " + std::to_string(wo) + ", " +
+                                      strategy + " " + std::to_string(go) + "/" +
+                                      std::to_string(goc));
+  }
+  return rep;
+}
+
+}  // namespace cb::test

@@ -1,0 +1,47 @@
+// Parity with brute force: every strategy must return the same closest hit (primitive id and
+// t, bit for bit) and the same occlusion answer as `brute` on every ray (DESIGN.md rule 3).
+// Also the random scenes and rays the parity and stability suites share.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/ray.hpp"
+#include "scene/scene.hpp"
+
+namespace cb::test {
+
+// A scene of `n` mixed primitives (spheres, triangles, convex and concave polygons, cones and
+// cylinders, some two-sided or inside-visible, some overlapping) in roughly [-1, 1]^3.
+Scene random_scene(uint32_t seed, uint32_t n);
+
+// Rays against a scene's box: from outside, from inside, axis-parallel (with 0 and -0
+// components), starting on the box boundary, and with finite tmax.
+std::vector<Ray> random_rays(const Scene& scene, uint32_t seed, uint32_t n);
+
+// Eye rays on a coarse grid through the scene's camera (pixel centres).
+std::vector<Ray> camera_rays(const Scene& scene, int width, int height);
+
+struct ParityReport {
+  uint64_t rays = 0, hits = 0, closest_mismatch = 0, occluded_mismatch = 0, count_mismatch = 0;
+  std::string first_failure;
+};
+
+// Compares `strategy` (with `params`) against brute force on `rays`, for both the counting and
+// the timing variant (which must agree with each other, too).
+ParityReport check_parity(const Scene& scene, const std::vector<Ray>& rays,
+                          const std::string& strategy, const nlohmann::json& params);
+
+}  // namespace cb::test
+
+// gtest assertion form: reports the first mismatching ray.
+#define CB_EXPECT_PARITY(scene, rays, name, params)                                      \
+  do {                                                                                   \
+    const auto report_ = ::cb::test::check_parity(scene, rays, name, params);            \
+    EXPECT_EQ(report_.closest_mismatch + report_.occluded_mismatch + report_.count_mismatch, \
+              0u)                                                                        \
+        << name << " " << nlohmann::json(params).dump() << ": " << report_.first_failure; \
+  } while (0)
