@@ -1,6 +1,7 @@
 #include "registry.hpp"
 
 #include "brute/brute.hpp"
+#include "bvh/bvh.hpp"
 
 namespace cb {
 
@@ -8,6 +9,8 @@ const std::vector<StrategyEntry>& strategy_registry() {
   // One line per strategy family; the order is the order `cullbench accels` lists them in.
   static const std::vector<StrategyEntry> entries = {
       brute_entry(),
+      bvh_entry(),
+      bvh_sphere_entry(),
   };
   return entries;
 }

@@ -1,0 +1,97 @@
+// Traversal of the binary BVH, for either bounding volume: stack-based, nearest child first,
+// the closest-hit interval shrinking as hits are found, early exit for `occluded`.
+#pragma once
+
+#include "bvh/flat_bvh.hpp"
+#include "bvh/node_bounds.hpp"
+#include "strategy.hpp"
+
+namespace cb {
+
+template <class Bounds>
+class BinaryBvh final : public StrategyBase<BinaryBvh<Bounds>> {
+ public:
+  BinaryBvh(const PrimitiveSet& prims, FlatBvh bvh, Bounds bounds, nlohmann::json info)
+      : prims_(prims), bvh_(std::move(bvh)), bounds_(std::move(bounds)), info_(std::move(info)) {}
+
+  template <class Stats>
+  bool closest(const PreparedRay& r, Hit& hit, Stats& stats) const {
+    return traverse<false>(r, hit, stats);
+  }
+  template <class Stats>
+  bool any(const PreparedRay& r, Stats& stats) const {
+    Hit unused;
+    unused.t = r.tmax;
+    return traverse<true>(r, unused, stats);
+  }
+  nlohmann::json info() const override { return info_; }
+
+ private:
+  // Depth is bounded by the builders (kMaxBuildDepth plus a balanced remainder).
+  static constexpr int kStackSize = 256;
+
+  template <bool Any, class Stats>
+  bool traverse(const PreparedRay& r, Hit& best, Stats& stats) const {
+    if (prims_.size() == 0) return false;
+    struct Entry {
+      uint32_t node;
+      float tnear;
+    };
+    Entry stack[kStackSize];
+    int sp = 0;
+    float t_root;
+    if constexpr (Stats::counting) stats.add(Bounds::counter);
+    if (!bounds_.test(bvh_, 0, r, best.t, t_root)) return false;
+    bool found = false;
+    uint32_t index = 0;
+    for (;;) {
+      const BvhNode& n = bvh_.nodes[index];
+      if (n.count > 0) {
+        if constexpr (Stats::counting) stats.add(Counter::leaf);
+        for (uint32_t i = 0; i < n.count; ++i) {
+          const uint32_t id = bvh_.prims[n.offset + i];
+          if constexpr (Any) {
+            if (prims_.occludes(id, r, stats)) return true;
+          } else {
+            found |= prims_.intersect(id, r, best, stats);
+          }
+        }
+      } else {
+        if constexpr (Stats::counting) {
+          stats.add(Counter::node);
+          stats.add(Bounds::counter, 2);
+        }
+        float t0, t1;
+        const uint32_t c0 = index + 1, c1 = n.offset;
+        const bool h0 = bounds_.test(bvh_, c0, r, best.t, t0);
+        const bool h1 = bounds_.test(bvh_, c1, r, best.t, t1);
+        if (h0 && h1) {
+          const bool first0 = t0 <= t1;
+          stack[sp++] = first0 ? Entry{c1, t1} : Entry{c0, t0};
+          index = first0 ? c0 : c1;
+          continue;
+        }
+        if (h0 || h1) {
+          index = h0 ? c0 : c1;
+          continue;
+        }
+      }
+      // Pop the next node that can still hold a closer hit.
+      for (;;) {
+        if (sp == 0) return found;
+        const Entry e = stack[--sp];
+        if (e.tnear <= best.t) {
+          index = e.node;
+          break;
+        }
+      }
+    }
+  }
+
+  const PrimitiveSet& prims_;
+  FlatBvh bvh_;
+  Bounds bounds_;
+  nlohmann::json info_;
+};
+
+}  // namespace cb

@@ -1,0 +1,73 @@
+// The intermediate binary hierarchy every BVH builder produces, and the builders' common
+// settings. Node indices here are allocation order; `flatten` turns the tree into the
+// depth-first layout that the traversals use, which depends only on the tree's shape, so a
+// parallel build yields exactly the tree a serial one does.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/bounds.hpp"
+#include "scene/primitive_set.hpp"
+
+namespace cb {
+
+struct BuildNode {
+  Box3 box;
+  uint32_t child[2] = {0, 0};  // interior: children
+  uint32_t first = 0, count = 0;  // leaf (count > 0): prim_order[first, first + count)
+  bool leaf() const { return count > 0; }
+};
+
+struct BuildTree {
+  std::vector<BuildNode> nodes;
+  std::vector<uint32_t> prim_order;  // primitive ids, leaf ranges index into this
+  uint32_t root = 0;
+};
+
+struct BuildSettings {
+  std::string builder = "sah-binned";
+  uint32_t leaf_size = 4;           // max primitives per leaf
+  uint32_t bins = 32;               // sah-binned
+  float traversal_cost = 1.0f;      // SAH constants
+  float intersection_cost = 1.0f;
+  std::string insertion_order = "file";  // goldsmith-salmon: file | shuffled
+  uint64_t seed = 1;                     // goldsmith-salmon shuffled order
+};
+
+// Per-primitive input of the builders.
+struct BuildPrim {
+  Box3 box;
+  Vec3 centroid;
+  uint32_t id;
+};
+std::vector<BuildPrim> build_prims(const PrimitiveSet& prims);
+
+BuildTree build_median(std::vector<BuildPrim> prims, const BuildSettings& s);
+BuildTree build_sah_binned(std::vector<BuildPrim> prims, const BuildSettings& s);
+BuildTree build_sah_sweep(std::vector<BuildPrim> prims, const BuildSettings& s);
+BuildTree build_goldsmith_salmon(std::vector<BuildPrim> prims, const BuildSettings& s);
+BuildTree build_lbvh(std::vector<BuildPrim> prims, const BuildSettings& s);
+
+// Dispatch on s.builder; throws UsageError for an unknown builder.
+BuildTree build_tree(const PrimitiveSet& prims, const BuildSettings& s);
+
+// SAH cost of a tree with the given constants, normalised by the root's surface area.
+double sah_cost(const BuildTree& tree, float traversal_cost, float intersection_cost);
+
+// Replaces every subtree of at most `leaf_size` primitives by one leaf when that lowers its
+// SAH cost (for builders that make single-primitive leaves).
+void collapse_small_subtrees(BuildTree& tree, const BuildSettings& s);
+
+}  // namespace cb
+
+namespace cb {
+
+// Keeps the tree shallow enough for the fixed traversal stacks: any subtree that would reach
+// below kMaxTreeDepth is rebuilt with the object median (depth log2 n). Only the incremental
+// builder can produce such chains (e.g. spatially sorted insertion orders).
+inline constexpr uint32_t kMaxTreeDepth = 120;
+void bound_depth(BuildTree& tree, const std::vector<BuildPrim>& by_id, const BuildSettings& s);
+
+}  // namespace cb

@@ -1,0 +1,123 @@
+#include "bvh/bvh.hpp"
+
+#include <chrono>
+
+#include "bvh/binary_bvh.hpp"
+#include "bvh/build_tree.hpp"
+#include "bvh/wide_bvh_traversal.hpp"
+
+namespace cb {
+namespace {
+
+std::vector<ParamSpec> builder_params() {
+  return {
+      {"builder", "sah-binned", "hierarchy construction",
+       {"median", "sah-binned", "sah-sweep", "goldsmith-salmon", "lbvh"}},
+      {"leaf_size", 4, "maximum primitives per leaf (1..64)"},
+      {"bins", 32, "sah-binned: bins per axis (2..256)"},
+      {"traversal_cost", 1.0, "SAH cost of visiting a node"},
+      {"intersection_cost", 1.0, "SAH cost of one primitive test"},
+      {"insertion_order", "file", "goldsmith-salmon: primitive order", {"file", "shuffled"}},
+      {"seed", 1, "goldsmith-salmon: seed of the shuffled order"},
+  };
+}
+
+BuildSettings settings_from(const std::string& name, const Params& p) {
+  BuildSettings s;
+  s.builder = p.get<std::string>("builder");
+  const int leaf = p.get<int>("leaf_size"), bins = p.get<int>("bins");
+  if (leaf < 1 || leaf > 64) throw UsageError(name + ": leaf_size must be in [1, 64]");
+  if (bins < 2 || bins > 256) throw UsageError(name + ": bins must be in [2, 256]");
+  s.leaf_size = uint32_t(leaf);
+  s.bins = uint32_t(bins);
+  s.traversal_cost = p.get<float>("traversal_cost");
+  s.intersection_cost = p.get<float>("intersection_cost");
+  if (!(s.traversal_cost >= 0.0f) || !(s.intersection_cost > 0.0f))
+    throw UsageError(name + ": traversal_cost must be >= 0 and intersection_cost > 0");
+  s.insertion_order = p.get<std::string>("insertion_order");
+  s.seed = p.get<uint64_t>("seed");
+  return s;
+}
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+struct Built {
+  BuildTree tree;
+  FlatBvh flat;
+  nlohmann::json info;
+};
+
+Built build(const std::string& name, const PrimitiveSet& prims, const Params& p) {
+  const BuildSettings s = settings_from(name, p);
+  Built b;
+  b.tree = build_tree(prims, s);
+  b.flat = flatten(b.tree);
+  b.info = {{"name", name},
+            {"params", p.json()},
+            {"leaves", b.flat.leaves},
+            {"depth", b.flat.depth},
+            {"sah_cost", sah_cost(b.tree, s.traversal_cost, s.intersection_cost)},
+            {"bytes_per_primitive", sizeof(uint32_t)}};
+  return b;
+}
+
+template <class Node>
+void layout_info(nlohmann::json& info, std::size_t nodes, std::size_t prims) {
+  info["nodes"] = nodes;
+  info["bytes_per_node"] = sizeof(Node);
+  info["bytes"] = nodes * sizeof(Node) + prims * sizeof(uint32_t);
+}
+
+std::unique_ptr<Strategy> make_box_bvh(const PrimitiveSet& prims, const Params& p) {
+  const auto t0 = Clock::now();
+  Built b = build("bvh", prims, p);
+  const int width = p.get<int>("width");
+  if (width == 4 || width == 8) {
+    auto make = [&](auto wide) -> std::unique_ptr<Strategy> {
+      using Node = typename decltype(wide.nodes)::value_type;
+      layout_info<Node>(b.info, wide.nodes.size(), wide.prims.size());
+      b.info["wide_depth"] = wide.depth;
+      b.info["build_ms"] = ms_since(t0);
+      constexpr int W = sizeof(Node::child) / sizeof(uint32_t);
+      return std::make_unique<WideBvhStrategy<W>>(prims, std::move(wide), std::move(b.info));
+    };
+    return width == 4 ? make(collapse_to_wide<4>(b.flat)) : make(collapse_to_wide<8>(b.flat));
+  }
+  layout_info<BvhNode>(b.info, b.flat.nodes.size(), b.flat.prims.size());
+  b.info["build_ms"] = ms_since(t0);
+  return std::make_unique<BinaryBvh<BoxBounds>>(prims, std::move(b.flat), BoxBounds{},
+                                                std::move(b.info));
+}
+
+std::unique_ptr<Strategy> make_sphere_bvh(const PrimitiveSet& prims, const Params& p) {
+  const auto t0 = Clock::now();
+  Built b = build("bvh-sphere", prims, p);
+  SphereBounds bounds{node_spheres(b.flat, prims)};
+  // A sphere node stores centre + radius + the same offset/count as a box node: 24 bytes.
+  b.info["nodes"] = b.flat.nodes.size();
+  b.info["bytes_per_node"] = sizeof(BSphere) + 2 * sizeof(uint32_t);
+  b.info["bytes"] = b.flat.nodes.size() * (sizeof(BSphere) + 2 * sizeof(uint32_t)) +
+                    b.flat.prims.size() * sizeof(uint32_t);
+  b.info["build_ms"] = ms_since(t0);
+  return std::make_unique<BinaryBvh<SphereBounds>>(prims, std::move(b.flat), std::move(bounds),
+                                                   std::move(b.info));
+}
+
+}  // namespace
+
+StrategyEntry bvh_entry() {
+  std::vector<ParamSpec> params = builder_params();
+  params.push_back({"width", 2, "children per node; 4 and 8 use SIMD node tests", {2, 4, 8}});
+  return {"bvh", "bounding-volume hierarchy of axis-aligned boxes (binary, or 4/8-wide)",
+          params, make_box_bvh};
+}
+
+StrategyEntry bvh_sphere_entry() {
+  return {"bvh-sphere", "bounding-volume hierarchy of bounding spheres (binary)",
+          builder_params(), make_sphere_bvh};
+}
+
+}  // namespace cb

@@ -1,0 +1,12 @@
+// Registry entries of the BVH family: `bvh` (axis-aligned boxes, binary or 4/8-wide) and
+// `bvh-sphere` (bounding spheres), both over the same five builders.
+#pragma once
+
+#include "registry.hpp"
+
+namespace cb {
+
+StrategyEntry bvh_entry();
+StrategyEntry bvh_sphere_entry();
+
+}  // namespace cb

@@ -1,0 +1,80 @@
+#include "bvh/wide_bvh.hpp"
+
+#include <algorithm>
+
+namespace cb {
+
+template <int W>
+WideBvh<W> collapse_to_wide(const FlatBvh& bvh) {
+  WideBvh<W> out;
+  out.prims = bvh.prims;
+  out.leaves = bvh.leaves;
+  out.root_box = bvh.nodes[0].box;
+  if (bvh.nodes[0].count > 0 || bvh.nodes.size() == 1) {
+    out.root_is_leaf = true;
+    out.root_first = bvh.nodes[0].offset;
+    out.root_count = bvh.nodes[0].count;
+    return out;
+  }
+  auto children_of = [&](uint32_t n) {
+    return std::pair<uint32_t, uint32_t>{n + 1, bvh.nodes[n].offset};
+  };
+  struct Item {
+    uint32_t binary, wide, depth;
+  };
+  std::vector<Item> work = {{0, 0, 0}};
+  out.nodes.emplace_back();
+  while (!work.empty()) {
+    const Item it = work.back();
+    work.pop_back();
+    out.depth = std::max(out.depth, it.depth);
+    std::vector<uint32_t> kids;
+    const auto [l, r] = children_of(it.binary);
+    kids = {l, r};
+    while (int(kids.size()) < W) {
+      int best = -1;
+      float best_area = -1.0f;
+      for (int i = 0; i < int(kids.size()); ++i) {
+        const BvhNode& k = bvh.nodes[kids[i]];
+        if (k.count == 0 && k.box.surface_area() > best_area) {
+          best_area = k.box.surface_area();
+          best = i;
+        }
+      }
+      if (best < 0) break;
+      const auto [a, b] = children_of(kids[best]);
+      kids[best] = a;
+      kids.insert(kids.begin() + best + 1, b);
+    }
+    WideNode<W> node{};
+    for (int a = 0; a < 3; ++a)
+      for (int i = 0; i < W; ++i) {
+        node.lo[a][i] = kInf;  // empty slots never pass the slab test
+        node.hi[a][i] = -kInf;
+      }
+    node.child_count = uint32_t(kids.size());
+    for (int i = 0; i < int(kids.size()); ++i) {
+      const BvhNode& k = bvh.nodes[kids[i]];
+      for (int a = 0; a < 3; ++a) {
+        node.lo[a][i] = k.box.lo[a];
+        node.hi[a][i] = k.box.hi[a];
+      }
+      if (k.count > 0) {
+        node.child[i] = k.offset;
+        node.count[i] = k.count;
+      } else {
+        node.child[i] = uint32_t(out.nodes.size());
+        node.count[i] = 0;
+        out.nodes.emplace_back();
+        work.push_back({kids[i], node.child[i], it.depth + 1});
+      }
+    }
+    out.nodes[it.wide] = node;
+  }
+  return out;
+}
+
+template WideBvh<4> collapse_to_wide<4>(const FlatBvh&);
+template WideBvh<8> collapse_to_wide<8>(const FlatBvh&);
+
+}  // namespace cb
