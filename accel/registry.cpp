@@ -2,6 +2,9 @@
 
 #include "brute/brute.hpp"
 #include "bvh/bvh.hpp"
+#ifdef CB_HAVE_EMBREE
+#include "embree/embree_strategy.hpp"
+#endif
 
 namespace cb {
 
@@ -11,6 +14,9 @@ const std::vector<StrategyEntry>& strategy_registry() {
       brute_entry(),
       bvh_entry(),
       bvh_sphere_entry(),
+#ifdef CB_HAVE_EMBREE
+      embree_entry(),
+#endif
   };
   return entries;
 }

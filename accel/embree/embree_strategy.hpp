@@ -1,0 +1,14 @@
+// `embree`: Intel Embree 3 as the industrial time reference. Spheres are Embree sphere points,
+// triangles and patches Embree triangles, polygons their ear-clipped triangulation with hits
+// mapped back to the polygon id, and cones user geometry that calls cullbench's own exact test.
+// One-sidedness is enforced by filter functions. Embree counts nothing, and it is not exact:
+// rare disagreements with brute force (edges, exact ties) are expected and measured by a test.
+#pragma once
+
+#include "registry.hpp"
+
+namespace cb {
+
+StrategyEntry embree_entry();
+
+}  // namespace cb
