@@ -1,0 +1,19 @@
+// Geometry and camera checks shared by every loader (NFF, JSON, OBJ), so that a degenerate
+// primitive is rejected at its place in the file instead of failing later in PrimitiveSet or
+// producing NaNs in the renderer. Each returns nullptr when fine, else a short description.
+#pragma once
+
+#include <span>
+
+#include "scene/camera.hpp"
+#include "scene/primitives.hpp"
+
+namespace cb {
+
+const char* polygon_problem(std::span<const Vec3> vertices);
+const char* sphere_problem(Vec3 center, float radius);
+// Radii as stored (non-negative): sidedness is decided before the check.
+const char* cone_problem(Vec3 base, float base_radius, Vec3 apex, float apex_radius);
+const char* camera_problem(const Camera& camera);
+
+}  // namespace cb
