@@ -1,30 +1,36 @@
-// cullbench command line: render, info, gen, accels (and later sweep, check, stability).
-#include <CLI/CLI.hpp>
-
+// cullbench command line. Exit codes: 0 success, 1 bad input (a scene or file), 2 bad usage
+// (unknown flag, strategy or parameter).
 #include <iostream>
 
+#include "commands.hpp"
 #include "core/error.hpp"
-#include "registry.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"cullbench: a testbed for ray-tracing acceleration structures"};
-  app.require_subcommand(1);
-  bool as_json = false;
-  auto* accels = app.add_subcommand("accels", "list the strategies and their parameters");
-  accels->add_flag("--json", as_json, "machine-readable output");
+  app.require_subcommand(1, 1);
+  std::vector<std::pair<CLI::App*, cb::CommandRunner>> commands;
+  for (const cb::CommandSpec& c : cb::command_list()) {
+    CLI::App* sub = app.add_subcommand(c.name, c.help);
+    commands.emplace_back(sub, c.setup(*sub));
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
   }
   try {
-    if (*accels) std::cout << cb::registry_json().dump(2) << "\n";
+    for (auto& [sub, run] : commands)
+      if (sub->parsed()) return run();
   } catch (const cb::UsageError& e) {
     std::cerr << "cullbench: " << e.what() << "\n";
     return 2;
+  } catch (const cb::InputError& e) {
+    std::cerr << "cullbench: " << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "cullbench: " << e.what() << "\n";
     return 1;
   }
-  return 0;
+  return 2;
 }

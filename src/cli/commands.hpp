@@ -1,0 +1,26 @@
+// The subcommands of `cullbench`: each lives in its own cmd_<name>.cpp and registers its
+// options on a CLI11 subcommand, returning the function that runs it.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <vector>
+
+namespace cb {
+
+using CommandRunner = std::function<int()>;
+
+struct CommandSpec {
+  const char* name;
+  const char* help;
+  CommandRunner (*setup)(CLI::App& sub);
+};
+
+// Every subcommand, in the order `--help` lists them.
+const std::vector<CommandSpec>& command_list();
+
+CommandRunner setup_gen(CLI::App& sub);
+CommandRunner setup_accels(CLI::App& sub);
+
+}  // namespace cb
