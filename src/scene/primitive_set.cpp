@@ -37,9 +37,15 @@ PrimitiveSet::PrimitiveSet(const Scene& scene) {
         if (tris.empty())
           throw InputError("primitive " + std::to_string(id) + ": polygon has zero area");
         index = uint32_t(polygons_.size());
-        polygons_.push_back({uint32_t(poly_triangles_.size()), uint32_t(tris.size())});
+        const uint32_t first = uint32_t(poly_triangles_.size());
+        polygons_.push_back({first, uint32_t(tris.size()), uint32_t(poly_nodes_.size())});
         for (const auto& t : tris)
           poly_triangles_.push_back({verts[t[0]], verts[t[1]], verts[t[2]], p.side});
+        if (tris.size() > kPolygonBvhMinTriangles) {
+          const auto nodes = build_polygon_bvh(
+              std::span<TriangleData>(poly_triangles_.data() + first, tris.size()));
+          poly_nodes_.insert(poly_nodes_.end(), nodes.begin(), nodes.end());
+        }
         Vec3 c(0.0f);
         for (const Vec3& v : verts) c += v;
         centroids_[id] = c / float(verts.size());
@@ -63,7 +69,8 @@ std::size_t PrimitiveSet::bytes() const {
   return code_.size() * sizeof(uint32_t) + bounds_.size() * sizeof(Box3) +
          centroids_.size() * sizeof(Vec3) + spheres_.size() * sizeof(SphereData) +
          triangles_.size() * sizeof(TriangleData) + polygons_.size() * sizeof(PolygonData) +
-         poly_triangles_.size() * sizeof(TriangleData) + cones_.size() * sizeof(ConeFrame);
+         poly_triangles_.size() * sizeof(TriangleData) + poly_nodes_.size() * sizeof(PolyNode) +
+         cones_.size() * sizeof(ConeFrame);
 }
 
 }  // namespace cb

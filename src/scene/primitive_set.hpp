@@ -10,6 +10,8 @@
 #include "core/bounds.hpp"
 #include "core/prepared_ray.hpp"
 #include "core/stats.hpp"
+#include "core/ray_box.hpp"
+#include "scene/polygon_bvh.hpp"
 #include "scene/ray_cone.hpp"
 #include "scene/ray_sphere.hpp"
 #include "scene/ray_triangle.hpp"
@@ -39,8 +41,11 @@ class PrimitiveSet {
   // Geometry access for strategies that need more than a box (bounding spheres, exact
   // primitive/box overlap, rasterisation).
   struct SphereData { Vec3 center; float radius; Side side; };
-  struct TriangleData { Vec3 v0, v1, v2; Side side; };
-  struct PolygonData { uint32_t first_triangle, triangle_count; };
+  using TriangleData = cb::TriangleData;
+  struct PolygonData {
+    uint32_t first_triangle, triangle_count;
+    uint32_t first_node;  // into poly_nodes_, when triangle_count > kPolygonBvhMinTriangles
+  };
   const SphereData& sphere(uint32_t id) const { return spheres_[index(id)]; }
   const TriangleData& triangle(uint32_t id) const { return triangles_[index(id)]; }
   std::span<const TriangleData> polygon_triangles(uint32_t id) const {
@@ -56,6 +61,7 @@ class PrimitiveSet {
 
   // One test of primitive `id` on [tmin, tmax]; fills t/u/v/sub on a hit.
   bool test(uint32_t id, const PreparedRay& r, float tmax, Hit& h) const;
+  bool test_polygon(const PolygonData& p, const PreparedRay& r, float tmax, Hit& h) const;
 
   std::vector<uint32_t> code_;  // type << 30 | index into the per-type array
   std::vector<Box3> bounds_;
@@ -65,6 +71,7 @@ class PrimitiveSet {
   std::vector<TriangleData> triangles_;
   std::vector<PolygonData> polygons_;
   std::vector<TriangleData> poly_triangles_;
+  std::vector<PolyNode> poly_nodes_;
   std::vector<ConeFrame> cones_;
 };
 
@@ -82,27 +89,53 @@ inline bool PrimitiveSet::test(uint32_t id, const PreparedRay& r, float tmax, Hi
       h.t = th.t, h.u = th.u, h.v = th.v, h.sub = 0;
       return true;
     }
-    case PrimType::polygon: {
-      // The polygon's triangles are coplanar: keep the nearest, earliest on exact ties.
-      const PolygonData& p = polygons_[i];
-      bool found = false;
-      float limit = tmax;
-      for (uint32_t k = 0; k < p.triangle_count; ++k) {
-        const TriangleData& t = poly_triangles_[p.first_triangle + k];
-        TriangleHit th;
-        if (intersect_triangle(t.v0, t.v1, t.v2, t.side, r, r.tmin, limit, th) &&
-            (!found || th.t < h.t)) {
-          h.t = th.t, h.u = th.u, h.v = th.v, h.sub = k;
-          limit = th.t;
-          found = true;
-        }
-      }
-      return found;
-    }
+    case PrimType::polygon:
+      return test_polygon(polygons_[i], r, tmax, h);
     case PrimType::cone:
       return intersect_cone(cones_[i], r, r.tmin, tmax, h.t);
   }
   return false;
+}
+
+// The polygon's triangles are coplanar: the nearest hit wins, the lower triangle index on an
+// exact tie, whatever order the triangles are visited in.
+inline bool PrimitiveSet::test_polygon(const PolygonData& p, const PreparedRay& r, float tmax,
+                                       Hit& h) const {
+  bool found = false;
+  float limit = tmax;
+  auto try_triangle = [&](uint32_t k) {
+    const TriangleData& t = poly_triangles_[p.first_triangle + k];
+    TriangleHit th;
+    if (intersect_triangle(t.v0, t.v1, t.v2, t.side, r, r.tmin, limit, th) &&
+        (!found || th.t < h.t || (th.t == h.t && k < h.sub))) {
+      h.t = th.t, h.u = th.u, h.v = th.v, h.sub = k;
+      limit = th.t;
+      found = true;
+    }
+  };
+  if (p.triangle_count <= kPolygonBvhMinTriangles) {
+    for (uint32_t k = 0; k < p.triangle_count; ++k) try_triangle(k);
+    return found;
+  }
+  const PolyNode* nodes = poly_nodes_.data() + p.first_node;
+  uint32_t stack[64];
+  int sp = 0;
+  uint32_t index = 0;
+  for (;;) {
+    const PolyNode& n = nodes[index];
+    float tnear;
+    if (slab_test(n.box, r, limit, tnear)) {
+      if (n.count > 0) {
+        for (uint32_t k = 0; k < n.count; ++k) try_triangle(n.offset + k);
+      } else {
+        stack[sp++] = n.offset;
+        index = index + 1;
+        continue;
+      }
+    }
+    if (sp == 0) return found;
+    index = stack[--sp];
+  }
 }
 
 namespace detail {

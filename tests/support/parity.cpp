@@ -56,13 +56,14 @@ Scene random_scene(uint32_t seed, uint32_t n) {
         s.add_polygon(q, 4, 0, side);
         break;
       }
-      case 3: {  // concave star in an axis plane
-        Vec3 q[10];
-        for (int k = 0; k < 10; ++k) {
-          const float ang = kPi * float(k) / 5.0f, r = (k % 2) ? size : size * 0.4f;
+      case 3: {  // concave star in an axis plane; every other one large enough for a BVH
+        const int points = (i / 5) % 2 ? 5 : 24;
+        Vec3 q[48];
+        for (int k = 0; k < 2 * points; ++k) {
+          const float ang = kPi * float(k) / float(points), r = (k % 2) ? size : size * 0.4f;
           q[k] = c + Vec3(r * std::cos(ang), r * std::sin(ang), 0.0f);
         }
-        s.add_polygon(q, 10, 0, side);
+        s.add_polygon(q, uint32_t(2 * points), 0, side);
         break;
       }
       case 4: {
