@@ -162,8 +162,7 @@ class NffReader {
     l.position = vec3({"'l' (light)", "x y z [r g b]", line}, 0, 3);
     if (cur_.next_is_numeric()) {
       l.color = vec3({"'l' (light)", "x y z [r g b]", line}, 3, 6);
-      if (l.color.x < 0.0f || l.color.y < 0.0f || l.color.z < 0.0f)
-        cur_.fail(line, "light colour must not be negative");
+      if (const char* problem = point_light_problem(l)) cur_.fail(line, problem);
     } else {
       uncoloured_lights_.push_back(uint32_t(scene_.lights.size()));
     }
@@ -173,10 +172,6 @@ class NffReader {
   void material(int line) {
     float f[8];
     numbers(f, 8, {"'f' (material)", "r g b Kd Ks Shine T ior", line});
-    for (int i = 0; i < 7; ++i)
-      if (f[i] < 0.0f) cur_.fail(line, "material values r g b Kd Ks Shine T must not be negative");
-    if (f[6] > 0.0f && !(f[7] > 0.0f))
-      cur_.fail(line, "a transmissive material (T > 0) needs an index of refraction > 0");
     if (f[6] == 0.0f && f[7] <= 0.0f) f[7] = 1.0f;  // ior is meaningless when opaque
     MaterialKey key;
     for (int i = 0; i < 8; ++i) key.bits[i] = std::bit_cast<uint32_t>(f[i] + 0.0f);
@@ -191,6 +186,7 @@ class NffReader {
       m.shine = f[5];
       m.kt = f[6];
       m.ior = f[7];
+      if (const char* problem = material_problem(m)) cur_.fail(line, problem);
       scene_.materials.push_back(m);
     }
     material_ = it->second;

@@ -47,4 +47,46 @@ const char* camera_problem(const Camera& c) {
   return nullptr;
 }
 
+namespace {
+bool non_negative(Vec3 v) { return is_finite(v) && v.x >= 0.0f && v.y >= 0.0f && v.z >= 0.0f; }
+bool non_negative(float x) { return std::isfinite(x) && x >= 0.0f; }
+}  // namespace
+
+const char* material_problem(const Material& m) {
+  if (!non_negative(m.color) || !non_negative(m.emission)) return "material colours must not be negative";
+  for (float x : {m.ka, m.kd, m.ks, m.shine, m.kt, m.glossy_exponent, m.translucency_exponent})
+    if (!non_negative(x)) return "material weights and exponents must not be negative";
+  if (!std::isfinite(m.ior)) return "material ior is not finite";
+  if (m.kt > 0.0f && !(m.ior > 0.0f))
+    return "a transmissive material (kt > 0) needs an index of refraction > 0";
+  return nullptr;
+}
+
+const char* point_light_problem(const PointLight& l) {
+  if (!is_finite(l.position)) return "light position is not finite";
+  if (!non_negative(l.color)) return "light colour must not be negative";
+  if (!non_negative(l.attenuation)) return "light attenuation must not be negative";
+  return nullptr;
+}
+
+const char* area_light_problem(const AreaLight& l) {
+  if (!is_finite(l.position) || !is_finite(l.u) || !is_finite(l.v) || !is_finite(l.normal) ||
+      !std::isfinite(l.radius))
+    return "area light is not finite";
+  if (!non_negative(l.color)) return "area light colour must not be negative";
+  if (l.samples < 1) return "area light needs at least 1 sample";
+  switch (l.shape) {
+    case AreaShape::rectangle:
+      if (glm::length(glm::cross(DVec3(l.u), DVec3(l.v))) == 0.0) return "area light rectangle has zero area";
+      break;
+    case AreaShape::disk:
+      if (l.normal == Vec3(0.0f)) return "area light disk normal is zero";
+      [[fallthrough]];
+    case AreaShape::sphere:
+      if (!(l.radius > 0.0f)) return "area light radius must be positive";
+      break;
+  }
+  return nullptr;
+}
+
 }  // namespace cb

@@ -6,6 +6,8 @@
 #include <span>
 
 #include "scene/camera.hpp"
+#include "scene/light.hpp"
+#include "scene/material.hpp"
 #include "scene/primitives.hpp"
 
 namespace cb {
@@ -15,5 +17,9 @@ const char* sphere_problem(Vec3 center, float radius);
 // Radii as stored (non-negative): sidedness is decided before the check.
 const char* cone_problem(Vec3 base, float base_radius, Vec3 apex, float apex_radius);
 const char* camera_problem(const Camera& camera);
+// Negative weights, colours or exponents; a transmissive material without an ior > 0.
+const char* material_problem(const Material& material);
+const char* point_light_problem(const PointLight& light);
+const char* area_light_problem(const AreaLight& light);
 
 }  // namespace cb

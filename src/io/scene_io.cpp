@@ -7,12 +7,14 @@
 
 #include "core/error.hpp"
 #include "io/atomic_write.hpp"
+#include "io/json_scene.hpp"
 #include "io/nff.hpp"
+#include "io/obj.hpp"
 
 namespace cb {
 namespace {
 
-enum class Format { nff };
+enum class Format { nff, json, obj };
 
 std::string lower_extension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
@@ -23,8 +25,11 @@ std::string lower_extension(const std::filesystem::path& path) {
 Format format_of(const std::filesystem::path& path, bool saving) {
   const std::string ext = lower_extension(path);
   if (ext == ".nff") return Format::nff;
-  throw UsageError(path.string() + ": unknown scene format '" + ext + "' (" +
-                   (saving ? "expected .nff" : "expected .nff") + ")");
+  if (ext == ".json") return Format::json;
+  if (ext == ".obj" && !saving) return Format::obj;
+  throw UsageError(path.string() + ": cannot " + (saving ? "save" : "load") + " scene format '" +
+                   ext + "' (expected " + (saving ? ".nff or .json" : ".nff, .json or .obj") +
+                   ")");
 }
 
 }  // namespace
@@ -54,6 +59,8 @@ Scene load_scene(const std::filesystem::path& path) {
   Scene scene;
   switch (format) {
     case Format::nff: scene = parse_nff(text, path.string()); break;
+    case Format::json: scene = parse_json_scene(text, path.string()); break;
+    case Format::obj: scene = parse_obj(text, path.string(), path.parent_path()); break;
   }
   scene.name = path.stem().string();
   return scene;
@@ -62,6 +69,8 @@ Scene load_scene(const std::filesystem::path& path) {
 void save_scene(const Scene& scene, const std::filesystem::path& path) {
   switch (format_of(path, true)) {
     case Format::nff: write_file_atomically(path, write_nff(scene)); break;
+    case Format::json: write_file_atomically(path, write_json_scene(scene)); break;
+    case Format::obj: break;  // format_of rejects saving OBJ
   }
 }
 

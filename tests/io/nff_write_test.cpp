@@ -2,78 +2,13 @@
 // camera (SPD files and a hand-made scene), and the header lists what NFF cannot express.
 #include <gtest/gtest.h>
 
-#include <cstring>
-
 #include "io/nff.hpp"
 #include "io/scene_io.hpp"
+#include "scene_compare.hpp"
 #include "test_support.hpp"
 
 namespace cb {
 namespace {
-
-bool same_bits(Vec3 a, Vec3 b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-
-// Everything NFF expresses, compared bit for bit.
-void expect_same_nff_content(const Scene& a, const Scene& b) {
-  ASSERT_EQ(a.prims.size(), b.prims.size());
-  ASSERT_EQ(a.spheres.size(), b.spheres.size());
-  ASSERT_EQ(a.polygons.size(), b.polygons.size());
-  ASSERT_EQ(a.triangles.size(), b.triangles.size());
-  ASSERT_EQ(a.cones.size(), b.cones.size());
-  for (std::size_t i = 0; i < a.prims.size(); ++i) {
-    EXPECT_EQ(a.prims[i].type, b.prims[i].type);
-    EXPECT_EQ(a.prims[i].index, b.prims[i].index);
-    EXPECT_EQ(a.side_of(uint32_t(i)), b.side_of(uint32_t(i)));
-    EXPECT_EQ(a.material_of(uint32_t(i)), b.material_of(uint32_t(i)));
-  }
-  for (std::size_t i = 0; i < a.spheres.size(); ++i) {
-    EXPECT_TRUE(same_bits(a.spheres[i].center, b.spheres[i].center));
-    EXPECT_TRUE(same_bits(a.spheres[i].radius, b.spheres[i].radius));
-  }
-  for (std::size_t i = 0; i < a.cones.size(); ++i) {
-    EXPECT_TRUE(same_bits(a.cones[i].base, b.cones[i].base));
-    EXPECT_TRUE(same_bits(a.cones[i].apex, b.cones[i].apex));
-    EXPECT_TRUE(same_bits(a.cones[i].base_radius, b.cones[i].base_radius));
-    EXPECT_TRUE(same_bits(a.cones[i].apex_radius, b.cones[i].apex_radius));
-  }
-  for (std::size_t i = 0; i < a.polygons.size(); ++i) {
-    EXPECT_EQ(a.polygons[i].first_vertex, b.polygons[i].first_vertex);
-    EXPECT_EQ(a.polygons[i].vertex_count, b.polygons[i].vertex_count);
-  }
-  ASSERT_EQ(a.polygon_vertices.size(), b.polygon_vertices.size());
-  EXPECT_EQ(std::memcmp(a.polygon_vertices.data(), b.polygon_vertices.data(),
-                        a.polygon_vertices.size() * sizeof(Vec3)), 0);
-  for (std::size_t i = 0; i < a.triangles.size(); ++i) {
-    EXPECT_EQ(a.triangles[i].has_normals, b.triangles[i].has_normals);
-    for (int k = 0; k < 3; ++k) {
-      EXPECT_TRUE(same_bits(a.triangles[i].v[k], b.triangles[i].v[k]));
-      EXPECT_TRUE(same_bits(a.triangles[i].n[k], b.triangles[i].n[k]));
-    }
-  }
-  ASSERT_EQ(a.materials.size(), b.materials.size());
-  for (std::size_t i = 0; i < a.materials.size(); ++i) {
-    const Material &x = a.materials[i], &y = b.materials[i];
-    EXPECT_TRUE(same_bits(x.color, y.color));
-    for (auto f : {&Material::ka, &Material::kd, &Material::ks, &Material::shine, &Material::kt,
-                   &Material::ior})
-      EXPECT_TRUE(same_bits(x.*f, y.*f));
-  }
-  ASSERT_EQ(a.lights.size(), b.lights.size());
-  for (std::size_t i = 0; i < a.lights.size(); ++i) {
-    EXPECT_TRUE(same_bits(a.lights[i].position, b.lights[i].position));
-    EXPECT_TRUE(same_bits(a.lights[i].color, b.lights[i].color));
-  }
-  EXPECT_TRUE(same_bits(a.ambient, b.ambient));
-  EXPECT_TRUE(same_bits(a.background, b.background));
-  EXPECT_TRUE(same_bits(a.camera.from, b.camera.from));
-  EXPECT_TRUE(same_bits(a.camera.at, b.camera.at));
-  EXPECT_TRUE(same_bits(a.camera.up, b.camera.up));
-  EXPECT_TRUE(same_bits(a.camera.fov_deg, b.camera.fov_deg));
-  EXPECT_TRUE(same_bits(a.camera.hither, b.camera.hither));
-  EXPECT_EQ(a.camera.width, b.camera.width);
-  EXPECT_EQ(a.camera.height, b.camera.height);
-}
 
 TEST(NffWrite, SpdFilesRoundTripBitExactly) {
   CB_REQUIRE_SPD(spd);
@@ -83,7 +18,7 @@ TEST(NffWrite, SpdFilesRoundTripBitExactly) {
     const Scene a = load_scene(spd / f);
     const std::string text = write_nff(a);
     const Scene b = parse_nff(text, "rewritten.nff");
-    expect_same_nff_content(a, b);
+    test::expect_same_scene(a, b, test::Fields::nff);
     // Nothing of an NFF scene is lost by writing it as NFF.
     EXPECT_EQ(text.find("dropped"), std::string::npos) << text.substr(0, 400);
   }
@@ -106,7 +41,7 @@ TEST(NffWrite, HandMadeSceneRoundTrips) {
       "p 3\n0 0 7\n1 0 7\n0 1 7\n";
   const Scene a = parse_nff(text, "hand.nff");
   const Scene b = parse_nff(write_nff(a), "rewritten.nff");
-  expect_same_nff_content(a, b);
+  test::expect_same_scene(a, b, test::Fields::nff);
   EXPECT_EQ(a.lights[0].color, Vec3(0.5f));
   EXPECT_EQ(a.materials.size(), 2u);
 }
