@@ -1,0 +1,149 @@
+#include "render/render.hpp"
+
+#include <oneapi/tbb/enumerable_thread_specific.h>
+#include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/task_arena.h>
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include "core/error.hpp"
+#include "core/progress.hpp"
+#include "render/effects_plan.hpp"
+#include "render/surface.hpp"
+#include "render/whitted.hpp"
+
+namespace cb {
+
+namespace {
+
+constexpr int kTile = 16;
+
+void check_settings(const RenderSettings& s) {
+  if (s.width < 0 || s.height < 0) throw UsageError("render: image size must not be negative");
+  if ((s.width == 0) != (s.height == 0))
+    throw UsageError("render: give both width and height, or neither");
+  if (s.max_depth < 1) throw UsageError("render: max_depth must be at least 1");
+  if (!(s.cutoff >= 0.0f) || !std::isfinite(s.cutoff))
+    throw UsageError("render: cutoff must be a finite number >= 0");
+  if (s.threads < 0) throw UsageError("render: threads must not be negative");
+  if (s.heat_image && !s.count)
+    throw UsageError("render: the heat map needs the counting variant (count = true)");
+}
+
+// The sample grid: pixel centres, or in SPD mode the (W+1)×(H+1) pixel corners.
+struct Samples {
+  int nx, ny;
+  std::vector<Vec3> color;
+  std::vector<float> t, tests;
+  std::vector<uint32_t> prim;
+  std::size_t index(int x, int y) const { return std::size_t(y) * std::size_t(nx) + std::size_t(x); }
+};
+
+struct ThreadTotals {
+  Counters counters;
+  uint64_t nonfinite = 0;
+};
+
+// No NaN or inf leaves the renderer: such a channel becomes 0 and is counted.
+Vec3 sanitize(Vec3 c, uint64_t& nonfinite) {
+  if (is_finite(c)) return c;
+  ++nonfinite;
+  for (int i = 0; i < 3; ++i)
+    if (!std::isfinite(c[i])) c[i] = 0.0f;
+  return c;
+}
+
+Image grey(int w, int h, const Samples& s, const std::vector<float>& values, bool spd, bool mean) {
+  Image img(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      float v = values[s.index(x, y)];
+      if (spd && mean)
+        v = 0.25f * (values[s.index(x, y)] + values[s.index(x + 1, y)] +
+                     values[s.index(x, y + 1)] + values[s.index(x + 1, y + 1)]);
+      img.at(x, y) = Vec3(v);
+    }
+  return img;
+}
+
+}  // namespace
+
+RenderResult render(const Scene& scene, const Strategy& strategy, const RenderSettings& settings) {
+  check_settings(settings);
+  const auto start = std::chrono::steady_clock::now();
+  int width = settings.width, height = settings.height;
+  if (width == 0) {
+    width = settings.spd ? 512 : scene.camera.width;
+    height = settings.spd ? 512 : scene.camera.height;
+  }
+  if (width <= 0 || height <= 0) throw UsageError("render: the camera has no pixels");
+
+  const EffectsPlan plan = plan_effects(scene, settings.spd);
+  const SurfaceGeometry surfaces(scene);
+  const WhittedIntegrator integrator(scene, surfaces, strategy, plan, settings);
+  const bool want_t = settings.depth_image || settings.prim_image;
+
+  Samples s;
+  s.nx = settings.spd ? width + 1 : width;
+  s.ny = settings.spd ? height + 1 : height;
+  const std::size_t n = std::size_t(s.nx) * std::size_t(s.ny);
+  s.color.resize(n);
+  if (want_t) s.t.resize(n), s.prim.resize(n);
+  if (settings.heat_image) s.tests.resize(n);
+  const CameraFrame frame(scene.camera, s.nx, s.ny);
+
+  const int tiles_x = (s.nx + kTile - 1) / kTile, tiles_y = (s.ny + kTile - 1) / kTile;
+  std::unique_ptr<Progress> progress;
+  if (settings.progress) progress = std::make_unique<Progress>("render", uint64_t(n));
+  tbb::enumerable_thread_specific<ThreadTotals> totals;
+
+  const auto render_tile = [&](int tile) {
+    ThreadTotals& local = totals.local();
+    const int x0 = (tile % tiles_x) * kTile, y0 = (tile / tiles_x) * kTile;
+    const int x1 = std::min(x0 + kTile, s.nx), y1 = std::min(y0 + kTile, s.ny);
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) {
+        Counters sample;  // per sample, for the heat map; then added to the thread's totals
+        const EyeSample e = integrator.trace_eye(frame.eye_ray(float(x), float(y)), sample);
+        const std::size_t i = s.index(x, y);
+        s.color[i] = sanitize(e.color, local.nonfinite);
+        if (want_t) s.t[i] = e.t, s.prim[i] = e.prim;
+        if (settings.heat_image) s.tests[i] = float(sample.prim_tests() + sample.bound_tests());
+        local.counters += sample;
+      }
+    if (progress) progress->advance(uint64_t(x1 - x0) * uint64_t(y1 - y0));
+  };
+  const int threads = settings.threads > 0 ? settings.threads : tbb::task_arena::automatic;
+  tbb::task_arena arena(threads);
+  arena.execute([&] {
+    tbb::parallel_for(0, tiles_x * tiles_y, render_tile);
+  });
+  if (progress) progress->finish();
+
+  RenderResult result;
+  for (const ThreadTotals& t : totals) {
+    result.counters += t.counters;
+    result.nonfinite += t.nonfinite;
+  }
+  result.image = Image(width, height);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      result.image.at(x, y) =
+          settings.spd ? 0.25f * (s.color[s.index(x, y)] + s.color[s.index(x + 1, y)] +
+                                  s.color[s.index(x, y + 1)] + s.color[s.index(x + 1, y + 1)])
+                       : s.color[s.index(x, y)];
+  if (settings.depth_image) result.depth = grey(width, height, s, s.t, settings.spd, false);
+  if (settings.prim_image) {
+    std::vector<float> ids(n);
+    for (std::size_t i = 0; i < n; ++i) ids[i] = s.prim[i] == kNoPrim ? -1.0f : float(s.prim[i]);
+    result.prim_id = grey(width, height, s, ids, settings.spd, false);
+  }
+  if (settings.heat_image) result.heat = grey(width, height, s, s.tests, settings.spd, true);
+  result.render_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace cb

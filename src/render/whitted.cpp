@@ -1,0 +1,150 @@
+#include "render/whitted.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "render/spawn.hpp"
+
+namespace cb {
+
+bool refract_dir(Vec3 d, Vec3 n, float eta, Vec3& out) {
+  const float cos_i = std::clamp(-glm::dot(d, n), 0.0f, 1.0f);
+  const float sin2_t = eta * eta * std::max(0.0f, 1.0f - cos_i * cos_i);
+  if (sin2_t >= 1.0f) return false;
+  const float cos_t = std::sqrt(1.0f - sin2_t);
+  out = glm::normalize(eta * d + (eta * cos_i - cos_t) * n);
+  return true;
+}
+
+WhittedIntegrator::WhittedIntegrator(const Scene& scene, const SurfaceGeometry& surfaces,
+                                     const Strategy& strategy, const EffectsPlan& plan,
+                                     const RenderSettings& settings)
+    : scene_(scene),
+      surfaces_(surfaces),
+      strategy_(strategy),
+      plan_(plan),
+      count_(settings.count),
+      spd_(settings.spd),
+      max_depth_(settings.spd ? 5 : settings.max_depth),
+      cutoff_(settings.spd ? 0.0f : settings.cutoff),
+      lights_(scene.lights),
+      ambient_(scene.ambient),
+      // A shadow ray crosses each primitive at most twice (spheres, cones) before the light.
+      max_shadow_segments_(2 * uint64_t(scene.primitive_count()) + 1) {
+  if (spd_ && !lights_.empty()) {
+    // SPD's suggested relative intensity for each of the L lights and for the ambient term.
+    const float n = float(lights_.size());
+    const float intensity = std::sqrt(n) / (2.0f * n);
+    for (PointLight& l : lights_) l.color = Vec3(intensity);
+    ambient_ = Vec3(intensity);
+  }
+}
+
+bool WhittedIntegrator::intersect(const Ray& ray, Hit& hit, Counters& counters) const {
+  return count_ ? strategy_.intersect(ray, hit, counters) : strategy_.intersect(ray, hit);
+}
+
+bool WhittedIntegrator::occluded(const Ray& ray, Counters& counters) const {
+  return count_ ? strategy_.occluded(ray, counters) : strategy_.occluded(ray);
+}
+
+EyeSample WhittedIntegrator::trace_eye(const Ray& ray, Counters& counters) const {
+  EyeSample out;
+  ++counters[Counter::eye];
+  Hit hit;
+  if (!intersect(ray, hit, counters)) {
+    out.color = scene_.background;
+    return out;
+  }
+  ++counters[Counter::eye_hit];
+  out.t = hit.t;
+  out.prim = hit.prim;
+  out.color = shade(ray, hit, Path{1, 1.0f}, counters);
+  return out;
+}
+
+Vec3 WhittedIntegrator::trace(const Ray& ray, Counter kind, Path path, Counters& counters) const {
+  ++counters[kind];
+  Hit hit;
+  if (!intersect(ray, hit, counters)) return scene_.background;
+  return shade(ray, hit, path, counters);
+}
+
+bool WhittedIntegrator::spawn_allowed(Path path, float k) const {
+  if (path.depth >= max_depth_) return false;
+  return spd_ || !(path.weight * k < cutoff_);
+}
+
+float WhittedIntegrator::light_visibility(const SurfacePoint& s, const PointLight& light,
+                                          Counters& counters) const {
+  Ray ray = spawn_ray_to(s, light.position);
+  ++counters[Counter::shadow];
+  if (!plan_.transmissive_shadows) return occluded(ray, counters) ? 0.0f : 1.0f;
+  // Through transmissive blockers: each segment up to the next blocker is one shadow ray.
+  float visibility = 1.0f;
+  for (uint64_t segment = 1;; ++segment) {
+    Hit hit;
+    if (!intersect(ray, hit, counters)) return visibility;
+    const float kt = scene_.materials[scene_.material_of(hit.prim)].kt;
+    if (!(kt > 0.0f) || segment >= max_shadow_segments_) return 0.0f;
+    visibility *= kt;
+    ray = spawn_ray_to(surfaces_.at(ray, hit), light.position);
+    ++counters[Counter::shadow];
+  }
+}
+
+Vec3 WhittedIntegrator::shade(const Ray& ray, const Hit& hit, Path path,
+                              Counters& counters) const {
+  const SurfacePoint s = surfaces_.at(ray, hit);
+  const Material& m = scene_.materials[s.material];
+  const Vec3 d = glm::normalize(ray.dir);
+  const Vec3 n = s.ns;
+  const Vec3 v = -d;
+
+  Vec3 color = m.ka * ambient_ * m.color;
+  for (const PointLight& light : lights_) {
+    Vec3 l = light.position - s.p;
+    const float dist = glm::length(l);
+    if (!(dist > 0.0f)) continue;
+    l /= dist;
+    const float n_dot_l = glm::dot(n, l);
+    if (!(n_dot_l > 0.0f)) continue;  // no shadow ray where the normal faces away
+    const float visibility = plan_.shadow ? light_visibility(s, light, counters) : 1.0f;
+    if (visibility == 0.0f) continue;
+    const Vec3 r = 2.0f * n_dot_l * n - l;
+    const float r_dot_v = std::max(0.0f, glm::dot(r, v));
+    const float highlight = m.ks > 0.0f ? m.ks * std::pow(r_dot_v, m.shine) : 0.0f;
+    color += visibility * light.f_att(dist) * light.color * (m.kd * m.color * n_dot_l + highlight);
+  }
+
+  if (!m.raytrace) return color;  // selective ray tracing: local illumination only
+
+  float reflect_k = m.ks;
+  bool reflect = plan_.reflection && (m.ks > 0.0f || (spd_ && m.kt > 0.0f));
+  Vec3 refracted;
+  bool refract = false;
+  if (plan_.refraction && m.kt > 0.0f) {
+    // Entering when the ray arrives from the front of the geometric normal.
+    const bool entering = glm::dot(d, s.ng) < 0.0f;
+    const float ior = m.ior > 0.0f ? m.ior : 1.0f;
+    refract = refract_dir(d, n, entering ? 1.0f / ior : ior, refracted);
+    if (!refract) {
+      // Total internal reflection: the transmitted part joins the mirror ray (one ray).
+      reflect_k = m.ks + m.kt;
+      reflect = plan_.reflection;
+    }
+  }
+  if (reflect && spawn_allowed(path, reflect_k)) {
+    const Ray r = spawn_ray(s, reflect_dir(d, n));
+    color += reflect_k * trace(r, Counter::reflection, Path{path.depth + 1, path.weight * reflect_k},
+                               counters);
+  }
+  if (refract && spawn_allowed(path, m.kt)) {
+    const Ray r = spawn_ray(s, refracted);
+    color += m.kt * trace(r, Counter::refraction, Path{path.depth + 1, path.weight * m.kt},
+                          counters);
+  }
+  return color;
+}
+
+}  // namespace cb

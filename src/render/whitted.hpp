@@ -1,0 +1,72 @@
+// The Whitted recursive ray tracer of the seed lecture: per colour channel
+//   I = ka·Ia·C + Σ_i S_i·f_att,i·Ip,i·[kd·C·(N·L_i) + ks·(R_i·V)^n] + ks·Ir + kt·It
+// with shadow rays (transmissive blockers attenuate by kt), mirror reflection, Snell
+// refraction with total internal reflection, and adaptive depth control. It spawns only the
+// ray types the EffectsPlan allows and counts every ray it traces by type.
+#pragma once
+
+#include <vector>
+
+#include "strategy.hpp"
+#include "core/stats.hpp"
+#include "render/effects_plan.hpp"
+#include "render/render_settings.hpp"
+#include "render/surface.hpp"
+
+namespace cb {
+
+// What one eye ray produced: colour, and the first hit for the depth / primitive-id images.
+struct EyeSample {
+  Vec3 color{0.0f};
+  float t = -1.0f;          // eye-ray hit distance; -1 = miss
+  uint32_t prim = kNoPrim;
+};
+
+class WhittedIntegrator {
+ public:
+  // Keeps references to all four; `settings.spd` selects the SPD standard procedure.
+  WhittedIntegrator(const Scene& scene, const SurfaceGeometry& surfaces, const Strategy& strategy,
+                    const EffectsPlan& plan, const RenderSettings& settings);
+
+  // Traces one eye ray and its whole ray tree; rays and (when counting) tests go to `counters`.
+  EyeSample trace_eye(const Ray& ray, Counters& counters) const;
+
+  Vec3 ambient() const { return ambient_; }
+  const std::vector<PointLight>& lights() const { return lights_; }
+
+ private:
+  struct Path {
+    int depth;     // of the ray being traced; the eye ray is 1
+    float weight;  // product of reflection / transmission coefficients down to this ray
+  };
+
+  bool intersect(const Ray& ray, Hit& hit, Counters& counters) const;
+  bool occluded(const Ray& ray, Counters& counters) const;
+
+  Vec3 trace(const Ray& ray, Counter kind, Path path, Counters& counters) const;
+  Vec3 shade(const Ray& ray, const Hit& hit, Path path, Counters& counters) const;
+  // S_i: 1 = unblocked, 0 = an opaque blocker, the product of kt over transmissive blockers.
+  float light_visibility(const SurfacePoint& s, const PointLight& light, Counters& counters) const;
+  // Whether a child ray of coefficient `k` is worth tracing (max depth, adaptive cutoff).
+  bool spawn_allowed(Path path, float k) const;
+
+  const Scene& scene_;
+  const SurfaceGeometry& surfaces_;
+  const Strategy& strategy_;
+  const EffectsPlan& plan_;
+  bool count_, spd_;
+  int max_depth_;
+  float cutoff_;
+  std::vector<PointLight> lights_;  // with the SPD intensities applied
+  Vec3 ambient_;
+  uint64_t max_shadow_segments_;
+};
+
+// Mirror direction of `d` about unit normal `n`.
+inline Vec3 reflect_dir(Vec3 d, Vec3 n) { return d - 2.0f * glm::dot(d, n) * n; }
+
+// Snell refraction of unit `d` through unit normal `n` (facing the incoming ray, dot(d, n) <= 0)
+// with relative index eta = n_from / n_to; false on total internal reflection.
+bool refract_dir(Vec3 d, Vec3 n, float eta, Vec3& out);
+
+}  // namespace cb
