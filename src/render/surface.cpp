@@ -18,6 +18,11 @@ Vec3 unit_or(Vec3 v, Vec3 fallback) {
 }  // namespace
 
 SurfaceGeometry::SurfaceGeometry(const Scene& scene) : scene_(scene) {
+  for (uint32_t id = 0; id < scene.prims.size(); ++id)
+    if (scene.material_of(id) >= scene.materials.size())
+      throw InputError("primitive " + std::to_string(id) + ": material " +
+                       std::to_string(scene.material_of(id)) + " does not exist (scene has " +
+                       std::to_string(scene.materials.size()) + ")");
   polygon_normals_.reserve(scene.polygons.size());
   polygon_first_triangle_.reserve(scene.polygons.size());
   for (const Polygon& p : scene.polygons) {

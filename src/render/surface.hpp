@@ -28,7 +28,8 @@ struct SurfacePoint {
 
 class SurfaceGeometry {
  public:
-  // Throws InputError for a polygon without area (as PrimitiveSet does).
+  // Throws InputError for a polygon without area (as PrimitiveSet does) and for a primitive
+  // whose material index is out of range.
   explicit SurfaceGeometry(const Scene& scene);
 
   // The surface where `ray` hit (`hit` from a strategy's intersect on this scene).

@@ -7,6 +7,8 @@
 
 #include <random>
 
+#include "core/error.hpp"
+
 #include "test_scenes.hpp"
 
 namespace cb {
@@ -48,6 +50,7 @@ TEST(Surface, TrianglePointWithinBoundFarFromOrigin) {
   t.v[2] = Vec3(kFar) + Vec3(0.1f, 1.1f, 0.1f);
   t.side = Side::both;
   s.add(t);
+  s.add_material(Material{});
   for_hits(s, Vec3(kFar), 1.0f, 400, [&](const Ray&, const Hit& h, const SurfacePoint& sp) {
     const double b1 = h.u, b2 = h.v, b0 = 1.0 - b1 - b2;
     const DVec3 exact = b0 * DVec3(t.v[0]) + b1 * DVec3(t.v[1]) + b2 * DVec3(t.v[2]);
@@ -179,6 +182,14 @@ TEST(Surface, ConcavePolygonUsesTheHitTriangle) {
       if (h.sub != last_sub) ++subs_seen, last_sub = h.sub;
     }
   EXPECT_GT(subs_seen, 1);
+}
+
+TEST(Surface, MissingMaterialIsAnInputError) {
+  Scene s;
+  test::add_sphere(s, {0, 0, 0}, 1.0f, 0);  // material 0, but the scene has none
+  EXPECT_THROW(SurfaceGeometry{s}, InputError);
+  s.add_material(Material{});
+  EXPECT_NO_THROW(SurfaceGeometry{s});
 }
 
 }  // namespace
