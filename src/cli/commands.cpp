@@ -4,6 +4,8 @@ namespace cb {
 
 const std::vector<CommandSpec>& command_list() {
   static const std::vector<CommandSpec> list = {
+      {"render", "render a scene with a strategy and print its ray and test counts", setup_render},
+      {"info", "describe a scene: primitives, bounds, lights, materials, effects plan", setup_info},
       {"gen", "write a generated scene (NFF or JSON)", setup_gen},
       {"accels", "list the strategies with their parameters and defaults", setup_accels},
   };

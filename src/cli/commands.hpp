@@ -20,6 +20,8 @@ struct CommandSpec {
 // Every subcommand, in the order `--help` lists them.
 const std::vector<CommandSpec>& command_list();
 
+CommandRunner setup_render(CLI::App& sub);
+CommandRunner setup_info(CLI::App& sub);
 CommandRunner setup_gen(CLI::App& sub);
 CommandRunner setup_accels(CLI::App& sub);
 
