@@ -23,7 +23,8 @@ namespace {
 
 bool blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 
-// Line numbers of the `f` statements in order, after checking every v/vn/vt number.
+// Line numbers of the `f` statements in order (so that errors about the n-th face name its
+// line), after checking every v/vn/vt number and every face's vertex count.
 std::vector<std::size_t> scan_obj(std::string_view text, const std::string& file) {
   std::vector<std::size_t> faces;
   std::size_t line = 0, pos = 0;
@@ -39,15 +40,18 @@ std::vector<std::size_t> scan_obj(std::string_view text, const std::string& file
     const bool vertex = l.starts_with("v ") || l.starts_with("v\t");
     const bool normal = l.starts_with("vn ") || l.starts_with("vn\t");
     const bool texcoord = l.starts_with("vt ") || l.starts_with("vt\t");
-    if (l.starts_with("f ") || l.starts_with("f\t")) faces.push_back(line);
-    if (!vertex && !normal && !texcoord) continue;
-    std::size_t k = vertex ? 1 : 2, count = 0;
+    const bool face = l.starts_with("f ") || l.starts_with("f\t");
+    if (!vertex && !normal && !texcoord && !face) continue;
+    std::size_t k = vertex || face ? 1 : 2, count = 0;
     while (true) {
       while (k < l.size() && blank(l[k])) ++k;
       if (k >= l.size() || l[k] == '#') break;
       std::size_t e = k;
       while (e < l.size() && !blank(l[e])) ++e;
       const std::string_view tok = l.substr(k, e - k);
+      k = e;
+      ++count;
+      if (face) continue;  // face indices are tinyobjloader's to parse
       const char* s = tok.data() + (tok.starts_with('+') ? 1 : 0);
       double d = 0.0;
       const auto [ptr, ec] = std::from_chars(s, tok.data() + tok.size(), d);
@@ -55,8 +59,13 @@ std::vector<std::size_t> scan_obj(std::string_view text, const std::string& file
         fail(file, line, "malformed number '" + std::string(tok) + "'");
       if (!std::isfinite(d) || !std::isfinite(float(d)))
         fail(file, line, "not a finite float '" + std::string(tok) + "'");
-      ++count;
-      k = e;
+    }
+    if (face) {
+      // tinyobjloader drops short faces silently and counts vertices in a byte.
+      if (count < 3) fail(file, line, "face needs at least 3 vertices, has " + std::to_string(count));
+      if (count > 255) fail(file, line, "face has more than 255 vertices (tinyobjloader's limit)");
+      faces.push_back(line);
+      continue;
     }
     const std::size_t need = texcoord ? 1 : 3;
     if (count < need)

@@ -241,5 +241,18 @@ TEST(JsonSceneBadInput, BadMaterialsLightsAndCamera) {
   expect_error(R"({"camera": {"height": 0}})", "/camera/height: must be in 1..2^20");
 }
 
+TEST(JsonSceneBadInput, TruncationsNeverCrash) {
+  const std::string text = write_json_scene(every_feature_scene());
+  const std::size_t complete = text.find_last_not_of(" \n") + 1;  // the closing brace
+  for (std::size_t n = 0; n < complete; n += 7) {
+    try {
+      parse_json_scene(text.substr(0, n), "cut.json");
+      ADD_FAILURE() << "a truncated scene loaded at " << n;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("cut.json:", 0), 0u) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace cb

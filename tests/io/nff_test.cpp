@@ -307,5 +307,30 @@ TEST(NffBadInput, BadMaterialsAndCameras) {
                "resolution");
 }
 
+// Every prefix and many single-byte corruptions of a real file either load or fail with a
+// one-line InputError naming the file: never a crash, hang or other exception.
+TEST(NffBadInput, TruncationsAndCorruptionsNeverCrash) {
+  CB_REQUIRE_SPD(spd);
+  const std::string text = read_text_file(spd / "mount-s1.nff");
+  auto check = [](const std::string& t) {
+    try {
+      parse_nff(t, "cut.nff");
+    } catch (const InputError& e) {
+      const std::string msg = e.what();
+      EXPECT_EQ(msg.rfind("cut.nff:", 0), 0u) << msg;
+      EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    }
+  };
+  for (std::size_t n = 0; n <= text.size(); ++n) check(text.substr(0, n));
+  uint32_t state = 12345;
+  const char replacements[] = {' ', '\n', '-', '.', 'e', '#', 'x', '0', '\0', 'n'};
+  for (int i = 0; i < 2000; ++i) {
+    state = state * 1664525u + 1013904223u;
+    std::string t = text;
+    t[(state >> 8) % t.size()] = replacements[(state >> 24) % sizeof replacements];
+    check(t);
+  }
+}
+
 }  // namespace
 }  // namespace cb

@@ -82,6 +82,9 @@ TEST(ObjBadInput, ErrorsNameFileAndLine) {
                "bad.obj:5: normal index out of range");
   expect_error("v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n", "bad.obj:4: polygon has zero area");
   expect_error("v 0 0 0\nv 1 0 0\nv 0 1 0\n", "no faces");
+  expect_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\nf 1 2 3\n", "bad.obj:4: face needs at least 3 vertices, has 2");
+  expect_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 0\n", "line 5");
+  expect_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nusemtl nope\nf 1 2 3\n", "'nope' ] not found");
   expect_error("mtllib missing.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "missing.mtl");
   expect_error("", "no faces");
 }
