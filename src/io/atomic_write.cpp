@@ -1,3 +1,5 @@
+// Atomic file replacement with POSIX calls: mkstemp beside the target, write, fsync, rename.
+// On any failure the temporary is removed and the error names the target path.
 #include "io/atomic_write.hpp"
 
 #include <fcntl.h>

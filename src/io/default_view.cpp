@@ -1,3 +1,5 @@
+// Framing a scene from its bounds: the bounding sphere fits the field of view; the light sits
+// above the eye so the visible side is lit.
 #include "io/default_view.hpp"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// Typed, path-reporting reads of nlohmann::json values; the one place that decides what counts
+// as a number, an integer or a vector in cullbench's JSON files.
 #include "io/json_fields.hpp"
 
 #include <algorithm>

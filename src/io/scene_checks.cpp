@@ -1,3 +1,5 @@
+// The validity rules for scene elements, in one place so that every loader rejects the same
+// input with the same words (docs/scene-format.md lists them).
 #include "io/scene_checks.hpp"
 
 #include <cmath>

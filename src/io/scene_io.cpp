@@ -1,3 +1,5 @@
+// Extension dispatch for loading and saving scenes, and reading a whole file into memory (the
+// NFF reader's speed depends on parsing from one buffer).
 #include "io/scene_io.hpp"
 
 #include <cerrno>
