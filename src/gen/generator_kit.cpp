@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "io/nff.hpp"
 
 namespace cb::gen {
 
@@ -52,8 +53,7 @@ Material nff_material(Vec3 color, float kd, float ks, float shine, float kt, flo
 Side side_for(const Material& m) { return m.transmissive() ? Side::both : Side::front; }
 
 void set_lights(Scene& scene, std::initializer_list<Vec3> positions) {
-  const float count = float(positions.size() == 0 ? 1 : positions.size());
-  const Vec3 intensity(std::sqrt(count) / (2.0f * count));
+  const Vec3 intensity(nff_light_intensity(positions.size()));
   scene.lights.clear();
   for (const Vec3& p : positions) {
     PointLight l;
