@@ -46,8 +46,7 @@ DMat3 frame_for(DVec3 a) {
   const double kx = -a.y / s, ky = a.x / s, t = 1.0 - c;
   // Rodrigues about k = (kx, ky, 0); glm matrices are column-major.
   return DMat3(DVec3(c + t * kx * kx, t * kx * ky, -s * ky),
-               DVec3(t * kx * ky, c + t * ky * ky, s * kx),
-               DVec3(s * ky, -s * kx, c));
+               DVec3(t * kx * ky, c + t * ky * ky, s * kx), DVec3(s * ky, -s * kx, c));
 }
 
 void flake(Scene& scene, const ChildDirections& dirs, DVec3 center, double radius,

@@ -1,8 +1,8 @@
 // `clustered`: N spheres or triangles in about N^(1/3) Gaussian clusters of unequal population
 // and spread — dense clumps in empty space, where uniform subdivision wastes its cells.
-#include "gen/scatter.hpp"
-
 #include <vector>
+
+#include "gen/scatter.hpp"
 
 namespace cb::gen {
 

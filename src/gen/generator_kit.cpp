@@ -25,8 +25,7 @@ uint64_t integer_size(const GeneratorOptions& o, const char* name, const char* w
   const double s = o.size;
   if (!std::isfinite(s) || s != std::floor(s) || s < double(lo) || s > double(hi))
     throw UsageError(std::string("gen ") + name + ": size (" + what + ") must be an integer from " +
-                     std::to_string(lo) + " to " + std::to_string(hi) + ", got " +
-                     number_text(s));
+                     std::to_string(lo) + " to " + std::to_string(hi) + ", got " + number_text(s));
   return uint64_t(s);
 }
 

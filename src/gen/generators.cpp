@@ -90,8 +90,8 @@ const std::vector<GeneratorInfo>& generator_list() {
 
 Scene generate(const std::string& name, const GeneratorOptions& options) {
   const auto& table = entries();
-  const auto it = std::find_if(table.begin(), table.end(),
-                               [&](const Entry& e) { return e.info.name == name; });
+  const auto it =
+      std::find_if(table.begin(), table.end(), [&](const Entry& e) { return e.info.name == name; });
   if (it == table.end()) {
     std::vector<std::string> names;
     for (const Entry& e : table) names.push_back(e.info.name);

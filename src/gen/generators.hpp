@@ -2,16 +2,16 @@
 // a size factor (density), a seed and a primitive kind give the same Scene bit for bit on every
 // run. Each generator lives in its own file; this header is the whole public surface.
 //
-// Size meaning and limits (larger sizes are a UsageError naming the limit, because they would
-// need gigabytes of memory):
-//   balls      sphereflake recursion level, as SPD's balls -s:  1..7   ((9^(s+1)-1)/8 spheres + 1 floor)
-//   tetra      Sierpinski recursion, as SPD's tetra -s:         1..10  (4^s triangles)
-//   uniform    number of primitives:                            1..2e7
-//   clustered  number of primitives:                            1..2e7
-//   stadium    density level of the object in the room:        1..7
-//   terrain    approximate number of triangles:                 2..2e7 (2·round(sqrt(N/2))² + 1 water polygon)
-//   icosphere  subdivision level of a closed icosahedral mesh:  0..9   (20·4^s triangles)
-//   cube-mesh  quads per cube edge of a closed cube mesh:       1..1000 (12·s² triangles)
+// Size meaning and limits (a larger size is a UsageError naming the limit: it would need
+// gigabytes of memory):
+//   balls      recursion level as SPD's -s, 1..7: (9^(s+1)-1)/8 spheres + 1 floor polygon
+//   tetra      recursion level as SPD's -s, 1..10: 4^s triangles
+//   uniform    number of primitives, 1..2e7
+//   clustered  number of primitives, 1..2e7
+//   stadium    density level of the object, 1..7 (sphereflake level, or icosphere level + 2)
+//   terrain    about N triangles, 2..2e7: 2·round(sqrt(N/2))² triangles + 1 water polygon
+//   icosphere  subdivision level of a closed mesh, 0..9: 20·4^s triangles
+//   cube-mesh  quads per cube edge of a closed mesh, 1..1000: 12·s² triangles
 #pragma once
 
 #include <cstdint>
@@ -30,7 +30,8 @@ struct GeneratorOptions {
 
 struct GeneratorInfo {
   std::string name, description, size_meaning;
-  std::vector<std::string> primitives;  // accepted GeneratorOptions::primitive values; [0] = default
+  // The accepted GeneratorOptions::primitive values; [0] is the default.
+  std::vector<std::string> primitives;
 };
 
 const std::vector<GeneratorInfo>& generator_list();

@@ -14,7 +14,7 @@ namespace cb::gen {
 namespace {
 
 struct Mesh {
-  std::vector<DVec3> vertices;  // on the unit sphere
+  std::vector<DVec3> vertices;    // on the unit sphere
   std::vector<glm::uvec3> faces;  // counter-clockwise seen from outside
 };
 

@@ -21,7 +21,9 @@ double value_noise(uint64_t seed, int octave, double cells, double x, double y) 
   const uint64_t ix = uint64_t(fx0), iy = uint64_t(fy0);
   const double fx = gx - fx0, fy = gy - fy0;
   const double sx = fx * fx * (3.0 - 2.0 * fx), sy = fy * fy * (3.0 - 2.0 * fy);
-  auto at = [&](uint64_t i, uint64_t j) { return hash_uniform(seed, uint64_t(octave), i << 32 | j); };
+  auto at = [&](uint64_t i, uint64_t j) {
+    return hash_uniform(seed, uint64_t(octave), i << 32 | j);
+  };
   const double a = at(ix, iy), b = at(ix + 1, iy), c = at(ix, iy + 1), d = at(ix + 1, iy + 1);
   return (a + (b - a) * sx) + ((c + (d - c) * sx) - (a + (b - a) * sx)) * sy;
 }
@@ -68,10 +70,10 @@ Scene make_terrain(const GeneratorOptions& o) {
         // Central differences (one-sided at the border) of the height over the grid.
         const int i0 = std::max(i - 1, 0), i1 = std::min(i + 1, n);
         const int j0 = std::max(j - 1, 0), j1 = std::min(j + 1, n);
-        const double dx = (h[std::size_t(j) * m + i1] - h[std::size_t(j) * m + i0]) /
-                          (coord(i1) - coord(i0));
-        const double dy = (h[std::size_t(j1) * m + i] - h[std::size_t(j0) * m + i]) /
-                          (coord(j1) - coord(j0));
+        const double dx =
+            (h[std::size_t(j) * m + i1] - h[std::size_t(j) * m + i0]) / (coord(i1) - coord(i0));
+        const double dy =
+            (h[std::size_t(j1) * m + i] - h[std::size_t(j0) * m + i]) / (coord(j1) - coord(j0));
         normals[std::size_t(j) * m + i] = Vec3(glm::normalize(DVec3(-dx, -dy, 1.0)));
       }
 
@@ -87,6 +89,9 @@ Scene make_terrain(const GeneratorOptions& o) {
     }
     t.has_normals = patches;
     t.material = rock;
+    // Patches are two-sided, as the NFF reader makes every `pp`, so that writing the scene as
+    // NFF and reading it back keeps its sidedness.
+    t.side = patches ? Side::both : Side::front;
     s.add(t);
   };
   for (int j = 0; j < n; ++j)

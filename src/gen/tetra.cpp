@@ -58,7 +58,8 @@ Scene make_tetra(const GeneratorOptions& o) {
   s.camera.fov_deg = 45.0f;
   s.camera.hither = 1.0f;
   set_lights(s, {Vec3(2, -18, -5)});
-  const uint32_t red = s.add_material(nff_material(Vec3(1.0f, 0.2f, 0.2f), 1.0f, 0, 100000.0f, 0, 0));
+  const uint32_t red =
+      s.add_material(nff_material(Vec3(1.0f, 0.2f, 0.2f), 1.0f, 0, 100000.0f, 0, 0));
   s.materials[red].name = "tetra";
   const std::size_t faces = std::size_t(1) << (2 * level);
   s.prims.reserve(faces);

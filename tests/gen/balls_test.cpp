@@ -52,7 +52,8 @@ TEST(Balls, ChildrenTouchTheirParents) {
 }
 
 TEST(Balls, RejectsLevelsOutsideOneToSeven) {
-  for (double bad : {0.0, 8.0, 2.5, -1.0}) EXPECT_THROW(generate("balls", {.size = bad}), UsageError);
+  for (double bad : {0.0, 8.0, 2.5, -1.0})
+    EXPECT_THROW(generate("balls", {.size = bad}), UsageError);
   try {
     generate("balls", {.size = 8});
   } catch (const UsageError& e) {

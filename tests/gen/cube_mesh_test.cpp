@@ -30,7 +30,8 @@ TEST(CubeMesh, OnTheCubeWoundOutwards) {
 }
 
 TEST(CubeMesh, RejectsBadSubdivisions) {
-  for (double bad : {0.0, 1001.0, 1.5}) EXPECT_THROW(generate("cube-mesh", {.size = bad}), UsageError);
+  for (double bad : {0.0, 1001.0, 1.5})
+    EXPECT_THROW(generate("cube-mesh", {.size = bad}), UsageError);
 }
 
 }  // namespace

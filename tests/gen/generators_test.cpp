@@ -39,8 +39,8 @@ TEST(Generators, ListHasTheIssuesGeneratorsOnceEach) {
     EXPECT_FALSE(g.size_meaning.empty());
     EXPECT_FALSE(g.primitives.empty());
   }
-  for (const char* required : {"balls", "tetra", "uniform", "clustered", "stadium", "terrain",
-                               "icosphere", "cube-mesh"})
+  for (const char* required :
+       {"balls", "tetra", "uniform", "clustered", "stadium", "terrain", "icosphere", "cube-mesh"})
     EXPECT_EQ(names.count(required), 1u) << required;
 }
 
@@ -65,7 +65,10 @@ void expect_well_formed(const Scene& s, const std::string& generator) {
   for (uint32_t i = 0; i < s.primitive_count(); ++i) {
     ASSERT_LT(s.material_of(i), s.materials.size());
     const Material& m = s.materials[s.material_of(i)];
-    ASSERT_EQ(s.side_of(i), m.kt > 0 ? Side::both : Side::front) << "primitive " << i;
+    // The NFF reader's rule: transmissive surfaces and patches are two-sided.
+    const bool patch = s.prims[i].type == PrimType::triangle &&
+                       s.triangles[s.prims[i].index].has_normals;
+    ASSERT_EQ(s.side_of(i), m.kt > 0 || patch ? Side::both : Side::front) << "primitive " << i;
     const Box3 b = s.bounds_of(i);
     ASSERT_TRUE(is_finite(b.lo) && is_finite(b.hi)) << "primitive " << i;
   }
@@ -82,9 +85,9 @@ TEST(Generators, EveryGeneratorAndKindMakesAWellFormedScene) {
 TEST(Generators, EmptyPrimitiveMeansTheFirstListed) {
   for (const GeneratorInfo& g : generator_list()) {
     const double size = small_size(g.name);
-    EXPECT_EQ(test::Fingerprint(generate(g.name, {.size = size})).value(),
-              test::Fingerprint(generate(g.name, {.size = size, .primitive = g.primitives[0]}))
-                  .value())
+    EXPECT_EQ(
+        test::Fingerprint(generate(g.name, {.size = size})).value(),
+        test::Fingerprint(generate(g.name, {.size = size, .primitive = g.primitives[0]})).value())
         << g.name;
   }
 }

@@ -3,14 +3,14 @@
 // SPD file, within the file's 6 printed significant digits.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "scene/scene.hpp"
 
@@ -131,7 +131,8 @@ inline void expect_matches_file(const Scene& gen, const Scene& file) {
       }
       case PrimType::triangle:
         for (int v = 0; v < 3; ++v)
-          same_geometry = same_geometry && close_printed(gen.triangles[k].v[v], file.triangles[k].v[v]);
+          same_geometry =
+              same_geometry && close_printed(gen.triangles[k].v[v], file.triangles[k].v[v]);
         break;
       case PrimType::cone:
         same_geometry = false;  // no generator that matches an SPD file makes cones

@@ -41,8 +41,9 @@ TEST(Terrain, GridSharesVerticesBitForBit) {
       auto hi = std::max(std::array{std::bit_cast<uint32_t>(a.x), std::bit_cast<uint32_t>(a.y)},
                          std::array{std::bit_cast<uint32_t>(b.x), std::bit_cast<uint32_t>(b.y)});
       ++uses[{lo[0], lo[1], hi[0], hi[1]}];
-      const auto [it, fresh] = height.try_emplace(
-          {std::bit_cast<uint32_t>(a.x), std::bit_cast<uint32_t>(a.y)}, std::bit_cast<uint32_t>(a.z));
+      const auto [it, fresh] =
+          height.try_emplace({std::bit_cast<uint32_t>(a.x), std::bit_cast<uint32_t>(a.y)},
+                             std::bit_cast<uint32_t>(a.z));
       EXPECT_EQ(it->second, std::bit_cast<uint32_t>(a.z));
     }
   int border = 0;
@@ -68,6 +69,7 @@ TEST(Terrain, PatchNormalsAreUnitAndUpward) {
   const Scene s = generate("terrain", {.size = 2000, .primitive = "patch"});
   for (const Triangle& t : s.triangles) {
     ASSERT_TRUE(t.has_normals);
+    EXPECT_EQ(t.side, Side::both);
     const Vec3 face = glm::cross(t.v[1] - t.v[0], t.v[2] - t.v[0]);
     EXPECT_GT(face.z, 0.0f);  // counter-clockwise seen from above
     for (const Vec3& n : t.n) {

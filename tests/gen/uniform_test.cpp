@@ -52,7 +52,8 @@ TEST(Uniform, SeedDecides) {
 }
 
 TEST(Uniform, RejectsCountsOutsideOneToTwentyMillion) {
-  for (double bad : {0.0, 2e7 + 1, 10.5}) EXPECT_THROW(generate("uniform", {.size = bad}), UsageError);
+  for (double bad : {0.0, 2e7 + 1, 10.5})
+    EXPECT_THROW(generate("uniform", {.size = bad}), UsageError);
 }
 
 }  // namespace
