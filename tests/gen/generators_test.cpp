@@ -11,6 +11,7 @@
 #include <set>
 
 #include "core/error.hpp"
+#include "io/json_scene.hpp"
 #include "scene_compare.hpp"
 
 namespace cb {
@@ -66,8 +67,8 @@ void expect_well_formed(const Scene& s, const std::string& generator) {
     ASSERT_LT(s.material_of(i), s.materials.size());
     const Material& m = s.materials[s.material_of(i)];
     // The NFF reader's rule: transmissive surfaces and patches are two-sided.
-    const bool patch = s.prims[i].type == PrimType::triangle &&
-                       s.triangles[s.prims[i].index].has_normals;
+    const bool patch =
+        s.prims[i].type == PrimType::triangle && s.triangles[s.prims[i].index].has_normals;
     ASSERT_EQ(s.side_of(i), m.kt > 0 || patch ? Side::both : Side::front) << "primitive " << i;
     const Box3 b = s.bounds_of(i);
     ASSERT_TRUE(is_finite(b.lo) && is_finite(b.hi)) << "primitive " << i;
@@ -116,6 +117,17 @@ TEST(Generators, GoldenFingerprints) {
     const uint64_t actual = test::Fingerprint(generate(name, {.size = small_size(name)})).value();
     EXPECT_EQ(actual, expected) << name << ": 0x" << std::hex << actual << "ull";
   }
+}
+
+// `cullbench gen -o x.json` must lose nothing: the native format carries every generated field.
+TEST(Generators, EveryGeneratedSceneSurvivesTheJsonFormat) {
+  for (const GeneratorInfo& g : generator_list())
+    for (const std::string& kind : g.primitives) {
+      const Scene s = generate(g.name, {.size = small_size(g.name), .primitive = kind});
+      Scene back = parse_json_scene(write_json_scene(s), s.name + ".json");
+      back.name = s.name;  // a loaded scene is named after its file, not by the file
+      EXPECT_EQ(test::Fingerprint(back).value(), test::Fingerprint(s).value()) << s.name;
+    }
 }
 
 TEST(Generators, UnknownNameListsTheKnownOnes) {
