@@ -1,6 +1,10 @@
 #include "registry.hpp"
 
 #include "brute/brute.hpp"
+#include "bvh/bvh.hpp"
+#ifdef CB_HAVE_EMBREE
+#include "embree/embree_strategy.hpp"
+#endif
 
 namespace cb {
 
@@ -8,6 +12,11 @@ const std::vector<StrategyEntry>& strategy_registry() {
   // One line per strategy family; the order is the order `cullbench accels` lists them in.
   static const std::vector<StrategyEntry> entries = {
       brute_entry(),
+      bvh_entry(),
+      bvh_sphere_entry(),
+#ifdef CB_HAVE_EMBREE
+      embree_entry(),
+#endif
   };
   return entries;
 }
