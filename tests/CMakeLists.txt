@@ -1,7 +1,7 @@
 # GoogleTest suites, mirroring the source tree (tests/<dir>/<file>_test.cpp). Each folder is one
-# executable; CTest labels: `smoke` (fast, run while working), `full` (everything else),
-# `golden` (count regression). A test file may set its own labels with a "// ctest-labels:" line.
-include(GoogleTest)
+# executable and one CTest test (starting a process per GoogleTest case would cost more than
+# most cases take); CTest labels: `smoke` (fast, run while working), `full` (parity and
+# stability), `golden` (count regression). Run one case with the executable's --gtest_filter.
 
 function(cb_test_dir dir label)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
@@ -10,10 +10,15 @@ function(cb_test_dir dir label)
   endif()
   string(REPLACE "/" "_" name ${dir})
   add_executable(test_${name} ${srcs} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/support/parity.cpp)
+    ${CMAKE_CURRENT_SOURCE_DIR}/support/parity.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/support/run_cli.cpp)
   target_include_directories(test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_link_libraries(test_${name} PRIVATE cullbench_lib GTest::gtest GTest::gtest_main)
-  gtest_discover_tests(test_${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  # Tests of the command line run the real binary.
+  target_compile_definitions(test_${name} PRIVATE CB_CLI_PATH="$<TARGET_FILE:cullbench>")
+  add_dependencies(test_${name} cullbench)
+  add_test(NAME ${name} COMMAND test_${name} --gtest_brief=1)
+  set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT 600)
 endfunction()
 
 cb_test_dir(core smoke)

@@ -40,7 +40,7 @@ std::string scene_name(const char* name, const GeneratorOptions& o, const char* 
 Material nff_material(Vec3 color, float kd, float ks, float shine, float kt, float ior) {
   Material m;
   m.color = color;
-  m.ka = 1.0f;
+  m.ka = kNffAmbientWeight;
   m.kd = kd;
   m.ks = ks;
   m.shine = shine;

@@ -20,8 +20,8 @@ uint64_t integer_size(const GeneratorOptions& o, const char* name, const char* w
 std::string scene_name(const char* name, const GeneratorOptions& o, const char* default_primitive,
                        bool seeded);
 
-// A material as an NFF `f` line gives it and the NFF reader maps it (ka = 1, so the ambient
-// term is Ia·C; ior = 1 when opaque).
+// A material as an NFF `f` line gives it and the NFF reader maps it (ka = kNffAmbientWeight, as
+// SPD's reader; ior = 1 when opaque).
 Material nff_material(Vec3 color, float kd, float ks, float shine, float kt, float ior);
 
 // NFF's sidedness rule: transmissive surfaces are two-sided, opaque ones show their front.

@@ -180,7 +180,7 @@ class NffReader {
       Material m;
       m.name = std::string("m").append(std::to_string(scene_.materials.size()));
       m.color = Vec3(f[0], f[1], f[2]);
-      m.ka = 1.0f;  // NFF's ambient term is Ia·C
+      m.ka = kNffAmbientWeight;
       m.kd = f[3];
       m.ks = f[4];
       m.shine = f[5];
@@ -197,7 +197,7 @@ class NffReader {
     if (material_ == kNoMaterial) {
       Material m;
       m.name = "nff_default";
-      m.ka = 1.0f;
+      m.ka = kNffAmbientWeight;
       material_ = uint32_t(scene_.materials.size());
       scene_.materials.push_back(m);
     }

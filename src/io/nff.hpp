@@ -23,4 +23,9 @@ std::string write_nff(const Scene& scene);
 // (L = 0 is treated as L = 1).
 float nff_light_intensity(std::size_t light_count);
 
+// The ambient weight ka NFF materials get: NFF has no ambient term, so this is the value SPD's
+// own reader uses. (ka = 1 would add Ia·C again at every surface inside a glass sphere and
+// turn mount's spheres white.)
+inline constexpr float kNffAmbientWeight = 0.1f;
+
 }  // namespace cb

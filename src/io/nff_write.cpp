@@ -16,7 +16,7 @@ bool same_nff_material(const Material& a, const Material& b) {
 }
 
 bool loses_non_nff_fields(const Material& m) {
-  return m.ka != 1.0f || m.glossy_exponent != 0.0f || m.translucency_exponent != 0.0f ||
+  return m.ka != kNffAmbientWeight || m.glossy_exponent != 0.0f || m.translucency_exponent != 0.0f ||
          m.emission != Vec3(0.0f) || !m.reflection_map.empty() || !m.raytrace;
 }
 
@@ -72,7 +72,7 @@ class NffWriter {
     if (!s_.environment_map.empty()) drop("environment map");
     for (const Material& m : s_.materials)
       if (loses_non_nff_fields(m))
-        drop("material fields beyond r g b Kd Ks Shine T ior (ka is reloaded as 1)");
+        drop("material fields beyond r g b Kd Ks Shine T ior (ka is reloaded as 0.1)");
     material_preamble();
   }
 

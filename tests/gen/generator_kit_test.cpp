@@ -1,6 +1,7 @@
 // The generators' shared helpers: size checking and its messages, scene names, the NFF material
 // and sidedness rules, SPD light intensities, and cameras that see what they frame.
 #include "gen/generator_kit.hpp"
+#include "io/nff.hpp"
 
 #include <gtest/gtest.h>
 
@@ -41,7 +42,7 @@ TEST(GeneratorKit, SceneNameShowsWhatDiffersFromTheDefaults) {
 
 TEST(GeneratorKit, MaterialsAndSidesFollowTheNffReader) {
   const Material opaque = nff_material(Vec3(1, 0, 0), 0.5f, 0.5f, 3, 0, 0);
-  EXPECT_EQ(opaque.ka, 1.0f);
+  EXPECT_EQ(opaque.ka, kNffAmbientWeight);
   EXPECT_EQ(opaque.ior, 1.0f);  // meaningless when opaque, kept harmless
   EXPECT_EQ(side_for(opaque), Side::front);
   const Material glass = nff_material(Vec3(1), 0.1f, 0.1f, 100, 0.9f, 1.5f);

@@ -108,10 +108,10 @@ TEST(Generators, SameOptionsSameSceneBitForBit) {
 // failure message prints the new value).
 TEST(Generators, GoldenFingerprints) {
   const std::pair<const char*, uint64_t> golden[] = {
-      {"balls", 0xbcbc52daa655f8e3ull},     {"tetra", 0xe84eeb668f929afeull},
-      {"uniform", 0x54e578781ed95b1cull},   {"clustered", 0xd51c5b2461e51326ull},
-      {"stadium", 0x1eed42da298bc574ull},   {"terrain", 0xc202969187b3dc1dull},
-      {"icosphere", 0xc3dbcf1152db534dull}, {"cube-mesh", 0x5e48336042372f32ull},
+      {"balls", 0x161b46a78526fe9bull},     {"tetra", 0x29943daf101ce2c1ull},
+      {"uniform", 0x877da379a36a2a98ull},   {"clustered", 0x7b8648035cf476e2ull},
+      {"stadium", 0x3d9c1fadcdef19d7ull},   {"terrain", 0x17ac301caa2b4811ull},
+      {"icosphere", 0x1b1834503bed09e6ull}, {"cube-mesh", 0xf1cebd31dfe15d05ull},
   };
   for (const auto& [name, expected] : golden) {
     const uint64_t actual = test::Fingerprint(generate(name, {.size = small_size(name)})).value();

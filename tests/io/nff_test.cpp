@@ -165,7 +165,7 @@ TEST(Nff, EntitiesMapOntoTheScene) {
   EXPECT_EQ(red.shine, 20.0f);
   EXPECT_EQ(red.kt, 0.0f);
   EXPECT_EQ(red.ior, 1.0f);  // ior 0 of an opaque material is stored as 1
-  EXPECT_EQ(red.ka, 1.0f);
+  EXPECT_EQ(red.ka, kNffAmbientWeight);
   EXPECT_EQ(s.materials[1].kt, 0.9f);
   EXPECT_EQ(s.materials[1].ior, 1.5f);
 

@@ -1,0 +1,96 @@
+// The command line end to end: exit codes (0 ok, 1 bad input, 2 bad usage), one-line errors
+// that name the file and line or the parameter, and the stats file's stable keys.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "run_cli.hpp"
+
+namespace cb::test {
+namespace {
+
+std::filesystem::path temp(const std::string& name) {
+  return std::filesystem::temp_directory_path() / ("cb_cli_" + name);
+}
+
+std::string write(const std::string& name, const std::string& text) {
+  const auto p = temp(name);
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+TEST(Cli, GenInfoRenderRoundTrip) {
+  const std::string scene = temp("balls2.json").string();
+  ASSERT_EQ(run_cli("gen balls --size 2 -o " + scene).exit_code, 0);
+  const CliResult info = run_cli("info --json " + scene);
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  const auto j = nlohmann::json::parse(info.out);
+  EXPECT_EQ(j["primitives"]["sphere"], 91);
+  EXPECT_EQ(j["primitives"]["polygon"], 1);
+  EXPECT_EQ(j["primitives"]["total"], 92);
+  EXPECT_TRUE(j["effects"]["shadow"]["enabled"].get<bool>());
+
+  const std::string stats = temp("balls2.stats.json").string();
+  const CliResult r = run_cli("render " + scene + " --accel bvh --param width=4 --res 32 24 " +
+                              "--threads 2 -o " + temp("balls2.png").string() + " --stats " + stats);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(stats);
+  const auto s = nlohmann::json::parse(in);
+  EXPECT_EQ(s["rays"]["eye"], 32 * 24);
+  for (const char* k : {"eye_hit", "shadow", "reflection", "refraction"})
+    EXPECT_TRUE(s["rays"].contains(k)) << k;
+  EXPECT_GT(s["tests"]["prim_sphere"].get<uint64_t>(), 0u);
+  EXPECT_EQ(s["accel"]["name"], "bvh");
+  EXPECT_EQ(s["accel"]["params"]["width"], 4);
+  EXPECT_EQ(s["image"]["width"], 32);
+  EXPECT_EQ(s["threads"], 2);
+  for (const char* k : {"input_ms", "build_ms", "render_ms"}) EXPECT_TRUE(s["time"].contains(k));
+  EXPECT_TRUE(std::filesystem::exists(temp("balls2.png")));
+}
+
+TEST(Cli, BadInputNamesFileAndLineAndExitsOne) {
+  const std::string bad = write("bad.nff", "b 0 0 0\ns 0 0 0 1\ns 0 0 nan 1\n");
+  const CliResult r = run_cli("info " + bad);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("bad.nff:3"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+
+  const CliResult missing = run_cli("render /nonexistent/scene.nff");
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.err.find("/nonexistent/scene.nff"), std::string::npos) << missing.err;
+}
+
+TEST(Cli, BadUsageExitsTwoAndNamesTheParameter) {
+  const std::string scene = temp("tetra2.nff").string();
+  ASSERT_EQ(run_cli("gen tetra --size 2 -o " + scene).exit_code, 0);
+  const CliResult unknown = run_cli("render " + scene + " --accel no-such");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.err.find("no-such"), std::string::npos);
+  const CliResult param = run_cli("render " + scene + " --accel bvh --param leaf_sise=3");
+  EXPECT_EQ(param.exit_code, 2);
+  EXPECT_NE(param.err.find("leaf_sise"), std::string::npos) << param.err;
+  const CliResult value = run_cli("render " + scene + " --accel bvh --param builder=magic");
+  EXPECT_EQ(value.exit_code, 2);
+  EXPECT_NE(value.err.find("builder"), std::string::npos) << value.err;
+  EXPECT_EQ(run_cli("render").exit_code, 2);
+  EXPECT_EQ(run_cli("no-such-command").exit_code, 2);
+  EXPECT_EQ(run_cli("render --help").exit_code, 0);
+}
+
+TEST(Cli, AccelsListsTheRegistry) {
+  const CliResult r = run_cli("accels --json");
+  ASSERT_EQ(r.exit_code, 0);
+  const auto j = nlohmann::json::parse(r.out);
+  bool brute = false, bvh = false;
+  for (const auto& e : j) {
+    brute |= e["name"] == "brute";
+    bvh |= e["name"] == "bvh";
+  }
+  EXPECT_TRUE(brute && bvh);
+}
+
+}  // namespace
+}  // namespace cb::test
