@@ -184,11 +184,9 @@ class EmbreeStrategy final : public StrategyBase<EmbreeStrategy> {
       };
       switch (prims.type(id)) {
         case PrimType::triangle: add_tri(prims.triangle(id), 0); break;
-        case PrimType::polygon: {
-          uint32_t sub = 0;
-          for (const auto& t : prims.polygon_triangles(id)) add_tri(t, sub++);
+        case PrimType::polygon:
+          for (const auto& t : prims.polygon_triangles(id)) add_tri(t, t.index);
           break;
-        }
         case PrimType::sphere: data_.spheres.push_back(id); break;
         case PrimType::cone: data_.cones.push_back(id); break;
       }

@@ -16,6 +16,10 @@ namespace cb {
 struct TriangleData {
   Vec3 v0, v1, v2;
   Side side;
+  // Within a polygon: the triangle's index in triangulate_polygon's order, which the BVH
+  // reordering must not change — Hit::sub reports it, and the renderer recomputes the hit
+  // point from that triangle.
+  uint32_t index = 0;
 };
 
 struct PolyNode {

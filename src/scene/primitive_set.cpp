@@ -39,8 +39,10 @@ PrimitiveSet::PrimitiveSet(const Scene& scene) {
         index = uint32_t(polygons_.size());
         const uint32_t first = uint32_t(poly_triangles_.size());
         polygons_.push_back({first, uint32_t(tris.size()), uint32_t(poly_nodes_.size())});
-        for (const auto& t : tris)
-          poly_triangles_.push_back({verts[t[0]], verts[t[1]], verts[t[2]], p.side});
+        for (uint32_t k = 0; k < tris.size(); ++k) {
+          const auto& t = tris[k];
+          poly_triangles_.push_back({verts[t[0]], verts[t[1]], verts[t[2]], p.side, k});
+        }
         if (tris.size() > kPolygonBvhMinTriangles) {
           const auto nodes = build_polygon_bvh(
               std::span<TriangleData>(poly_triangles_.data() + first, tris.size()));

@@ -97,8 +97,8 @@ inline bool PrimitiveSet::test(uint32_t id, const PreparedRay& r, float tmax, Hi
   return false;
 }
 
-// The polygon's triangles are coplanar: the nearest hit wins, the lower triangle index on an
-// exact tie, whatever order the triangles are visited in.
+// The polygon's triangles are coplanar: the nearest hit wins, the lower triangle index (in
+// triangulation order) on an exact tie, whatever order the triangles are visited in.
 inline bool PrimitiveSet::test_polygon(const PolygonData& p, const PreparedRay& r, float tmax,
                                        Hit& h) const {
   bool found = false;
@@ -107,8 +107,8 @@ inline bool PrimitiveSet::test_polygon(const PolygonData& p, const PreparedRay& 
     const TriangleData& t = poly_triangles_[p.first_triangle + k];
     TriangleHit th;
     if (intersect_triangle(t.v0, t.v1, t.v2, t.side, r, r.tmin, limit, th) &&
-        (!found || th.t < h.t || (th.t == h.t && k < h.sub))) {
-      h.t = th.t, h.u = th.u, h.v = th.v, h.sub = k;
+        (!found || th.t < h.t || (th.t == h.t && t.index < h.sub))) {
+      h.t = th.t, h.u = th.u, h.v = th.v, h.sub = t.index;
       limit = th.t;
       found = true;
     }

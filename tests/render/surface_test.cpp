@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <set>
 
 #include "core/error.hpp"
 
@@ -157,18 +158,17 @@ TEST(Surface, SmoothTriangleNormalTurnedToTheViewer) {
   EXPECT_LT(sp.ns.z, 0.0f);
 }
 
-TEST(Surface, ConcavePolygonUsesTheHitTriangle) {
+// Rays straight down onto a polygon in the plane z = 2: the surface point must be where the
+// ray is, which holds only if the renderer interpolates the very triangle the kernel hit.
+void expect_points_on_the_ray(const std::vector<Vec3>& v, float extent) {
   Scene s;
   s.add_material(Material{});
-  // An L-shaped (concave) hexagon in the plane z = 2, front +z.
-  const Vec3 v[6] = {{0, 0, 2}, {2, 0, 2}, {2, 1, 2}, {1, 1, 2}, {1, 2, 2}, {0, 2, 2}};
-  s.add_polygon(v, 6, 0, Side::front);
+  s.add_polygon(v.data(), uint32_t(v.size()), 0, Side::front);
   test::Brute b(s);
   const SurfaceGeometry geo(s);
-  int subs_seen = 0;
-  uint32_t last_sub = 999;
-  for (float x = 0.05f; x < 2.0f; x += 0.1f)
-    for (float y = 0.05f; y < 2.0f; y += 0.1f) {
+  std::set<uint32_t> subs;
+  for (float x = -extent; x < extent; x += extent / 20.0f)
+    for (float y = -extent; y < extent; y += extent / 20.0f) {
       Ray r;
       r.org = {x, y, 5.0f};
       r.dir = {0, 0, -1};
@@ -179,9 +179,26 @@ TEST(Surface, ConcavePolygonUsesTheHitTriangle) {
       EXPECT_NEAR(sp.p.y, y, 1e-5f);
       EXPECT_LE(std::fabs(sp.p.z - 2.0f), sp.err.z);  // exactly in the plane, within the bound
       EXPECT_EQ(sp.ng, Vec3(0, 0, 1));
-      if (h.sub != last_sub) ++subs_seen, last_sub = h.sub;
+      subs.insert(h.sub);
     }
-  EXPECT_GT(subs_seen, 1);
+  EXPECT_GT(subs.size(), 1u);
+}
+
+TEST(Surface, ConcavePolygonUsesTheHitTriangle) {
+  // An L-shaped (concave) hexagon, front +z: tested triangle by triangle.
+  expect_points_on_the_ray({{0, 0, 2}, {2, 0, 2}, {2, 1, 2}, {1, 1, 2}, {1, 2, 2}, {0, 2, 2}},
+                           2.0f);
+}
+
+TEST(Surface, LargePolygonUsesTheHitTriangleDespiteItsBvh) {
+  // A 40-point star: its 78 triangles are reordered into a BVH inside PrimitiveSet, yet
+  // Hit::sub must still name the triangle in triangulation order.
+  std::vector<Vec3> v;
+  for (int k = 0; k < 80; ++k) {
+    const float a = kPi * float(k) / 40.0f, r = (k % 2) ? 1.0f : 0.6f;
+    v.push_back({r * std::cos(a), r * std::sin(a), 2.0f});
+  }
+  expect_points_on_the_ray(v, 1.0f);
 }
 
 TEST(Surface, MissingMaterialIsAnInputError) {
