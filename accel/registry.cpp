@@ -1,6 +1,7 @@
 #include "registry.hpp"
 
 #include "brute/brute.hpp"
+#include "grid/grid.hpp"
 
 namespace cb {
 
@@ -8,6 +9,7 @@ const std::vector<StrategyEntry>& strategy_registry() {
   // One line per strategy family; the order is the order `cullbench accels` lists them in.
   static const std::vector<StrategyEntry> entries = {
       brute_entry(),
+      grid_entry(),
   };
   return entries;
 }

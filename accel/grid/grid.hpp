@@ -1,0 +1,72 @@
+// `grid`: the SEADS uniform grid (Fujimoto et al. 1986) traversed by 3D-DDA (Amanatides & Woo
+// 1987). Compact layout: one offsets array (4 B per cell) and one primitive-id array (4 B per
+// reference). A hit is accepted only once the walk has passed its t.
+#pragma once
+
+#include <vector>
+
+#include "common/cell_assign.hpp"
+#include "common/dda.hpp"
+#include "common/leaf_test.hpp"
+#include "common/mailbox.hpp"
+#include "registry.hpp"
+
+namespace cb {
+
+class UniformGrid final : public StrategyBase<UniformGrid> {
+ public:
+  UniformGrid(const PrimitiveSet& prims, const Params& params);
+
+  template <class Stats>
+  bool closest(const PreparedRay& r, Hit& hit, Stats& stats) const {
+    return mailbox_ ? closest_with<HashMailbox>(r, hit, stats)
+                    : closest_with<NoMailbox>(r, hit, stats);
+  }
+  template <class Stats>
+  bool any(const PreparedRay& r, Stats& stats) const {
+    return mailbox_ ? any_with<HashMailbox>(r, stats) : any_with<NoMailbox>(r, stats);
+  }
+
+  nlohmann::json info() const override;
+  const GridGeom& geometry() const { return geom_; }
+
+ private:
+  template <class Mailbox, class Stats>
+  bool closest_with(const PreparedRay& r, Hit& hit, Stats& stats) const {
+    float t0, t1;
+    if (lists_.ids.empty() || !clip_to_box(geom_.box, r, hit.t, t0, t1)) return false;
+    Mailbox mb;
+    bool found = false;
+    dda_walk(geom_, r, t0, t1, [&](uint32_t c, float, float t_exit) {
+      if constexpr (Stats::counting) stats.add(Counter::cell_step);
+      const uint32_t b = lists_.offsets[c], e = lists_.offsets[c + 1];
+      found |= test_closest(prims_, lists_.ids.data() + b, e - b, r, hit, mb, stats);
+      return hit.t <= t_exit;  // a hit beyond this cell may still lose to a later cell's
+    });
+    return found;
+  }
+  template <class Mailbox, class Stats>
+  bool any_with(const PreparedRay& r, Stats& stats) const {
+    float t0, t1;
+    if (lists_.ids.empty() || !clip_to_box(geom_.box, r, r.tmax, t0, t1)) return false;
+    Mailbox mb;
+    return dda_walk(geom_, r, t0, t1, [&](uint32_t c, float, float) {
+      if constexpr (Stats::counting) stats.add(Counter::cell_step);
+      const uint32_t b = lists_.offsets[c], e = lists_.offsets[c + 1];
+      return test_any(prims_, lists_.ids.data() + b, e - b, r, mb, stats);
+    });
+  }
+
+  const PrimitiveSet& prims_;
+  nlohmann::json params_;
+  bool mailbox_ = false;
+  bool clamped_ = false;
+  float pad_ = 0.0f;
+  double build_ms_ = 0.0;
+  GridGeom geom_;
+  CellLists lists_;
+};
+
+StrategyEntry grid_entry();
+
+}  // namespace cb
