@@ -2,6 +2,7 @@
 
 #include "brute/brute.hpp"
 #include "grid/grid.hpp"
+#include "octree/octree.hpp"
 
 namespace cb {
 
@@ -10,6 +11,7 @@ const std::vector<StrategyEntry>& strategy_registry() {
   static const std::vector<StrategyEntry> entries = {
       brute_entry(),
       grid_entry(),
+      octree_entry(),
   };
   return entries;
 }

@@ -1,0 +1,185 @@
+// `octree` construction (midpoint or cost-chosen split planes, exact or bounding-box
+// assignment, caps on nodes and references), its figures and its registry entry.
+#include "octree/octree.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <numeric>
+
+#include "common/param_checks.hpp"
+
+namespace cb {
+namespace {
+
+struct OctreeBuilder {
+  const PrimitiveSet& prims;
+  Assign mode;
+  bool cost_split;
+  uint32_t leaf_size;
+  int max_depth;
+  uint64_t max_nodes, max_refs;
+  float pad;
+  std::vector<OctNode>& nodes;
+  std::vector<OctLeaf>& leaves;
+  std::vector<uint32_t>& ids;
+  std::vector<uint32_t>& leaf_depth;
+
+  static Box3 child_box(const Box3& b, Vec3 split, uint32_t bits) {
+    Box3 c;
+    for (int a = 0; a < 3; ++a) {
+      const bool high = (bits >> a) & 1;
+      c.lo[a] = high ? split[a] : b.lo[a];
+      c.hi[a] = high ? b.hi[a] : split[a];
+    }
+    return c;
+  }
+
+  // Octree-R-like plane per axis: minimise SA(left)·N(left) + SA(right)·N(right) over 15
+  // evenly spaced candidates, counting a primitive on each side its bounds reach; ties go to
+  // the candidate nearest the centre, so a featureless node is split like Glassner's.
+  Vec3 choose_split(const Box3& b, std::span<const uint32_t> list) const {
+    Vec3 split = b.center();
+    if (!cost_split) return split;
+    const Vec3 ext = b.extent();
+    std::vector<float> los(list.size()), his(list.size());
+    for (int a = 0; a < 3; ++a) {
+      if (!(ext[a] > 0.0f)) continue;
+      for (std::size_t k = 0; k < list.size(); ++k) {
+        los[k] = prims.bounds(list[k]).lo[a];
+        his[k] = prims.bounds(list[k]).hi[a];
+      }
+      std::sort(los.begin(), los.end());
+      std::sort(his.begin(), his.end());
+      const double eb = ext[(a + 1) % 3], ec = ext[(a + 2) % 3];
+      const auto area = [&](double e) { return 2.0 * (e * (eb + ec) + eb * ec); };
+      double best = 0.0;
+      bool have = false;
+      for (int step = 0; step < 15; ++step) {  // 8, 7, 9, 6, 10, ...: outward from the centre
+        const int i = 8 + ((step + 1) / 2) * (step % 2 ? -1 : 1);
+        const float x = b.lo[a] + ext[a] * (float(i) / 16.0f);
+        const double nl = double(std::upper_bound(los.begin(), los.end(), x) - los.begin());
+        const double nr = double(his.end() - std::lower_bound(his.begin(), his.end(), x));
+        const double cost = area(x - b.lo[a]) * nl + area(b.hi[a] - x) * nr;
+        if (!have || cost < best) best = cost, split[a] = x, have = true;
+      }
+    }
+    return split;
+  }
+
+  void make_leaf(uint32_t n, std::span<const uint32_t> list, int depth) {
+    if (ids.size() + list.size() > max_refs)
+      throw UsageError("strategy 'octree': more than max_refs=" + std::to_string(max_refs) +
+                       " leaf references; lower max_depth or raise max_refs");
+    nodes[n].child = kOctLeaf | uint32_t(leaves.size());
+    leaves.push_back({uint32_t(ids.size()), uint32_t(list.size())});
+    leaf_depth.push_back(uint32_t(depth));
+    ids.insert(ids.end(), list.begin(), list.end());
+  }
+
+  void build(uint32_t n, const Box3& box, int depth, std::vector<uint32_t> list) {
+    if (list.size() <= leaf_size || depth >= max_depth) return make_leaf(n, list, depth);
+    const Vec3 split = choose_split(box, list);
+    std::vector<uint32_t> child_lists[8];
+    bool progress = false;
+    for (uint32_t c = 0; c < 8; ++c) {
+      const Box3 cb = padded(child_box(box, split, c), pad);
+      for (const uint32_t id : list)
+        if (prim_box_overlap(prims, id, cb, mode, pad)) child_lists[c].push_back(id);
+      progress |= child_lists[c].size() < list.size();
+    }
+    // Every child holding every primitive: splitting further only multiplies references.
+    if (!progress) return make_leaf(n, list, depth);
+    if (nodes.size() + 8 > max_nodes)
+      throw UsageError("strategy 'octree': more than max_nodes=" + std::to_string(max_nodes) +
+                       " nodes; lower max_depth, raise leaf_size or raise max_nodes");
+    const uint32_t first = uint32_t(nodes.size());
+    nodes[n] = {split, first};
+    nodes.resize(nodes.size() + 8);
+    list.clear();
+    list.shrink_to_fit();
+    for (uint32_t c = 0; c < 8; ++c)
+      build(first + c, child_box(box, split, c), depth + 1, std::move(child_lists[c]));
+  }
+};
+
+}  // namespace
+
+Octree::Octree(const PrimitiveSet& prims, const Params& params)
+    : prims_(prims),
+      params_(params.json()),
+      mailbox_(params.get<bool>("mailbox")),
+      point_location_(params.get<std::string>("traversal") == "point") {
+  const auto start = std::chrono::steady_clock::now();
+  pad_ = overlap_pad(prims.scene_bounds());
+  box_ = padded(prims.scene_bounds(), pad_);
+  OctreeBuilder b{prims,
+                  parse_assign(params.get<std::string>("assign")),
+                  params.get<std::string>("split") == "cost",
+                  uint32_t(int_param("octree", params, "leaf_size", 1, 1 << 20)),
+                  int(int_param("octree", params, "max_depth", 0, 20)),
+                  uint64_t(int_param("octree", params, "max_nodes", 1, int64_t(1) << 31)),
+                  uint64_t(int_param("octree", params, "max_refs", 1, (int64_t(1) << 32) - 1)),
+                  pad_,
+                  nodes_,
+                  leaves_,
+                  ids_,
+                  leaf_depth_};
+  if (prims.size() > 0) {
+    std::vector<uint32_t> all(prims.size());
+    std::iota(all.begin(), all.end(), 0u);
+    nodes_.resize(1);
+    b.build(0, box_, 0, std::move(all));
+  }
+  build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                  .count();
+}
+
+nlohmann::json Octree::info() const {
+  uint32_t depth = 0, empty = 0;
+  for (const uint32_t d : leaf_depth_) depth = std::max(depth, d);
+  std::vector<uint64_t> histogram(depth + 1, 0);
+  for (const uint32_t d : leaf_depth_) ++histogram[d];
+  for (const OctLeaf& l : leaves_) empty += l.count == 0;
+  const uint64_t bytes = nodes_.size() * sizeof(OctNode) + leaves_.size() * sizeof(OctLeaf) +
+                         ids_.size() * sizeof(uint32_t);
+  return {{"name", "octree"},
+          {"params", params_},
+          {"nodes", nodes_.size()},
+          {"bytes", bytes},
+          {"depth", depth},
+          {"build_ms", build_ms_},
+          {"interior_nodes", nodes_.size() - leaves_.size()},
+          {"leaves", leaves_.size()},
+          {"empty_leaves", empty},
+          {"leaf_depth_histogram", histogram},
+          {"references", ids_.size()},
+          {"refs_per_prim", prims_.size() ? double(ids_.size()) / prims_.size() : 0.0},
+          {"pad", pad_}};
+}
+
+StrategyEntry octree_entry() {
+  return {"octree",
+          "octree (Glassner 1984): midpoint or cost-chosen splits, parametric or point-location "
+          "traversal",
+          {{"leaf_size", 8, "subdivide a node holding more than this many primitives"},
+           {"max_depth", 10, "never subdivide below this depth (the root is depth 0)"},
+           {"split", "midpoint",
+            "split planes: the node's centre (Glassner) or a cost-based position per axis "
+            "(Octree-R style)",
+            {"midpoint", "cost"}},
+           {"traversal", "parametric",
+            "parametric (Revelles, Urena & Lastra 2000) or point (Glassner: locate the next leaf "
+            "from the root at every step)",
+            {"parametric", "point"}},
+           {"assign", "exact", "primitive-to-node assignment: exact overlap or bounding boxes",
+            {"exact", "bbox"}},
+           {"mailbox", false, "per-ray mailbox: skip primitives already tested by this ray"},
+           {"max_nodes", int64_t(1) << 24, "cap on nodes (16 B each); a build above it stops"},
+           {"max_refs", int64_t(1) << 26,
+            "cap on leaf references (4 B each); a build above it stops"}},
+          [](const PrimitiveSet& prims, const Params& params) {
+            return std::make_unique<Octree>(prims, params);
+          }};
+}
+
+}  // namespace cb

@@ -1,0 +1,160 @@
+// `octree`: hierarchical subdivision (Glassner 1984), each node split into eight at its centre
+// or at cost-chosen planes (in the spirit of Octree-R, Whang et al. 1995). Two traversals:
+// `parametric` (top-down, children ordered by the parametric distances of the split planes,
+// Revelles, Ureña & Lastra 2000) and `point` (Glassner: locate the leaf past the current exit
+// from the root, every step). Layout: 16 B per node (split point + child link), 8 B per leaf.
+#pragma once
+
+#include <vector>
+
+#include "common/dda.hpp"
+#include "common/leaf_test.hpp"
+#include "common/mailbox.hpp"
+#include "common/overlap.hpp"
+#include "registry.hpp"
+
+namespace cb {
+
+struct OctNode {
+  Vec3 split;      // interior: the point the three split planes pass through
+  uint32_t child;  // interior: first of 8 contiguous children (bit a of the index: high on a);
+                   // leaf: kOctLeaf | index into the leaf table
+};
+inline constexpr uint32_t kOctLeaf = 0x80000000u;
+
+struct OctLeaf {
+  uint32_t begin, count;  // into the primitive-id array
+};
+
+class Octree final : public StrategyBase<Octree> {
+ public:
+  Octree(const PrimitiveSet& prims, const Params& params);
+
+  template <class Stats>
+  bool closest(const PreparedRay& r, Hit& hit, Stats& stats) const {
+    return mailbox_ ? closest_with<HashMailbox>(r, hit, stats)
+                    : closest_with<NoMailbox>(r, hit, stats);
+  }
+  template <class Stats>
+  bool any(const PreparedRay& r, Stats& stats) const {
+    return mailbox_ ? any_with<HashMailbox>(r, stats) : any_with<NoMailbox>(r, stats);
+  }
+
+  nlohmann::json info() const override;
+  uint32_t leaf_count() const { return uint32_t(leaves_.size()); }
+
+ private:
+  template <class Stats>
+  void count_leaf(const OctLeaf& l, Stats& stats) const {
+    if constexpr (Stats::counting) {
+      stats.add(Counter::leaf);
+      if (l.count == 0) stats.add(Counter::empty_leaf);
+    }
+  }
+  template <class Mailbox, class Stats>
+  bool closest_with(const PreparedRay& r, Hit& hit, Stats& stats) const {
+    Mailbox mb;
+    bool found = false;
+    walk(r, hit.t, stats, [&](const OctLeaf& l, float, float t_exit) {
+      count_leaf(l, stats);
+      found |= test_closest(prims_, ids_.data() + l.begin, l.count, r, hit, mb, stats);
+      return hit.t <= t_exit;  // accept a hit only once the walk has passed it
+    });
+    return found;
+  }
+  template <class Mailbox, class Stats>
+  bool any_with(const PreparedRay& r, Stats& stats) const {
+    Mailbox mb;
+    return walk(r, r.tmax, stats, [&](const OctLeaf& l, float, float) {
+      count_leaf(l, stats);
+      return test_any(prims_, ids_.data() + l.begin, l.count, r, mb, stats);
+    });
+  }
+
+  // The split planes' distances along the ray; a parallel axis gets -inf when the origin is
+  // on the high side (already "passed" in the direction of travel) and +inf otherwise.
+  void split_distances(const OctNode& n, const PreparedRay& r, float tm[3]) const {
+    for (int a = 0; a < 3; ++a)
+      tm[a] = crosses_planes(r, a) ? (n.split[a] - r.org[a]) * r.inv_dir[a]
+              : ((r.org[a] >= n.split[a]) != bool(r.sign[a])) ? -kInf
+                                                               : kInf;
+  }
+
+  // Visits the leaves along [r.tmin, tmax] in order: visit(leaf, t_enter, t_exit) -> stop.
+  template <class Stats, class Visit>
+  bool walk(const PreparedRay& r, float tmax, Stats& stats, Visit&& visit) const {
+    float t0, t1;
+    if (ids_.empty() || !clip_to_box(box_, r, tmax, t0, t1)) return false;
+    return point_location_ ? walk_point(r, t0, t1, stats, visit)
+                           : walk_parametric(0, r, t0, t1, stats, visit);
+  }
+
+  template <class Stats, class Visit>
+  bool walk_parametric(uint32_t n, const PreparedRay& r, float ts, float te, Stats& stats,
+                       Visit& visit) const {
+    const OctNode& node = nodes_[n];
+    if (node.child & kOctLeaf) return visit(leaves_[node.child & ~kOctLeaf], ts, te);
+    if constexpr (Stats::counting) stats.add(Counter::node);
+    float tm[3];
+    split_distances(node, r, tm);
+    uint32_t bits = 0;
+    for (int a = 0; a < 3; ++a) bits |= uint32_t((tm[a] <= ts) != bool(r.sign[a])) << a;
+    // The planes crossed inside (ts, te), in order: each flips one bit of the child index.
+    float xt[3];
+    int xa[3], nx = 0;
+    for (int a = 0; a < 3; ++a)
+      if (tm[a] > ts && tm[a] < te) {
+        int k = nx++;
+        for (; k > 0 && xt[k - 1] > tm[a]; --k) xt[k] = xt[k - 1], xa[k] = xa[k - 1];
+        xt[k] = tm[a], xa[k] = a;
+      }
+    float s = ts;
+    for (int k = 0; k <= nx; ++k) {
+      const float e = k < nx ? xt[k] : te;
+      if (walk_parametric(node.child + bits, r, s, e, stats, visit)) return true;
+      if (k < nx) bits ^= 1u << xa[k], s = e;
+    }
+    return false;
+  }
+
+  template <class Stats, class Visit>
+  bool walk_point(const PreparedRay& r, float ts, float te, Stats& stats, Visit& visit) const {
+    float t = ts;
+    // Each step enters a new leaf (its exit lies strictly beyond t), so the leaves bound it.
+    for (std::size_t step = 0; step <= leaves_.size(); ++step) {
+      uint32_t n = 0;
+      float exit = te;
+      while (!(nodes_[n].child & kOctLeaf)) {
+        if constexpr (Stats::counting) stats.add(Counter::node);
+        float tm[3];
+        split_distances(nodes_[n], r, tm);
+        uint32_t bits = 0;
+        for (int a = 0; a < 3; ++a) {
+          const bool passed = tm[a] <= t;  // at a plane: the side the ray goes on to
+          bits |= uint32_t(passed != bool(r.sign[a])) << a;
+          if (!passed) exit = std::min(exit, tm[a]);
+        }
+        n = nodes_[n].child + bits;
+      }
+      if (visit(leaves_[nodes_[n].child & ~kOctLeaf], t, exit)) return true;
+      if (!(exit < te)) return false;
+      t = exit;
+    }
+    return false;
+  }
+
+  const PrimitiveSet& prims_;
+  nlohmann::json params_;
+  bool mailbox_ = false, point_location_ = false;
+  float pad_ = 0.0f;
+  double build_ms_ = 0.0;
+  Box3 box_;
+  std::vector<OctNode> nodes_;
+  std::vector<OctLeaf> leaves_;
+  std::vector<uint32_t> ids_;
+  std::vector<uint32_t> leaf_depth_;  // per leaf, for the histogram
+};
+
+StrategyEntry octree_entry();
+
+}  // namespace cb
