@@ -2,6 +2,7 @@
 
 #include "brute/brute.hpp"
 #include "grid/grid.hpp"
+#include "hybrid/hybrid.hpp"
 #include "octree/octree.hpp"
 
 namespace cb {
@@ -12,6 +13,7 @@ const std::vector<StrategyEntry>& strategy_registry() {
       brute_entry(),
       grid_entry(),
       octree_entry(),
+      hybrid_entry(),
   };
   return entries;
 }
