@@ -28,7 +28,7 @@ class HashMailbox {
   }
 
  private:
-  static constexpr uint32_t kSlots = 32;  // direct-mapped; consecutive ids never collide
+  static constexpr uint32_t kSlots = 64;  // direct-mapped; 64 consecutive ids never collide
   uint32_t slot_[kSlots];
 };
 

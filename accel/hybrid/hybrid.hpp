@@ -1,7 +1,7 @@
 // `hybrid`: a hierarchy of uniform grids (nested / adaptive grids in the spirit of Jevans &
 // Wyvill 1989 and Klimaszewski & Sederberg 1997): a cell holding more than `threshold`
 // primitives becomes a grid of its own, and every level is walked by the same 3D-DDA as `grid`.
-// Layout: 8 B per cell (leaf: id range; interior: subgrid index), 48 B per grid.
+// Layout: 8 B per cell (leaf: id range; interior: subgrid index), 68 B per grid (its geometry).
 #pragma once
 
 #include <vector>

@@ -42,6 +42,7 @@ class Octree final : public StrategyBase<Octree> {
 
   nlohmann::json info() const override;
   uint32_t leaf_count() const { return uint32_t(leaves_.size()); }
+  std::span<const OctNode> nodes() const { return nodes_; }
 
  private:
   template <class Stats>
@@ -111,7 +112,10 @@ class Octree final : public StrategyBase<Octree> {
     float s = ts;
     for (int k = 0; k <= nx; ++k) {
       const float e = k < nx ? xt[k] : te;
-      if (walk_parametric(node.child + bits, r, s, e, stats, visit)) return true;
+      // Two planes crossed at one t (an edge or corner): the child between them is touched at
+      // a point only, and point location skips it too, so both visit the same leaves.
+      const bool degenerate = k > 0 && k < nx && s == e;
+      if (!degenerate && walk_parametric(node.child + bits, r, s, e, stats, visit)) return true;
       if (k < nx) bits ^= 1u << xa[k], s = e;
     }
     return false;

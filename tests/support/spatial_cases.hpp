@@ -1,0 +1,136 @@
+// Hard cases for the space-dividing strategies (grid, octree, hybrid): rays on cell planes and
+// corners, parallel to or lying in them, from outside; a scene whose big primitive is hit beyond
+// the current cell while a nearer one waits in a later cell; primitives spanning many cells and
+// rays grazing them.
+#pragma once
+
+#include <random>
+#include <vector>
+
+#include "common/grid_geom.hpp"
+#include "core/ray.hpp"
+#include "parity.hpp"
+#include "scene/scene.hpp"
+
+namespace cb::test {
+
+// Rays whose origins lie exactly on the planes of `g` (and on its corners and edges), with
+// axis-parallel (0 and -0 components), in-plane, corner-to-corner and random directions, plus
+// rays from outside aimed at grid vertices.
+inline std::vector<Ray> plane_rays(const GridGeom& g, uint32_t seed, uint32_t n) {
+  std::mt19937 rng(seed);
+  auto plane = [&](int a) { return g.plane(a, std::uniform_int_distribution<int>(0, g.res[a])(rng)); };
+  auto vertex = [&] { return Vec3(plane(0), plane(1), plane(2)); };
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  std::vector<Ray> rays;
+  for (uint32_t i = 0; i < n; ++i) {
+    Ray r;
+    const Vec3 inside = g.box.lo + (Vec3(u(rng), u(rng), u(rng)) * 0.5f + 0.5f) * g.box.extent();
+    const int axis = int(i / 7) % 3;
+    switch (i % 7) {
+      case 0:  // from a vertex to another vertex: through edges and corners
+        r.org = vertex();
+        r.dir = vertex() - r.org;
+        break;
+      case 1:  // on one plane, random direction
+        r.org = inside;
+        r.org[axis] = plane(axis);
+        r.dir = Vec3(u(rng), u(rng), u(rng));
+        break;
+      case 2:  // lying in a plane: origin on it, zero (or -0) component along its normal
+        r.org = inside;
+        r.org[axis] = plane(axis);
+        r.dir = Vec3(u(rng), u(rng), u(rng));
+        r.dir[axis] = (i & 8) ? 0.0f : -0.0f;
+        break;
+      case 3: {  // along a grid edge line: two coordinates on planes, axis-parallel
+        r.org = vertex();
+        r.org[axis] = inside[axis];
+        r.dir = Vec3((i & 8) ? 0.0f : -0.0f);
+        r.dir[axis] = (i & 16) ? 1.0f : -1.0f;
+        break;
+      }
+      case 4:  // the main diagonal from a vertex: crosses three planes at once
+        r.org = vertex();
+        r.dir = Vec3((i & 8) ? 1.0f : -1.0f, (i & 16) ? 1.0f : -1.0f, (i & 32) ? 1.0f : -1.0f) *
+                g.cell;
+        break;
+      case 5: {  // from outside the grid at a vertex
+        const Vec3 target = vertex();
+        r.org = g.box.center() + glm::normalize(Vec3(u(rng), u(rng), u(rng)) + Vec3(1e-3f)) *
+                                     glm::length(g.box.extent()) * 2.0f;
+        r.dir = target - r.org;
+        break;
+      }
+      case 6:  // from outside, parallel to an axis, on a plane
+        r.org = vertex();
+        r.org[axis] = g.box.lo[axis] - g.box.extent()[axis];
+        r.dir = Vec3(0.0f);
+        r.dir[axis] = 1.0f;
+        break;
+    }
+    if (r.dir == Vec3(0.0f)) r.dir = Vec3(0, 0, 1);
+    rays.push_back(r);
+  }
+  return rays;
+}
+
+// A sphere seen from inside (B, id 0) covers the whole scene; the ray starts just inside it and
+// hits it 19.9 away, but a small sphere (S, id 1) waits at t ≈ 14.6 in a later cell. Accepting
+// B's hit in the first cell is the classic bug. Filler spheres make the structures subdivide.
+inline Scene early_hit_scene() {
+  Scene s;
+  s.add_material(Material{});
+  s.add(Sphere{{0, 0, 0}, 10.0f, 0, Side::back});
+  s.add(Sphere{{5, 0, 0}, 0.3f, 0, Side::front});
+  for (int k = 0; k < 60; ++k) {
+    const float a = 0.1f * float(k);
+    s.add(Sphere{{6.0f * std::cos(a), 5.0f, 6.0f * std::sin(a)}, 0.4f, 0, Side::front});
+  }
+  return s;
+}
+inline Ray early_hit_ray() { return Ray{{-9.9f, 0.0f, 0.0f}, 0.0f, {1, 0, 0}, kInf}; }
+
+// A random scene plus primitives spanning many cells (a floor polygon, a big sphere, a long
+// cylinder), and rays grazing them: tangent to the sphere, in and just off the floor's plane.
+inline Scene spanning_scene(uint32_t seed) {
+  Scene s = random_scene(seed, 150);
+  const Vec3 floor[4] = {{-1.5f, -1.5f, -0.25f}, {1.5f, -1.5f, -0.25f}, {1.5f, 1.5f, -0.25f},
+                         {-1.5f, 1.5f, -0.25f}};
+  s.add_polygon(floor, 4, 0, Side::both);
+  s.add(Sphere{{0.2f, 0.1f, 0.3f}, 0.9f, 0, Side::both});
+  s.add(Cone{{-1.2f, -1.0f, 0.5f}, 0.15f, {1.2f, 1.1f, 0.6f}, 0.15f, 0, Side::both});
+  return s;
+}
+inline std::vector<Ray> grazing_rays(uint32_t seed, uint32_t n) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  std::vector<Ray> rays;
+  const Vec3 c{0.2f, 0.1f, 0.3f};
+  const float radius = 0.9f;
+  for (uint32_t i = 0; i < n; ++i) {
+    Ray r;
+    switch (i % 3) {
+      case 0: {  // tangent to the big sphere: origin at distance `radius` from c, off a plane
+        const Vec3 normal = glm::normalize(Vec3(u(rng), u(rng), u(rng)) + Vec3(1e-3f));
+        const Vec3 tangent = glm::normalize(glm::cross(normal, Vec3(u(rng), u(rng), u(rng))));
+        r.org = c + normal * radius - tangent * 3.0f;
+        r.dir = tangent;
+        break;
+      }
+      case 1:  // in the floor's plane
+        r.org = {u(rng) * 2.0f, u(rng) * 2.0f, -0.25f};
+        r.dir = {u(rng), u(rng), (i & 4) ? 0.0f : -0.0f};
+        break;
+      case 2:  // just off the floor's plane, nearly parallel
+        r.org = {u(rng) * 2.0f, u(rng) * 2.0f, -0.25f + 1e-6f * u(rng)};
+        r.dir = {u(rng), u(rng), 1e-5f * u(rng)};
+        break;
+    }
+    if (r.dir == Vec3(0.0f)) r.dir = Vec3(1, 0, 0);
+    rays.push_back(r);
+  }
+  return rays;
+}
+
+}  // namespace cb::test
