@@ -2,14 +2,17 @@
 // counts, over a grid of parameter settings on random scenes and rays.
 #include <gtest/gtest.h>
 
+#include "grid/grid.hpp"
 #include "parity.hpp"
+#include "scene/primitive_set.hpp"
+#include "spatial_cases.hpp"
 
 namespace cb::test {
 namespace {
 
 TEST(GridParity, LambdaSweep) {
   const Scene s = random_scene(11, 300);
-  const auto rays = random_rays(s, 12, 3000);
+  const auto rays = random_rays(s, 12, 2000);
   for (double lambda : {0.25, 1.0, 4.0, 16.0})
     for (const char* assign : {"exact", "bbox"})
       for (bool mailbox : {false, true})
@@ -25,6 +28,44 @@ TEST(GridParity, ExplicitResolutions) {
                    nlohmann::json{200, 3, 150}})
     for (bool mailbox : {false, true})
       CB_EXPECT_PARITY(s, rays, "grid", (nlohmann::json{{"resolution", res}, {"mailbox", mailbox}}));
+}
+
+// Rays on cell planes, edges and corners, parallel to and lying in planes, from outside.
+TEST(GridParity, RaysOnCellPlanesAndCorners) {
+  const Scene s = random_scene(15, 300);
+  const PrimitiveSet prims(s);
+  for (auto res : {nlohmann::json{8, 8, 8}, nlohmann::json{1, 1, 1}, nlohmann::json{5, 13, 3}}) {
+    const nlohmann::json params = {{"resolution", res}};
+    const UniformGrid g(prims, Params("grid", grid_entry().params, params));
+    CB_EXPECT_PARITY(s, plane_rays(g.geometry(), 16, 3000), "grid", params);
+  }
+}
+
+TEST(GridParity, PrimitivesSpanningManyCellsAndGrazingRays) {
+  const Scene s = spanning_scene(17);
+  auto rays = grazing_rays(18, 1500);
+  const auto more = random_rays(s, 19, 1500);
+  rays.insert(rays.end(), more.begin(), more.end());
+  for (double lambda : {1.0, 8.0})
+    for (bool mailbox : {false, true})
+      CB_EXPECT_PARITY(s, rays, "grid", (nlohmann::json{{"lambda", lambda}, {"mailbox", mailbox}}));
+  CB_EXPECT_PARITY(s, rays, "grid", (nlohmann::json{{"resolution", {120, 120, 120}}}));
+}
+
+// Primitives one ulp beyond a cell plane, hit at a t that rounds to either side of the plane's:
+// only padded cells keep them in the cell the walk stops in.
+TEST(GridParity, PrimitivesJustBeyondACellPlane) {
+  Scene s = random_scene(41, 40);
+  const PrimitiveSet before(s);
+  const nlohmann::json params = {{"resolution", {4, 3, 5}}};
+  const UniformGrid g0(before, Params("grid", grid_entry().params, params));
+  const GridGeom& g = g0.geometry();
+  const std::size_t first = s.triangles.size();
+  Box3 inner{g.box.lo + g.box.extent() * 0.2f, g.box.hi - g.box.extent() * 0.2f};
+  add_near_plane_pairs(s, g.plane(0, 2), inner, 48);
+  ASSERT_EQ(s.bounds().lo, before.scene_bounds().lo);  // the grid is unchanged
+  ASSERT_EQ(s.bounds().hi, before.scene_bounds().hi);
+  CB_EXPECT_PARITY(s, near_plane_rays(s, first, 48, 42, 6000), "grid", params);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // rays grazing them.
 #pragma once
 
+#include <array>
 #include <random>
 #include <vector>
 
@@ -17,9 +18,18 @@ namespace cb::test {
 // Rays whose origins lie exactly on the planes of `g` (and on its corners and edges), with
 // axis-parallel (0 and -0 components), in-plane, corner-to-corner and random directions, plus
 // rays from outside aimed at grid vertices.
-inline std::vector<Ray> plane_rays(const GridGeom& g, uint32_t seed, uint32_t n) {
+// `planes[a]`: the split coordinates on axis a (non-empty); `box`: the structure's box;
+// `cell`: a typical cell size (scales the diagonal directions).
+inline std::vector<Ray> plane_rays(const std::array<std::vector<float>, 3>& planes,
+                                   const Box3& box, Vec3 cell, uint32_t seed, uint32_t n) {
+  struct {
+    Box3 box;
+    Vec3 cell;
+  } g{box, cell};
   std::mt19937 rng(seed);
-  auto plane = [&](int a) { return g.plane(a, std::uniform_int_distribution<int>(0, g.res[a])(rng)); };
+  auto plane = [&](int a) {
+    return planes[a][std::uniform_int_distribution<std::size_t>(0, planes[a].size() - 1)(rng)];
+  };
   auto vertex = [&] { return Vec3(plane(0), plane(1), plane(2)); };
   std::uniform_real_distribution<float> u(-1.0f, 1.0f);
   std::vector<Ray> rays;
@@ -73,6 +83,13 @@ inline std::vector<Ray> plane_rays(const GridGeom& g, uint32_t seed, uint32_t n)
     rays.push_back(r);
   }
   return rays;
+}
+
+inline std::vector<Ray> plane_rays(const GridGeom& g, uint32_t seed, uint32_t n) {
+  std::array<std::vector<float>, 3> planes;
+  for (int a = 0; a < 3; ++a)
+    for (int k = 0; k <= g.res[a]; ++k) planes[a].push_back(g.plane(a, k));
+  return plane_rays(planes, g.box, g.cell, seed, n);
 }
 
 // A sphere seen from inside (B, id 0) covers the whole scene; the ray starts just inside it and
@@ -129,6 +146,44 @@ inline std::vector<Ray> grazing_rays(uint32_t seed, uint32_t n) {
     }
     if (r.dir == Vec3(0.0f)) r.dir = Vec3(1, 0, 0);
     rays.push_back(r);
+  }
+  return rays;
+}
+
+// Pairs of coplanar triangles sharing an edge that lies one ulp beyond the plane x = `plane`:
+// the lower id (P) lies wholly beyond it, the higher (Q) straddles it. A ray from the near side
+// through the shared edge hits both at nearly the same t, one that rounds to either side of the
+// plane's t: without padded cells the walk stops before P's cell and returns Q.
+inline void add_near_plane_pairs(Scene& s, float plane, const Box3& inside, int count) {
+  const float xe = std::nextafter(plane, kInf);
+  const Vec3 ext = inside.extent();
+  for (int k = 0; k < count; ++k) {
+    const float y = inside.lo.y + ext.y * (float(k % 8) + 0.1f) / 8.0f;
+    const float z = inside.lo.z + ext.z * (float(k / 8) + 0.5f) / float((count + 7) / 8);
+    const float h = ext.y * 0.1f;
+    Triangle p, q;
+    p.v[0] = q.v[0] = {xe, y, z};
+    p.v[1] = q.v[1] = {xe, y + h, z};
+    p.v[2] = {xe + 0.1f * ext.x, y + 0.5f * h, z + 0.05f * ext.z};
+    q.v[2] = {xe - 0.1f * ext.x, y + 0.5f * h, z - 0.05f * ext.z};
+    p.side = q.side = Side::both;
+    s.add(p);
+    s.add(q);
+  }
+}
+
+// Rays from the near side (x below the plane) aimed at points of the shared edges; the pairs'
+// triangles start at s.triangles[first_triangle].
+inline std::vector<Ray> near_plane_rays(const Scene& s, std::size_t first_triangle, int count,
+                                        uint32_t seed, uint32_t n) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  std::vector<Ray> rays;
+  for (uint32_t i = 0; i < n; ++i) {
+    const Triangle& t = s.triangles[first_triangle + 2 * (i % uint32_t(count))];
+    const Vec3 e = t.v[0] + u(rng) * (t.v[1] - t.v[0]);
+    const Vec3 org = e + Vec3(-0.5f - u(rng), u(rng) - 0.5f, u(rng) - 0.5f);
+    rays.push_back(Ray{org, 0.0f, e - org, kInf});
   }
   return rays;
 }
