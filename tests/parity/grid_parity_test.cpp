@@ -6,6 +6,8 @@
 #include "parity.hpp"
 #include "scene/primitive_set.hpp"
 #include "spatial_cases.hpp"
+#include "spd_parity.hpp"
+#include "test_support.hpp"
 
 namespace cb::test {
 namespace {
@@ -66,6 +68,16 @@ TEST(GridParity, PrimitivesJustBeyondACellPlane) {
   ASSERT_EQ(s.bounds().lo, before.scene_bounds().lo);  // the grid is unchanged
   ASSERT_EQ(s.bounds().hi, before.scene_bounds().hi);
   CB_EXPECT_PARITY(s, near_plane_rays(s, first, 48, 42, 6000), "grid", params);
+}
+
+TEST(GridParity, SpdScenes) {
+  CB_REQUIRE_SPD(spd);
+  expect_spd_parity(spd, "grid", {nlohmann::json::object(), {{"mailbox", true}, {"lambda", 1.0}}, {{"assign", "bbox"}}}, false);
+}
+
+TEST(GridParity, SpdScenesAtStandardSize) {
+  CB_REQUIRE_SPD(spd);
+  expect_spd_parity(spd, "grid", {nlohmann::json::object()}, true);
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 #include "parity.hpp"
 #include "scene/primitive_set.hpp"
 #include "spatial_cases.hpp"
+#include "spd_parity.hpp"
+#include "test_support.hpp"
 
 namespace cb::test {
 namespace {
@@ -74,6 +76,16 @@ TEST(HybridParity, PrimitivesJustBeyondACellPlane) {
   ASSERT_EQ(s.bounds().hi, before.scene_bounds().hi);
   CB_EXPECT_PARITY(s, near_plane_rays(s, first, 48, 46, 6000), "hybrid",
                    (nlohmann::json{{"resolution", {4, 3, 5}}, {"threshold", 4}}));
+}
+
+TEST(HybridParity, SpdScenes) {
+  CB_REQUIRE_SPD(spd);
+  expect_spd_parity(spd, "hybrid", {nlohmann::json::object(), {{"threshold", 4}, {"mailbox", true}}}, false);
+}
+
+TEST(HybridParity, SpdScenesAtStandardSize) {
+  CB_REQUIRE_SPD(spd);
+  expect_spd_parity(spd, "hybrid", {nlohmann::json::object()}, true);
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 #include "parity.hpp"
 #include "scene/primitive_set.hpp"
 #include "spatial_cases.hpp"
+#include "spd_parity.hpp"
+#include "test_support.hpp"
 
 namespace cb::test {
 namespace {
@@ -87,6 +89,16 @@ TEST(OctreeParity, PrimitivesJustBeyondASplitPlane) {
   const auto rays = near_plane_rays(s, first, 48, 44, 6000);
   for (const char* traversal : {"parametric", "point"})
     CB_EXPECT_PARITY(s, rays, "octree", (nlohmann::json{{"traversal", traversal}}));
+}
+
+TEST(OctreeParity, SpdScenes) {
+  CB_REQUIRE_SPD(spd);
+  expect_spd_parity(spd, "octree", {nlohmann::json::object(), {{"traversal", "point"}, {"split", "cost"}}, {{"split", "cost"}, {"mailbox", true}}}, false);
+}
+
+TEST(OctreeParity, SpdScenesAtStandardSize) {
+  CB_REQUIRE_SPD(spd);
+  expect_spd_parity(spd, "octree", {nlohmann::json::object(), {{"traversal", "point"}}}, true);
 }
 
 }  // namespace
