@@ -197,7 +197,9 @@ StrategyEntry hybrid_entry() {
   return {"hybrid",
           "nested uniform grids: crowded cells become grids of their own, every level walked "
           "by 3D-DDA",
-          {{"lambda", 1.0, "top-level cell density: about lambda*N cells (Cleary-Wyvill rule)"},
+          {{"lambda", 2.0,
+            "top-level cell density: about lambda*N cells (Cleary-Wyvill rule); coarser than "
+            "grid's, the refinement does the rest"},
            {"resolution", nlohmann::json::array(),
             "explicit top-level [nx, ny, nz] instead of lambda ([] = use lambda)"},
            {"sub_lambda", 4.0,
@@ -205,7 +207,7 @@ StrategyEntry hybrid_entry() {
            {"level_resolution", nlohmann::json::array(),
             "explicit k (k*k*k cells) per level below the top, the last repeating, e.g. [4, 2] "
             "([] = use sub_lambda)"},
-           {"threshold", 16, "a cell holding more than this many primitives is refined"},
+           {"threshold", 8, "a cell holding more than this many primitives is refined"},
            {"max_depth", 3, "levels below the top grid (0: a plain uniform grid)"},
            {"assign", "exact", "primitive-to-cell assignment: exact overlap or bounding boxes",
             {"exact", "bbox"}},
