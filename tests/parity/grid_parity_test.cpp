@@ -68,6 +68,16 @@ TEST(GridParity, PrimitivesJustBeyondACellPlane) {
   ASSERT_EQ(s.bounds().lo, before.scene_bounds().lo);  // the grid is unchanged
   ASSERT_EQ(s.bounds().hi, before.scene_bounds().hi);
   CB_EXPECT_PARITY(s, near_plane_rays(s, first, 48, 42, 6000), "grid", params);
+  // The same rays from a thousand scene sizes away: the pad's margin over the rounding of
+  // distant origins (the worst case of the error analysis).
+  auto far = near_plane_rays(s, first, 48, 43, 6000);
+  const float away = 1000.0f * glm::length(g.box.extent());
+  for (Ray& r : far) {
+    const Vec3 target = r.org + r.dir;
+    r.org = target - glm::normalize(r.dir) * away;
+    r.dir = target - r.org;
+  }
+  CB_EXPECT_PARITY(s, far, "grid", params);
 }
 
 TEST(GridParity, SpdScenes) {
