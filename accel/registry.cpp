@@ -2,6 +2,9 @@
 
 #include "brute/brute.hpp"
 #include "bvh/bvh.hpp"
+#include "grid/grid.hpp"
+#include "hybrid/hybrid.hpp"
+#include "octree/octree.hpp"
 #ifdef CB_HAVE_EMBREE
 #include "embree/embree_strategy.hpp"
 #endif
@@ -14,6 +17,9 @@ const std::vector<StrategyEntry>& strategy_registry() {
       brute_entry(),
       bvh_entry(),
       bvh_sphere_entry(),
+      grid_entry(),
+      octree_entry(),
+      hybrid_entry(),
 #ifdef CB_HAVE_EMBREE
       embree_entry(),
 #endif
