@@ -52,7 +52,6 @@ WideBvh<W> collapse_to_wide(const FlatBvh& bvh) {
         node.lo[a][i] = kInf;  // empty slots never pass the slab test
         node.hi[a][i] = -kInf;
       }
-    node.child_count = uint32_t(kids.size());
     for (int i = 0; i < int(kids.size()); ++i) {
       const BvhNode& k = bvh.nodes[kids[i]];
       for (int a = 0; a < 3; ++a) {

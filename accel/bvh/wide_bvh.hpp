@@ -15,9 +15,17 @@ struct alignas(64) WideNode {
   float lo[3][W];
   float hi[3][W];
   uint32_t child[W];  // interior child: node index; leaf child: first index into prims
-  uint32_t count[W];  // 0: interior child (or an empty slot when slot >= child_count)
-  uint32_t child_count;
+  uint32_t count[W];  // 0: interior child, or an empty slot (whose box is empty)
+
+  // Children occupy the first slots; empty ones have lo = +inf > hi = -inf. Kept out of the
+  // node (it would cost a fifth cache line) and only needed when counting bound tests.
+  uint32_t child_count() const {
+    uint32_t n = 0;
+    for (int i = 0; i < W; ++i) n += lo[0][i] <= hi[0][i];
+    return n;
+  }
 };
+static_assert(sizeof(WideNode<8>) == 256 && sizeof(WideNode<4>) == 128);
 
 template <int W>
 struct WideBvh {

@@ -66,7 +66,7 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W>> {
       const WideNode<W>& n = bvh_.nodes[index];
       if constexpr (Stats::counting) {
         stats.add(Counter::node);
-        stats.add(Counter::bound_box, n.child_count);
+        stats.add(Counter::bound_box, n.child_count());
       }
       alignas(32) float tnear[W];
       uint32_t mask = intersect_children<W>(n, r, best.t, tnear);
