@@ -6,6 +6,7 @@ const std::vector<CommandSpec>& command_list() {
   static const std::vector<CommandSpec> list = {
       {"render", "render a scene with a strategy and print its ray and test counts", setup_render},
       {"info", "describe a scene: primitives, bounds, lights, materials, effects plan", setup_info},
+      {"build", "build a strategy on a scene and print its figures (no rays)", setup_build},
       {"gen", "write a generated scene (NFF or JSON)", setup_gen},
       {"accels", "list the strategies with their parameters and defaults", setup_accels},
   };

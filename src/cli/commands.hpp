@@ -22,6 +22,7 @@ const std::vector<CommandSpec>& command_list();
 
 CommandRunner setup_render(CLI::App& sub);
 CommandRunner setup_info(CLI::App& sub);
+CommandRunner setup_build(CLI::App& sub);
 CommandRunner setup_gen(CLI::App& sub);
 CommandRunner setup_accels(CLI::App& sub);
 

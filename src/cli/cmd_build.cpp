@@ -1,0 +1,41 @@
+// `cullbench build SCENE [--accel NAME] [--param k=v ...] [--json]`: builds a strategy on a
+// scene and prints its info() — nodes, bytes, depth, build time, SAH cost, cells per
+// primitive — without tracing any ray.
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "io/scene_io.hpp"
+#include "registry.hpp"
+
+namespace cb {
+
+CommandRunner setup_build(CLI::App& sub) {
+  struct Options {
+    std::string scene, accel = "bvh";
+    std::vector<std::string> params;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  sub.add_option("scene", o->scene, "scene file (.nff, .json, .obj)")->required();
+  sub.add_option("--accel", o->accel, "strategy (see `cullbench accels`)");
+  sub.add_option("--param", o->params, "strategy parameter name=value (repeatable)");
+  sub.add_flag("--json", o->json, "print info() as JSON (default: one line per field)");
+  return [o] {
+    nlohmann::json params = nlohmann::json::object();
+    for (const std::string& p : o->params) parse_param_assignment(p, params);
+    find_strategy(o->accel);
+    const Scene scene = load_scene(o->scene);
+    const PrimitiveSet prims(scene);
+    const nlohmann::json info = make_strategy(o->accel, params, prims)->info();
+    if (o->json) {
+      std::cout << info.dump(2) << "\n";
+      return 0;
+    }
+    std::cout << o->scene << " (" << prims.size() << " primitives)\n";
+    for (const auto& [k, v] : info.items()) std::cout << "  " << k << ": " << v.dump() << "\n";
+    return 0;
+  };
+}
+
+}  // namespace cb
