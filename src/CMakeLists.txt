@@ -9,10 +9,12 @@ file(GLOB_RECURSE CB_LIB_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/harness/*.cpp)
 
 add_library(cullbench_lib STATIC ${CB_LIB_SOURCES})
+# The harness registers every sweep cell as a Google Benchmark at run time.
+find_package(benchmark REQUIRED)
 target_include_directories(cullbench_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/accel)
 target_link_libraries(cullbench_lib PUBLIC
   glm::glm nlohmann_json::nlohmann_json PkgConfig::OIIO TBB::tbb
-  tinyobjloader::tinyobjloader Threads::Threads CLI11::CLI11)
+  tinyobjloader::tinyobjloader Threads::Threads CLI11::CLI11 benchmark::benchmark)
 target_compile_definitions(cullbench_lib PUBLIC GLM_FORCE_XYZW_ONLY
   CB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
@@ -20,3 +22,8 @@ file(GLOB CB_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
 add_executable(cullbench ${CB_CLI_SOURCES})
 target_link_libraries(cullbench PRIVATE cullbench_lib)
 set_target_properties(cullbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# Results files record the flags they were built with (harness/run_context.cpp only, so that a
+# flag change rebuilds one file).
+string(TOUPPER "${CMAKE_BUILD_TYPE}" CB_BUILD_TYPE_UPPER)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/harness/run_context.cpp PROPERTIES
+  COMPILE_DEFINITIONS "CB_CXX_FLAGS=\"${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${CB_BUILD_TYPE_UPPER}} -march=${CB_MARCH} -Wall -Wextra -ffp-contract=off\"")

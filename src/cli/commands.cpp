@@ -6,6 +6,8 @@ const std::vector<CommandSpec>& command_list() {
   static const std::vector<CommandSpec> list = {
       {"gen", "write a generated scene (NFF or JSON)", setup_gen},
       {"accels", "list the strategies with their parameters and defaults", setup_accels},
+      {"sweep", "run an experiment file: every cell as a Google Benchmark, counts and times", setup_sweep},
+      {"check", "recompute the golden counts and report every counter that moved", setup_check},
   };
   return list;
 }

@@ -22,5 +22,7 @@ const std::vector<CommandSpec>& command_list();
 
 CommandRunner setup_gen(CLI::App& sub);
 CommandRunner setup_accels(CLI::App& sub);
+CommandRunner setup_sweep(CLI::App& sub);
+CommandRunner setup_check(CLI::App& sub);
 
 }  // namespace cb

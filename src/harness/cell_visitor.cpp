@@ -1,0 +1,45 @@
+#include "harness/cell_visitor.hpp"
+
+#include <map>
+
+namespace cb {
+
+void visit_cells(const Experiment& e, const CellPlan& plan, const std::vector<Cell>& cells,
+                 const CellVisit& visit) {
+  std::size_t i = 0;
+  while (i < cells.size()) {
+    const std::size_t scene = cells[i].scene;
+    std::size_t end = i;
+    while (end < cells.size() && cells[end].scene == scene) ++end;
+    const SceneSpec& spec = e.scenes[plan.scenes[scene].spec];
+    std::unique_ptr<SceneWork> work;
+    if (spec.skip_reason.empty())
+      work = prepare_scene(e, plan.scenes[scene]);
+    // Cells are strategy-major within a scene, so one built strategy is live at a time.
+    std::pair<std::size_t, std::size_t> built_key{~std::size_t(0), 0};
+    std::unique_ptr<BuiltStrategy> built;
+    for (; i < end; ++i) {
+      const Cell& cell = cells[i];
+      nlohmann::json record = cell_identity(e, plan, cell, work.get());
+      const std::string reason = work ? budget_skip_reason(e, cell, *work) : spec.skip_reason;
+      if (!reason.empty()) {
+        record["status"] = "skipped";
+        record["reason"] = reason;
+        visit(cell, record, nullptr, nullptr);
+        continue;
+      }
+      if (built_key != std::pair{cell.strategy, cell.variant}) {
+        built.reset();
+        built = std::make_unique<BuiltStrategy>(build_cell_strategy(e, cell, *work->prims));
+        built_key = {cell.strategy, cell.variant};
+      }
+      record["status"] = "ok";
+      record["build_ms"] = built->build_ms;
+      record["bytes"] = built->info.value("bytes", 0);
+      record["info"] = built->info;
+      visit(cell, record, work.get(), built.get());
+    }
+  }
+}
+
+}  // namespace cb

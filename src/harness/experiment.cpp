@@ -1,0 +1,361 @@
+#include "harness/experiment.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <regex>
+#include <set>
+
+#include "core/error.hpp"
+#include "gen/generators.hpp"
+#include "harness/cells.hpp"
+#include "harness/json_at.hpp"
+#include "io/scene_io.hpp"
+#include "registry.hpp"
+
+namespace cb {
+namespace {
+
+constexpr const char* kSpdPrefix = "$SPD/";
+
+// Parameter values are checked against the registry one by one so that the error names the
+// exact grid element, then each grid point as a whole through Params (which fills defaults).
+void check_param_value(const JsonAt& v, const ParamSpec& spec) {
+  const nlohmann::json& d = spec.default_value;
+  if (d.is_number_integer()) v.as_integer();
+  else if (d.is_number()) v.as_number();
+  else if (d.is_boolean()) v.as_bool();
+  else if (d.is_string()) v.as_string();
+  if (d.is_number_integer() && v.json().is_number_float()) return;  // 4.0 is accepted as 4
+  if (spec.choices.empty()) return;
+  for (const auto& c : spec.choices)
+    if (c == v.json()) return;
+  std::string list;
+  for (const auto& c : spec.choices) list += (list.empty() ? "" : ", ") + c.dump();
+  v.fail("expected one of " + list + ", got " + v.json().dump());
+}
+
+nlohmann::json normalise_value(const nlohmann::json& v, const ParamSpec& spec) {
+  if (spec.default_value.is_number_integer() && v.is_number_float()) return int64_t(v.get<double>());
+  return v;
+}
+
+void cartesian(const std::vector<std::pair<std::string, std::vector<nlohmann::json>>>& axes,
+               std::size_t k, nlohmann::json& current, std::vector<nlohmann::json>& out) {
+  if (k == axes.size()) {
+    out.push_back(current);
+    return;
+  }
+  for (const auto& v : axes[k].second) {
+    current[axes[k].first] = v;
+    cartesian(axes, k + 1, current, out);
+  }
+  current.erase(axes[k].first);
+}
+
+std::vector<StrategySpec> parse_strategy(const JsonAt& s) {
+  s.expect_keys({"name", "params", "exclude", "optional"}, {"name"});
+  const std::string name = s["name"].as_string();
+  if (name == "*") {
+    // Every registered strategy with its defaults: new strategies join without an edit here.
+    if (s.has("params")) s["params"].fail("'*' takes no parameters");
+    std::set<std::string> exclude;
+    if (s.has("exclude"))
+      for (const JsonAt& e : s["exclude"].as_array()) exclude.insert(e.as_string());
+    std::vector<StrategySpec> out;
+    for (const StrategyEntry& e : strategy_registry())
+      if (!exclude.count(e.name)) out.push_back({e.name, {nlohmann::json::object()}});
+    return out;
+  }
+  if (s.has("exclude")) s["exclude"].fail("'exclude' is only for name '*'");
+  const bool optional = s.has("optional") && s["optional"].as_bool();
+  const StrategyEntry* entry = nullptr;
+  for (const StrategyEntry& e : strategy_registry())
+    if (e.name == name) entry = &e;
+  if (!entry) {
+    if (optional) return {};
+    try {
+      find_strategy(name);
+    } catch (const UsageError& e) {
+      s["name"].fail(e.what());
+    }
+  }
+  std::vector<std::pair<std::string, std::vector<nlohmann::json>>> axes;
+  if (s.has("params")) {
+    const JsonAt params = s["params"];
+    params.as_object();
+    for (const auto& [key, raw] : params.json().items()) {
+      const JsonAt values = params[key];
+      const ParamSpec* spec = nullptr;
+      for (const ParamSpec& p : entry->params)
+        if (p.name == key) spec = &p;
+      if (!spec) {
+        std::string known;
+        for (const ParamSpec& p : entry->params) known += (known.empty() ? "" : ", ") + p.name;
+        values.fail("unknown parameter of '" + name + "'" +
+                    (known.empty() ? " (it takes none)" : " (known: " + known + ")"));
+      }
+      std::vector<nlohmann::json> list;
+      for (const JsonAt& v : values.one_or_many()) {
+        check_param_value(v, *spec);
+        list.push_back(normalise_value(v.json(), *spec));
+      }
+      if (list.empty()) values.fail("empty list of values");
+      axes.emplace_back(key, std::move(list));
+    }
+  }
+  StrategySpec spec{name, {}};
+  nlohmann::json current = nlohmann::json::object();
+  cartesian(axes, 0, current, spec.variants);
+  for (const auto& v : spec.variants) {
+    try {
+      Params(name, entry->params, v);
+    } catch (const UsageError& e) {
+      (s.has("params") ? s["params"] : s).fail(e.what());
+    }
+  }
+  return {spec};
+}
+
+SceneTransform parse_transform(const JsonAt& t) {
+  t.expect_keys({"type", "factor"}, {"type", "factor"});
+  SceneTransform out{t["type"].as_string(), t["factor"].as_number()};
+  if (out.type != "scale_largest_polygon")
+    t["type"].fail("unknown transform '" + out.type + "' (known: scale_largest_polygon)");
+  if (!(out.factor > 0) || !std::isfinite(out.factor)) t["factor"].fail("expected a positive number");
+  return out;
+}
+
+std::vector<SceneSpec> parse_scene(const JsonAt& s, const std::filesystem::path& base_dir,
+                                   const std::filesystem::path& source_dir) {
+  s.expect_keys({"file", "generator", "sizes", "seed", "primitive", "label", "family", "transforms"});
+  if (s.has("file") == s.has("generator")) s.fail("a scene needs exactly one of 'file' or 'generator'");
+  SceneSpec base;
+  if (s.has("transforms"))
+    for (const JsonAt& t : s["transforms"].as_array()) base.transforms.push_back(parse_transform(t));
+  if (s.has("generator")) {
+    base.generator = s["generator"].as_string();
+    bool known = false;
+    std::string names;
+    for (const GeneratorInfo& g : generator_list()) {
+      known = known || g.name == base.generator;
+      names += (names.empty() ? "" : ", ") + g.name;
+    }
+    if (!known) s["generator"].fail("unknown generator '" + base.generator + "' (known: " + names + ")");
+    if (s.has("seed")) {
+      const int64_t seed = s["seed"].as_integer();
+      if (seed < 0) s["seed"].fail("expected a non-negative integer");
+      base.seed = uint64_t(seed);
+    }
+    if (s.has("primitive")) {
+      base.primitive = s["primitive"].as_string();
+      for (const GeneratorInfo& g : generator_list()) {
+        if (g.name != base.generator) continue;
+        std::string kinds;
+        bool ok = false;
+        for (const std::string& k : g.primitives) {
+          ok = ok || k == base.primitive;
+          kinds += (kinds.empty() ? "" : ", ") + k;
+        }
+        if (!ok) s["primitive"].fail("'" + base.generator + "' offers primitives " + kinds);
+      }
+    }
+    base.label = s.has("label") ? s["label"].as_string() : base.generator;
+    base.family = s.has("family") ? s["family"].as_string() : base.generator;
+    if (!s.has("sizes")) s.fail("missing key 'sizes'");
+    for (const JsonAt& z : s["sizes"].one_or_many()) {
+      const double size = z.as_number();
+      // Integrality and the primitive kind are checked now; each generator checks its own
+      // range when the scene is built (generating here would cost the sweep's time twice).
+      if (size != std::floor(size) || size < 0) z.fail("expected a non-negative whole number");
+      base.sizes.push_back(size);
+    }
+    if (base.sizes.empty()) s["sizes"].fail("empty list of sizes");
+    return {base};
+  }
+  if (s.has("seed") || s.has("primitive") || s.has("sizes"))
+    s.fail("'seed', 'primitive' and 'sizes' are for generators only");
+  std::vector<SceneSpec> out;
+  const std::vector<JsonAt> files = s["file"].one_or_many();
+  if (s.has("label") && files.size() > 1) s["label"].fail("'label' needs a single file");
+  for (const JsonAt& f : files) {
+    SceneSpec spec = base;
+    const std::string text = f.as_string();
+    if (text.rfind(kSpdPrefix, 0) == 0) {
+      const std::filesystem::path dir = spd_dir(source_dir);
+      spec.file = dir / text.substr(std::string(kSpdPrefix).size());
+      if (!std::filesystem::is_directory(dir))
+        spec.skip_reason = "shared SPD scenes not found (" + dir.string() + ")";
+      else if (!std::filesystem::exists(spec.file))
+        f.fail("no such SPD scene: " + spec.file.string());
+    } else {
+      spec.file = base_dir / text;
+      if (!std::filesystem::exists(spec.file)) f.fail("no such file: " + spec.file.string());
+    }
+    const std::string ext = spec.file.extension().string();
+    if (ext != ".nff" && ext != ".json" && ext != ".obj")
+      f.fail("unsupported scene format '" + ext + "' (expected .nff, .json or .obj)");
+    spec.label = s.has("label") ? s["label"].as_string() : spec.file.stem().string();
+    // SPD names carry their size: "balls-s3" is family "balls" at size 3.
+    static const std::regex sized(R"((.*)-s(\d+))");
+    std::smatch m;
+    const std::string stem = spec.file.stem().string();
+    if (std::regex_match(stem, m, sized)) {
+      spec.family = m[1].str();
+      spec.sizes = {std::stod(m[2].str())};
+    } else {
+      spec.family = stem;
+      spec.sizes = {0};
+    }
+    if (s.has("family")) spec.family = s["family"].as_string();
+    out.push_back(std::move(spec));
+  }
+  return out;
+}
+
+WorkloadSpec parse_workload(const JsonAt& w) {
+  w.expect_keys({"type", "resolution", "samples", "seed", "max_depth", "cutoff"}, {"type", "resolution"});
+  WorkloadSpec out;
+  const std::string type = w["type"].as_string();
+  if (type == "eye") out.type = WorkloadType::eye;
+  else if (type == "shadow") out.type = WorkloadType::shadow;
+  else if (type == "diffuse") out.type = WorkloadType::diffuse;
+  else if (type == "whitted") out.type = WorkloadType::whitted;
+  else if (type == "spd") out.type = WorkloadType::spd;
+  else
+    w["type"].fail("unknown workload '" + type + "' (known: eye, shadow, diffuse, whitted, spd)");
+  const JsonAt res = w["resolution"];
+  const std::vector<JsonAt> wh = res.as_array();
+  if (wh.size() != 2) res.fail("expected [width, height]");
+  out.width = int(wh[0].as_integer());
+  out.height = int(wh[1].as_integer());
+  for (int i = 0; i < 2; ++i)
+    if (wh[i].as_integer() < 1 || wh[i].as_integer() > 16384) wh[i].fail("expected 1..16384");
+  if (w.has("samples") || w.has("seed")) {
+    if (out.type != WorkloadType::diffuse) w.fail("'samples' and 'seed' are for diffuse workloads");
+    if (w.has("samples")) {
+      const int64_t n = w["samples"].as_integer();
+      if (n < 1 || n > 1024) w["samples"].fail("expected 1..1024");
+      out.samples = int(n);
+    }
+    if (w.has("seed")) out.seed = uint64_t(w["seed"].as_integer());
+  }
+  if (w.has("max_depth") || w.has("cutoff")) {
+    if (out.type != WorkloadType::whitted) w.fail("'max_depth' and 'cutoff' are for whitted workloads");
+    if (w.has("max_depth")) {
+      const int64_t d = w["max_depth"].as_integer();
+      if (d < 1 || d > 64) w["max_depth"].fail("expected 1..64");
+      out.max_depth = int(d);
+    }
+    if (w.has("cutoff")) {
+      out.cutoff = w["cutoff"].as_number();
+      if (!(out.cutoff >= 0 && out.cutoff < 1)) w["cutoff"].fail("expected a number in [0, 1)");
+    }
+  }
+  out.name = type + "-" + std::to_string(out.width) + "x" + std::to_string(out.height);
+  if (out.type == WorkloadType::diffuse) out.name += "-s" + std::to_string(out.samples);
+  if (out.type == WorkloadType::whitted) {
+    out.name += "-d" + std::to_string(out.max_depth);
+    if (out.cutoff > 0) out.name += "-c" + size_text(out.cutoff);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::filesystem::path spd_dir(const std::filesystem::path& source_dir) {
+  if (const char* shared = std::getenv("CB_SHARED_DIR")) return std::filesystem::path(shared) / "scenes/spd";
+  return (source_dir / ".." / "shared" / "scenes" / "spd").lexically_normal();
+}
+
+std::string fnv1a_hex(std::string_view bytes) {
+  uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char c : bytes) h = (h ^ c) * 0x100000001b3ull;
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+const char* mode_name(Mode m) {
+  return m == Mode::count ? "count" : m == Mode::time ? "time" : "both";
+}
+
+Experiment parse_experiment(const nlohmann::json& doc, const std::string& file_label,
+                            const std::filesystem::path& base_dir,
+                            const std::filesystem::path& source_dir) {
+  const JsonAt root(doc, file_label);
+  root.expect_keys({"name", "description", "scenes", "strategies", "workloads", "repetitions",
+                    "threads", "mode", "baseline", "reference", "budget", "min_time"},
+                   {"scenes", "strategies", "workloads"});
+  Experiment e;
+  e.name = root.has("name") ? root["name"].as_string()
+                            : std::filesystem::path(file_label).stem().string();
+  if (!std::regex_match(e.name, std::regex("[A-Za-z0-9_.-]+")))
+    root["name"].fail("expected letters, digits, '_', '.' or '-' (it names a folder)");
+  if (root.has("description")) e.description = root["description"].as_string();
+  for (const JsonAt& s : root["scenes"].as_array())
+    for (SceneSpec& spec : parse_scene(s, base_dir, source_dir)) e.scenes.push_back(std::move(spec));
+  for (const JsonAt& s : root["strategies"].as_array())
+    for (StrategySpec& spec : parse_strategy(s)) e.strategies.push_back(std::move(spec));
+  for (const JsonAt& w : root["workloads"].as_array()) e.workloads.push_back(parse_workload(w));
+  if (e.scenes.empty()) root["scenes"].fail("no scenes");
+  if (e.strategies.empty()) root["strategies"].fail("no strategies");
+  if (e.workloads.empty()) root["workloads"].fail("no workloads");
+  if (root.has("repetitions")) {
+    const int64_t r = root["repetitions"].as_integer();
+    if (r < 1 || r > 1000) root["repetitions"].fail("expected 1..1000");
+    e.repetitions = int(r);
+  }
+  if (root.has("threads")) {
+    e.threads.clear();
+    for (const JsonAt& t : root["threads"].one_or_many()) {
+      const int64_t n = t.as_integer();
+      if (n < 1 || n > 1024) t.fail("expected 1..1024");
+      e.threads.push_back(int(n));
+    }
+    if (e.threads.empty()) root["threads"].fail("empty list of thread counts");
+  }
+  if (root.has("mode")) {
+    const std::string m = root["mode"].as_string();
+    if (m == "count") e.mode = Mode::count;
+    else if (m == "time") e.mode = Mode::time;
+    else if (m == "both") e.mode = Mode::both;
+    else root["mode"].fail("expected one of \"count\", \"time\", \"both\"");
+  }
+  for (const char* key : {"baseline", "reference"}) {
+    if (!root.has(key)) continue;
+    const std::string name = root[key].as_string();
+    try {
+      find_strategy(name);
+    } catch (const UsageError& err) {
+      root[key].fail(err.what());
+    }
+    (std::string(key) == "baseline" ? e.baseline : e.reference) = name;
+  }
+  if (root.has("min_time")) {
+    e.min_time = root["min_time"].as_number();
+    if (!(e.min_time > 0 && e.min_time <= 60)) root["min_time"].fail("expected seconds in (0, 60]");
+  }
+  if (root.has("budget")) {
+    const JsonAt b = root["budget"];
+    b.expect_keys({"max_prim_tests"}, {"max_prim_tests"});
+    e.max_prim_tests = b["max_prim_tests"].as_number();
+    if (!(e.max_prim_tests > 0)) b["max_prim_tests"].fail("expected a positive number");
+  }
+  return e;
+}
+
+Experiment load_experiment(const std::filesystem::path& path) {
+  const std::string text = read_text_file(path);
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& err) {
+    throw InputError(path.string() + ": not valid JSON: " + err.what());
+  }
+  Experiment e = parse_experiment(doc, path.string(), path.parent_path(), CB_SOURCE_DIR);
+  e.file = path;
+  e.hash = fnv1a_hex(text);
+  return e;
+}
+
+}  // namespace cb

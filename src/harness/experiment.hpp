@@ -1,0 +1,88 @@
+// An experiment file (experiments/*.json, documented in docs/experiment-format.md) as validated
+// values: scenes (files or generators with sizes, optional transforms), strategies with
+// parameter grids, workloads, repetitions, thread counts, mode, baseline and budget. Every
+// error names the file and the JSON path; bad strategy names and parameters fail here, before
+// any work.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace cb {
+
+// A change applied to a scene after loading (e.g. the ground polygon grown k times).
+struct SceneTransform {
+  std::string type;  // "scale_largest_polygon"
+  double factor = 1;
+};
+
+// One scene entry: a file, or a generator at one or more sizes.
+struct SceneSpec {
+  std::string label;     // cell-name stem: file stem, or the generator name
+  std::string family;    // plots group by it: generator name, or file stem without "-sN"
+  std::filesystem::path file;  // resolved; empty for a generator
+  std::string generator;       // empty for a file
+  std::vector<double> sizes;   // generator sizes; a file has one entry (its "-sN" or 0)
+  uint64_t seed = 1;
+  std::string primitive;
+  std::vector<SceneTransform> transforms;
+  std::string skip_reason;  // non-empty: the scene cannot be loaded here (e.g. $SPD absent)
+};
+
+// One strategy entry expanded: each variant is the parameter object of one grid point (only
+// the keys the experiment names; the registry fills in the defaults).
+struct StrategySpec {
+  std::string name;
+  std::vector<nlohmann::json> variants;
+};
+
+enum class WorkloadType { eye, shadow, diffuse, whitted, spd };
+
+struct WorkloadSpec {
+  WorkloadType type = WorkloadType::eye;
+  int width = 64, height = 64;
+  int samples = 1;  // diffuse: rays per eye hit
+  uint64_t seed = 1;
+  int max_depth = 5;    // whitted: deepest ray (the eye ray is depth 1)
+  double cutoff = 0.0;  // whitted: adaptive depth control
+  std::string name;  // "eye-64x64", "shadow-64x64", "diffuse-64x64-s1", "whitted-64x64-d5", "spd-512x512"
+};
+
+enum class Mode { count, time, both };
+
+struct Experiment {
+  std::string name;  // results/<name>/
+  std::filesystem::path file;
+  std::string hash;  // FNV-1a 64 of the file bytes, hex
+  std::string description;
+  std::vector<SceneSpec> scenes;
+  std::vector<StrategySpec> strategies;
+  std::vector<WorkloadSpec> workloads;
+  int repetitions = 3;
+  std::vector<int> threads{1};
+  Mode mode = Mode::both;
+  std::string baseline = "bvh";   // speed-up column "over baseline"
+  std::string reference = "bvh";  // finds the eye hits the secondary rays start from
+  double min_time = 0.05;         // seconds per repetition (Google Benchmark's MinTime)
+  double max_prim_tests = 0;      // budget; 0 = none (estimated as rays × primitives for brute)
+};
+
+// Reads and validates; InputError "file: /json/path: message" on any mistake.
+Experiment load_experiment(const std::filesystem::path& path);
+// The same from parsed JSON; `base_dir` resolves relative scene paths, `source_dir` locates
+// $SPD (../shared/scenes/spd next to it).
+Experiment parse_experiment(const nlohmann::json& doc, const std::string& file_label,
+                            const std::filesystem::path& base_dir,
+                            const std::filesystem::path& source_dir);
+
+// The shared SPD scene folder next to `source_dir` (../shared/scenes/spd), or CB_SHARED_DIR's.
+std::filesystem::path spd_dir(const std::filesystem::path& source_dir);
+
+std::string fnv1a_hex(std::string_view bytes);
+const char* mode_name(Mode m);
+
+}  // namespace cb

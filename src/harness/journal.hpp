@@ -1,0 +1,38 @@
+// The sweep's journal: one JSON line per finished (or skipped) cell, appended and fsync'ed the
+// moment the cell finishes, so a sweep killed at any instant loses at most the cell it was
+// running. `--resume` reads it back (a torn last line is dropped) and carries on.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "harness/experiment.hpp"
+
+namespace cb {
+
+class Journal {
+ public:
+  // resume = false starts a new journal (header line: experiment name and file hash);
+  // resume = true keeps the finished cells of an existing one, and fails (UsageError) when it
+  // was written for a different experiment file.
+  Journal(const std::filesystem::path& path, const Experiment& e, bool resume);
+  ~Journal();
+  Journal(const Journal&) = delete;
+  Journal& operator=(const Journal&) = delete;
+
+  // Cell name -> its record, for every cell already in the journal.
+  const std::map<std::string, nlohmann::json>& finished() const { return finished_; }
+
+  // Appends one line and waits until it is on disk.
+  void append(const nlohmann::json& record);
+
+ private:
+  std::filesystem::path path_;
+  int fd_ = -1;
+  std::map<std::string, nlohmann::json> finished_;
+};
+
+}  // namespace cb

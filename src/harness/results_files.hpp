@@ -1,0 +1,27 @@
+// The sweep's final files under results/<experiment>/: Google Benchmark's JSON format
+// (context extended by run_context, one entry per run, counters per ray as user counters) and a
+// flat CSV with one row per cell. Both are rebuilt from the journal's records in cell order, so
+// a resumed sweep writes the same files as an uninterrupted one apart from timings.
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "harness/experiment.hpp"
+
+namespace cb {
+
+// Adds the cross-cell figures (speed-up over brute and over the baseline in the same run,
+// Mrays/s, counting overhead) to each record; records are in cell order.
+void add_derived_figures(const Experiment& e, std::vector<nlohmann::json>& records);
+
+std::string results_csv(const std::vector<nlohmann::json>& records);
+nlohmann::json results_benchmark_json(const Experiment& e, const std::vector<nlohmann::json>& records);
+
+// Writes <dir>/<name>.json and <dir>/<name>.csv atomically.
+void write_results(const std::filesystem::path& dir, const Experiment& e,
+                   std::vector<nlohmann::json> records);
+
+}  // namespace cb

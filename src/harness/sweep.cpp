@@ -1,0 +1,215 @@
+#include "harness/sweep.hpp"
+
+#include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+#include "core/progress.hpp"
+#include "harness/cell_visitor.hpp"
+#include "harness/journal.hpp"
+#include "harness/results_files.hpp"
+
+namespace cb {
+namespace {
+
+// Keeps the runs Google Benchmark reports for the one cell registered at a time.
+class CollectingReporter : public benchmark::BenchmarkReporter {
+ public:
+  bool ReportContext(const Context&) override { return true; }
+  void ReportRuns(const std::vector<Run>& runs) override { runs_.insert(runs_.end(), runs.begin(), runs.end()); }
+  std::vector<Run> take() { return std::exchange(runs_, {}); }
+
+ private:
+  std::vector<Run> runs_;
+};
+
+// One run in the field layout of Google Benchmark's JSONReporter.
+nlohmann::json run_json(const benchmark::BenchmarkReporter::Run& run) {
+  nlohmann::json j = {
+      {"name", run.benchmark_name()},
+      {"family_index", run.family_index},
+      {"per_family_instance_index", run.per_family_instance_index},
+      {"run_name", run.run_name.str()},
+      {"run_type", run.run_type == benchmark::BenchmarkReporter::Run::RT_Aggregate ? "aggregate" : "iteration"},
+      {"repetitions", run.repetitions},
+      {"threads", run.threads},
+  };
+  if (run.run_type == benchmark::BenchmarkReporter::Run::RT_Aggregate) {
+    j["aggregate_name"] = run.aggregate_name;
+    j["aggregate_unit"] = run.aggregate_unit == benchmark::kPercentage ? "percentage" : "time";
+  } else {
+    j["repetition_index"] = run.repetition_index;
+  }
+  j["iterations"] = run.iterations;
+  j["real_time"] = run.GetAdjustedRealTime();
+  j["cpu_time"] = run.GetAdjustedCPUTime();
+  j["time_unit"] = benchmark::GetTimeUnitString(run.time_unit);
+  for (const auto& [name, c] : run.counters) j[name] = c.value;
+  return j;
+}
+
+// Median, extremes and spread of the repetitions' per-pass real times.
+nlohmann::json time_summary(const std::vector<benchmark::BenchmarkReporter::Run>& runs) {
+  std::vector<double> ms;
+  int64_t iterations = 0;
+  for (const auto& r : runs)
+    if (r.run_type == benchmark::BenchmarkReporter::Run::RT_Iteration) {
+      ms.push_back(r.GetAdjustedRealTime());  // the unit is milliseconds (set at registration)
+      iterations += r.iterations;
+    }
+  if (ms.empty()) return nullptr;
+  std::vector<double> sorted = ms;
+  std::sort(sorted.begin(), sorted.end());
+  const std::size_t n = sorted.size();
+  const double median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+  double mean = 0, var = 0;
+  for (double v : ms) mean += v / double(n);
+  for (double v : ms) var += (v - mean) * (v - mean);
+  return {{"median_ms", median},       {"min_ms", sorted.front()},
+          {"max_ms", sorted.back()},   {"mean_ms", mean},
+          {"stddev_ms", n > 1 ? std::sqrt(var / double(n - 1)) : 0.0},
+          {"repetitions", n},          {"iterations", iterations}};
+}
+
+// Counters per ray, the way the literature reports them, as Google Benchmark user counters.
+void set_user_counters(benchmark::State& state, const nlohmann::json& record) {
+  state.counters["build_ms"] = record.value("build_ms", 0.0);
+  state.counters["bytes"] = double(record.value("bytes", 0));
+  state.counters["rays"] = double(record.value("rays", 0));
+  if (!record.contains("counters")) return;
+  const Counters c = record["counters"].get<Counters>();
+  const double rays = std::max(1.0, double(record.value("rays", 0)));
+  for (std::size_t i = 0; i < kCounterCount; ++i) {
+    const CounterName n = counter_name(Counter(i));
+    if (n.group == "tests" && c.value[i]) state.counters[std::string(n.name) + "_per_ray"] = double(c.value[i]) / rays;
+  }
+  state.counters["prim_tests_per_ray"] = double(c.prim_tests()) / rays;
+  state.counters["bound_tests_per_ray"] = double(c.bound_tests()) / rays;
+  state.counters["mismatches"] = double(record.value("mismatches", 0));
+}
+
+void time_cell(const Experiment& e, const Cell& cell, const Strategy& strategy, const RaySet& rays,
+               nlohmann::json& record) {
+  CollectingReporter reporter;
+  TraceBuffers buffers;
+  const int threads = cell.threads;
+  benchmark::RegisterBenchmark(cell.name.c_str(),
+                               [&](benchmark::State& state) {
+                                 for (auto _ : state) {
+                                   trace_timed(strategy, rays, threads, buffers);
+                                   benchmark::DoNotOptimize(buffers.hits.data());
+                                   benchmark::DoNotOptimize(buffers.blocked.data());
+                                 }
+                                 state.SetItemsProcessed(state.iterations() * int64_t(rays.ray_count()));
+                                 set_user_counters(state, record);
+                               })
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime()
+      ->MinTime(e.min_time)
+      ->Repetitions(e.repetitions)
+      ->ComputeStatistics("min", [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); })
+      ->ComputeStatistics("max", [](const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); });
+  benchmark::RunSpecifiedBenchmarks(&reporter, ".");
+  benchmark::ClearRegisteredBenchmarks();
+  const auto runs = reporter.take();
+  nlohmann::json gb = nlohmann::json::array();
+  for (const auto& r : runs) gb.push_back(run_json(r));
+  record["gbench"] = gb;
+  record["time"] = time_summary(runs);
+}
+
+// Count-only cells have no timing pass; their one "run" is the counting pass, so the JSON
+// still has an entry per cell.
+void count_only_run(const Cell& cell, nlohmann::json& record) {
+  nlohmann::json run = {{"name", cell.name}, {"run_name", cell.name}, {"run_type", "iteration"},
+                        {"repetitions", 1}, {"repetition_index", 0}, {"threads", 1}, {"iterations", 1},
+                        {"real_time", record.value("count_ms", 0.0)}, {"cpu_time", record.value("count_ms", 0.0)},
+                        {"time_unit", "ms"}, {"label", "counting pass"}};
+  record["gbench"] = nlohmann::json::array({run});
+}
+
+class ProgressLine {
+ public:
+  explicit ProgressLine(std::size_t total) : total_(total), tty_(isatty(fileno(stderr))) {}
+  ~ProgressLine() {
+    if (tty_ && drawn_) std::fprintf(stderr, "\n");
+  }
+  void show(const std::string& current, std::size_t done) {
+    if (!tty_) return;
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    std::fprintf(stderr, "\r%s\033[K", progress_line(current, done, total_, s).c_str());
+    std::fflush(stderr);
+    drawn_ = true;
+  }
+
+ private:
+  std::size_t total_;
+  bool tty_;
+  bool drawn_ = false;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
+
+void list_cells(const Experiment& e, const std::string& filter, std::ostream& out) {
+  const CellPlan plan = expand_cells(e);
+  const std::vector<Cell> cells = filter_cells(plan.cells, filter);
+  for (const Cell& c : cells) {
+    out << c.name;
+    const std::string& skip = e.scenes[plan.scenes[c.scene].spec].skip_reason;
+    if (!skip.empty()) out << "  (skipped: " << skip << ")";
+    out << "\n";
+  }
+  out << cells.size() << " of " << plan.cells.size() << " cells (" << plan.scenes.size()
+      << " scene instances, " << e.workloads.size() << " workloads, mode " << mode_name(e.mode) << ")\n";
+}
+
+SweepSummary run_sweep(const Experiment& e, const SweepOptions& options) {
+  const CellPlan plan = expand_cells(e);
+  const std::vector<Cell> selected = filter_cells(plan.cells, options.filter);
+  const std::filesystem::path dir = options.out_dir.empty() ? std::filesystem::path("results") / e.name
+                                                            : options.out_dir;
+  std::filesystem::create_directories(dir);
+  Journal journal(dir / "journal.jsonl", e, options.resume);
+
+  SweepSummary summary;
+  summary.selected = selected.size();
+  std::vector<Cell> todo;
+  for (const Cell& c : selected) {
+    if (journal.finished().count(c.name)) ++summary.resumed;
+    else todo.push_back(c);
+  }
+  ProgressLine progress(selected.size());
+  std::size_t done = summary.resumed;
+  if (!todo.empty()) progress.show(todo.front().name, done);
+  visit_cells(e, plan, todo, [&](const Cell& cell, nlohmann::json& record, const SceneWork* work,
+                                 const BuiltStrategy* built) {
+    progress.show(cell.name, done);
+    if (built) {
+      const RaySet& rays = work->ray_sets[cell.workload];
+      if (e.mode != Mode::time) count_cell(*built->strategy, rays, cell.threads, e.repetitions, record);
+      if (e.mode != Mode::count) time_cell(e, cell, *built->strategy, rays, record);
+      else count_only_run(cell, record);
+      ++summary.ran;
+      if (record.value("mismatches", 0) > 0) ++summary.mismatching;
+    }
+    journal.append(record);
+    progress.show(cell.name, ++done);
+  });
+  for (const Cell& c : selected)
+    if (journal.finished().at(c.name).value("status", "") == "skipped") ++summary.skipped;
+
+  std::vector<nlohmann::json> records;
+  for (const auto& [name, r] : journal.finished()) records.push_back(r);
+  std::sort(records.begin(), records.end(),
+            [](const nlohmann::json& a, const nlohmann::json& b) { return a["index"] < b["index"]; });
+  write_results(dir, e, std::move(records));
+  summary.json = dir / (e.name + ".json");
+  summary.csv = dir / (e.name + ".csv");
+  return summary;
+}
+
+}  // namespace cb

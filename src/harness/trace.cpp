@@ -1,0 +1,99 @@
+#include "harness/trace.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "render/render.hpp"
+
+namespace cb {
+namespace {
+
+constexpr std::size_t kChunk = 256;  // rays per task: small enough to balance, big enough to amortise
+
+// Runs body(begin, end) over the chunks of [0, n) on `threads` threads (inline for one).
+template <class Body>
+void for_chunks(std::size_t n, int threads, const Body& body) {
+  if (threads <= 1) {
+    body(std::size_t(0), n);
+    return;
+  }
+  tbb::task_arena arena(threads);
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kChunk),
+                      [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); },
+                      tbb::simple_partitioner());
+  });
+}
+
+void size_buffers(const RaySet& rays, TraceBuffers& out) {
+  if (rays.query == Query::closest) out.hits.resize(rays.rays.size());
+  else out.blocked.resize(rays.rays.size());
+}
+
+RenderResult render_pass(const Strategy& s, const RaySet& rays, int threads, bool count) {
+  RenderSettings settings = *rays.render;
+  settings.threads = threads;
+  settings.count = count;
+  settings.progress = false;
+  return render(*rays.scene, s, settings);
+}
+
+}  // namespace
+
+void trace_timed(const Strategy& s, const RaySet& rays, int threads, TraceBuffers& out) {
+  if (rays.render) {
+    out.render_counters = render_pass(s, rays, threads, false).counters;
+    return;
+  }
+  size_buffers(rays, out);
+  const std::span<const Ray> all(rays.rays);
+  for_chunks(all.size(), threads, [&](std::size_t b, std::size_t e) {
+    if (rays.query == Query::closest)
+      s.intersect(all.subspan(b, e - b), std::span<Hit>(out.hits).subspan(b, e - b));
+    else
+      s.occluded(all.subspan(b, e - b), std::span<uint8_t>(out.blocked).subspan(b, e - b));
+  });
+}
+
+Counters trace_counted(const Strategy& s, const RaySet& rays, int threads, TraceBuffers& out) {
+  if (rays.render) return out.render_counters = render_pass(s, rays, threads, true).counters;
+  size_buffers(rays, out);
+  const std::span<const Ray> all(rays.rays);
+  tbb::enumerable_thread_specific<Counters> per_thread;
+  for_chunks(all.size(), threads, [&](std::size_t b, std::size_t e) {
+    Counters& c = per_thread.local();
+    if (rays.query == Query::closest)
+      s.intersect(all.subspan(b, e - b), std::span<Hit>(out.hits).subspan(b, e - b), c);
+    else
+      s.occluded(all.subspan(b, e - b), std::span<uint8_t>(out.blocked).subspan(b, e - b), c);
+  });
+  Counters total;
+  for (const Counters& c : per_thread) total += c;
+  total[rays.ray_type] += all.size();
+  if (rays.ray_type == Counter::eye)
+    for (const Hit& h : out.hits) total[Counter::eye_hit] += h.found() ? 1 : 0;
+  return total;
+}
+
+uint64_t count_mismatches(const RaySet& rays, const TraceBuffers& out) {
+  uint64_t n = 0;
+  if (rays.render) {
+    for (std::size_t i = 0; i < kCounterCount; ++i)
+      if (counter_name(Counter(i)).group == "rays") {
+        const uint64_t a = out.render_counters.value[i], b = rays.expected_rays.value[i];
+        n += a > b ? a - b : b - a;
+      }
+    return n;
+  }
+  if (rays.query == Query::closest) {
+    for (std::size_t i = 0; i < rays.rays.size(); ++i)
+      n += out.hits[i].prim != rays.expected_hits[i].prim || out.hits[i].t != rays.expected_hits[i].t;
+  } else {
+    for (std::size_t i = 0; i < rays.rays.size(); ++i) n += out.blocked[i] != rays.expected_blocked[i];
+  }
+  return n;
+}
+
+}  // namespace cb
