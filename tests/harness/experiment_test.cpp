@@ -1,0 +1,126 @@
+// Experiment files: every mistake is one error naming the file and JSON path; grids expand to
+// their cartesian product; $SPD scenes skip with a reason when the shared folder is absent.
+#include "harness/experiment.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "harness_fixtures.hpp"
+
+namespace cb {
+namespace {
+
+using test::experiment_error;
+using test::experiment_from;
+using test::tiny_experiment;
+
+TEST(Experiment, TinyIsValid) {
+  const Experiment e = experiment_from(tiny_experiment());
+  EXPECT_EQ(e.name, "quick");
+  ASSERT_EQ(e.scenes.size(), 1u);
+  EXPECT_EQ(e.scenes[0].sizes, (std::vector<double>{50, 200}));
+  ASSERT_EQ(e.strategies.size(), 2u);
+  EXPECT_EQ(e.strategies[1].variants.size(), 2u);
+  EXPECT_EQ(e.workloads[1].name, "shadow-16x16");
+  EXPECT_EQ(e.repetitions, 2);
+}
+
+TEST(Experiment, WrongParameterTypeNamesTheJsonPath) {
+  nlohmann::json doc = tiny_experiment();
+  doc["strategies"].push_back({{"name", "bvh"}, {"params", {{"leaf_size", "big"}}}});
+  EXPECT_EQ(experiment_error(doc), "quick.json: /strategies/2/params/leaf_size: expected an integer, got a string");
+  doc["strategies"][2]["params"]["leaf_size"] = {1, 2.5};
+  EXPECT_EQ(experiment_error(doc), "quick.json: /strategies/2/params/leaf_size/1: expected an integer, got a number");
+}
+
+TEST(Experiment, UnknownKeysAreErrors) {
+  nlohmann::json doc = tiny_experiment();
+  doc["repetitons"] = 3;
+  EXPECT_NE(experiment_error(doc).find("quick.json: /repetitons: unknown key"), std::string::npos);
+  doc = tiny_experiment();
+  doc["workloads"][0]["samples"] = 2;
+  EXPECT_EQ(experiment_error(doc), "quick.json: /workloads/0: 'samples' and 'seed' are for diffuse workloads");
+  doc = tiny_experiment();
+  doc["scenes"][0]["colour"] = "red";
+  EXPECT_NE(experiment_error(doc).find("quick.json: /scenes/0/colour: unknown key"), std::string::npos);
+}
+
+TEST(Experiment, BadNamesFailBeforeAnyWork) {
+  nlohmann::json doc = tiny_experiment();
+  doc["strategies"][0]["name"] = "kd-tree";
+  EXPECT_NE(experiment_error(doc).find("quick.json: /strategies/0/name: unknown strategy 'kd-tree'"), std::string::npos);
+  doc = tiny_experiment();
+  doc["strategies"][1]["params"] = {{"leaf_sise", 4}};
+  EXPECT_NE(experiment_error(doc).find("/strategies/1/params/leaf_sise: unknown parameter of 'bvh'"), std::string::npos);
+  doc = tiny_experiment();
+  doc["strategies"][1]["params"] = {{"builder", {"median", "octree"}}};
+  EXPECT_NE(experiment_error(doc).find("/strategies/1/params/builder/1: expected one of"), std::string::npos);
+  doc = tiny_experiment();
+  doc["scenes"][0]["generator"] = "bunny";
+  EXPECT_NE(experiment_error(doc).find("/scenes/0/generator: unknown generator 'bunny'"), std::string::npos);
+  doc = tiny_experiment();
+  doc["baseline"] = "nope";
+  EXPECT_NE(experiment_error(doc).find("/baseline: unknown strategy"), std::string::npos);
+  doc = tiny_experiment();
+  doc["workloads"][0]["type"] = "ambient";
+  EXPECT_NE(experiment_error(doc).find("/workloads/0/type: unknown workload 'ambient'"), std::string::npos);
+  doc = tiny_experiment();
+  doc["scenes"][0]["file"] = "nowhere.nff";
+  EXPECT_EQ(experiment_error(doc), "quick.json: /scenes/0: a scene needs exactly one of 'file' or 'generator'");
+  doc = tiny_experiment();
+  doc.erase("workloads");
+  EXPECT_EQ(experiment_error(doc), "quick.json: /: missing key 'workloads'");
+}
+
+TEST(Experiment, GridIsTheCartesianProduct) {
+  nlohmann::json doc = tiny_experiment();
+  doc["strategies"] = {{{"name", "bvh"},
+                        {"params", {{"builder", {"median", "lbvh", "sah-binned"}}, {"leaf_size", {1, 8}}, {"width", 4}}}}};
+  const Experiment e = experiment_from(doc);
+  ASSERT_EQ(e.strategies[0].variants.size(), 6u);
+  std::set<std::string> seen;
+  for (const auto& v : e.strategies[0].variants) {
+    EXPECT_EQ(v["width"], 4);
+    seen.insert(v["builder"].get<std::string>() + std::to_string(v["leaf_size"].get<int>()));
+  }
+  EXPECT_EQ(seen.size(), 6u);
+}
+
+TEST(Experiment, StarMeansEveryRegisteredStrategy) {
+  nlohmann::json doc = tiny_experiment();
+  doc["strategies"] = {{{"name", "*"}, {"exclude", {"embree"}}}};
+  const Experiment e = experiment_from(doc);
+  std::set<std::string> names;
+  for (const auto& s : e.strategies) names.insert(s.name);
+  EXPECT_TRUE(names.count("brute") && names.count("bvh") && names.count("bvh-sphere"));
+  EXPECT_FALSE(names.count("embree"));
+}
+
+TEST(Experiment, OptionalStrategyAbsentFromRegistryIsDropped) {
+  nlohmann::json doc = tiny_experiment();
+  doc["strategies"].push_back({{"name", "no-such-strategy"}, {"optional", true}});
+  EXPECT_EQ(experiment_from(doc).strategies.size(), 2u);
+}
+
+TEST(Experiment, SpdScenesSkipWithAReasonWhenAbsent) {
+  nlohmann::json doc = tiny_experiment();
+  doc["scenes"] = {{{"file", "$SPD/balls-s1.nff"}}};
+  setenv("CB_SHARED_DIR", "/nonexistent/shared", 1);
+  const Experiment e = experiment_from(doc);
+  unsetenv("CB_SHARED_DIR");
+  ASSERT_EQ(e.scenes.size(), 1u);
+  EXPECT_NE(e.scenes[0].skip_reason.find("shared SPD scenes not found"), std::string::npos);
+  EXPECT_EQ(e.scenes[0].family, "balls");
+  EXPECT_EQ(e.scenes[0].sizes, std::vector<double>{1});
+}
+
+TEST(Experiment, DefaultExperimentsValidate) {
+  for (const char* name : {"quick", "density", "params", "spd"}) {
+    const auto path = std::filesystem::path(CB_SOURCE_DIR) / "experiments" / (std::string(name) + ".json");
+    EXPECT_NO_THROW(load_experiment(path)) << path;
+  }
+}
+
+}  // namespace
+}  // namespace cb

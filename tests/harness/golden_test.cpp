@@ -1,0 +1,78 @@
+// Golden counts: bless into a folder, then a perturbed counter makes check fail with a table
+// naming the cell, the counter, old and new values; an added or removed cell is a change too.
+#include "harness/golden.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "harness_fixtures.hpp"
+#include "io/scene_io.hpp"
+
+namespace cb {
+namespace {
+
+void write_definition(const std::filesystem::path& dir) {
+  nlohmann::json doc = test::tiny_experiment({100}, 8);
+  doc["mode"] = "count";
+  std::ofstream(dir / "definition.json") << doc.dump(1);
+}
+
+TEST(Golden, BlessThenCheckIsClean) {
+  test::TempDir dir;
+  write_definition(dir.path);
+  std::ostringstream bless, check;
+  EXPECT_EQ(run_golden_check(dir.path, true, bless), 0);
+  EXPECT_NE(bless.str().find("blessed 6 cells"), std::string::npos) << bless.str();
+  EXPECT_EQ(run_golden_check(dir.path, false, check), 0) << check.str();
+  EXPECT_NE(check.str().find("no counter moved"), std::string::npos);
+}
+
+TEST(Golden, MovedCounterFailsWithTable) {
+  test::TempDir dir;
+  write_definition(dir.path);
+  std::ostringstream sink;
+  ASSERT_EQ(run_golden_check(dir.path, true, sink), 0);
+  nlohmann::json counts = nlohmann::json::parse(read_text_file(dir.path / "counts.json"));
+  const std::string cell = "uniform-100/bvh:leaf_size=4/eye-8x8/t1";
+  ASSERT_TRUE(counts.contains(cell));
+  const uint64_t old_value = counts[cell]["prim_sphere"].get<uint64_t>();
+  counts[cell]["prim_sphere"] = old_value + 10;
+  counts.erase("uniform-100/brute/shadow-8x8/t1");
+  std::ofstream(dir.path / "counts.json") << golden_file_text(counts);
+
+  std::ostringstream out;
+  EXPECT_EQ(run_golden_check(dir.path, false, out), 1);
+  const std::string table = out.str();
+  std::istringstream lines(table);
+  std::string line;
+  bool found = false;
+  while (std::getline(lines, line))
+    if (line.find(cell) == 0 && line.find("prim_sphere") != std::string::npos) {
+      found = true;
+      EXPECT_NE(line.find(std::to_string(old_value + 10)), std::string::npos) << line;
+      EXPECT_NE(line.find(std::to_string(old_value)), std::string::npos) << line;
+      EXPECT_NE(line.find("-10"), std::string::npos) << line;
+    }
+  EXPECT_TRUE(found) << table;
+  EXPECT_NE(table.find("uniform-100/brute/shadow-8x8/t1"), std::string::npos);
+  EXPECT_NE(table.find("added"), std::string::npos);
+
+  std::ostringstream rebless;
+  EXPECT_EQ(run_golden_check(dir.path, true, rebless), 0);
+  EXPECT_NE(rebless.str().find("prim_sphere"), std::string::npos) << "bless prints the same table";
+  std::ostringstream clean;
+  EXPECT_EQ(run_golden_check(dir.path, false, clean), 0) << clean.str();
+}
+
+TEST(Golden, DiffReportsBothSides) {
+  GoldenCounts now;
+  now.cells = {{"a", {{"node", 5}}}};
+  const auto changes = diff_golden({{"a", {{"node", 4}, {"leaf", 1}}}}, now);
+  ASSERT_EQ(changes.size(), 2u);
+  EXPECT_EQ(change_table(changes).find("cell"), 0u);
+}
+
+}  // namespace
+}  // namespace cb

@@ -1,0 +1,61 @@
+// Workload ray sets: shadow rays point at lights from just off the surface, diffuse directions
+// are cosine-distributed in the normal's hemisphere and reproducible from their key.
+#include "harness/ray_sets.hpp"
+
+#include <gtest/gtest.h>
+
+#include "harness/cells.hpp"
+#include "harness/scene_work.hpp"
+#include "harness_fixtures.hpp"
+
+namespace cb {
+namespace {
+
+TEST(RaySets, CosineDirectionsAreUnitInTheHemisphereAndKeyed) {
+  const Vec3 n = glm::normalize(Vec3(0.3f, -0.5f, 0.8f));
+  double mean_cos = 0;
+  const int count = 20000;
+  for (int i = 0; i < count; ++i) {
+    const Vec3 d = cosine_direction(n, 7, uint64_t(i), 0);
+    EXPECT_NEAR(glm::length(d), 1.0f, 1e-5f);
+    ASSERT_GE(glm::dot(d, n), 0.0f);
+    mean_cos += glm::dot(d, n) / count;
+  }
+  EXPECT_NEAR(mean_cos, 2.0 / 3.0, 0.01);  // E[cos θ] of the cosine distribution
+  EXPECT_EQ(cosine_direction(n, 7, 5, 1), cosine_direction(n, 7, 5, 1));
+  EXPECT_NE(cosine_direction(n, 7, 5, 1), cosine_direction(n, 7, 5, 2));
+  EXPECT_NE(cosine_direction(n, 7, 5, 1), cosine_direction(n, 8, 5, 1));
+}
+
+TEST(RaySets, SharedWorkloadsAreConsistent) {
+  nlohmann::json doc = test::tiny_experiment({300}, 24);
+  doc["workloads"].push_back({{"type", "diffuse"}, {"resolution", {24, 24}}, {"samples", 3}});
+  const Experiment e = test::experiment_from(doc);
+  const auto work = prepare_scene(e, expand_cells(e).scenes[0]);
+  const RaySet& eye = work->ray_sets[0];
+  ASSERT_EQ(eye.rays.size(), 24u * 24u);
+  std::size_t hits = 0;
+  for (const Hit& h : eye.expected_hits) hits += h.found();
+  ASSERT_GT(hits, 0u);
+  const RaySet& shadow = work->ray_sets[1];
+  EXPECT_EQ(shadow.query, Query::any);
+  EXPECT_LE(shadow.rays.size(), hits * work->scene.lights.size());
+  for (const Ray& r : shadow.rays) {
+    EXPECT_EQ(r.tmin, 0.0f);
+    bool aims_at_light = false;
+    for (const PointLight& l : work->scene.lights)
+      aims_at_light |= glm::length(r.org + r.tmax * r.dir - l.position) < 1e-3f * (1 + glm::length(l.position));
+    EXPECT_TRUE(aims_at_light);
+  }
+  EXPECT_EQ(work->ray_sets[2].rays.size(), hits * 3);
+  // Generated again, the sets are identical ray for ray.
+  const auto again = prepare_scene(e, expand_cells(e).scenes[0]);
+  for (std::size_t w = 0; w < 3; ++w)
+    for (std::size_t i = 0; i < work->ray_sets[w].rays.size(); ++i) {
+      ASSERT_EQ(work->ray_sets[w].rays[i].org, again->ray_sets[w].rays[i].org);
+      ASSERT_EQ(work->ray_sets[w].rays[i].dir, again->ray_sets[w].rays[i].dir);
+    }
+}
+
+}  // namespace
+}  // namespace cb

@@ -1,0 +1,192 @@
+// The sweep runner: budget skips are recorded, --filter selects cells, and a sweep killed with
+// SIGKILL mid-run and restarted with --resume ends with the same files (apart from timings) as
+// an uninterrupted one — run on the real `cullbench` binary.
+#include "harness/sweep.hpp"
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "harness_fixtures.hpp"
+#include "io/scene_io.hpp"
+
+namespace cb {
+namespace {
+
+std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& p) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(read_text_file(p));
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> row;
+    std::string field;
+    bool quoted = false;
+    for (char c : line) {
+      if (c == '"') quoted = !quoted;
+      else if (c == ',' && !quoted) row.push_back(std::exchange(field, {}));
+      else field += c;
+    }
+    row.push_back(field);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::size_t line_count(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  return std::size_t(std::count(std::istreambuf_iterator<char>(in), {}, '\n'));
+}
+
+TEST(Sweep, BudgetSkipsAreRecordedWithAReason) {
+  test::TempDir dir;
+  nlohmann::json doc = test::tiny_experiment({50, 400}, 16);
+  doc["budget"] = {{"max_prim_tests", 256.0 * 100}};  // brute on 50 fits, on 400 does not
+  doc["mode"] = "count";
+  const Experiment e = test::experiment_from(doc);
+  const SweepSummary s = run_sweep(e, {dir.path, "", false});
+  EXPECT_EQ(s.selected, 12u);
+  EXPECT_GE(s.skipped, 1u);  // uniform-400 brute eye (256 × 400 > budget); shadow if it has enough rays
+  const auto rows = read_csv(s.csv);
+  const auto& head = rows[0];
+  const auto col = [&](const std::string& n) { return std::size_t(std::find(head.begin(), head.end(), n) - head.begin()); };
+  std::size_t skipped = 0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    if (rows[i][col("status")] != "skipped") continue;
+    ++skipped;
+    EXPECT_EQ(rows[i][col("strategy")], "brute");
+    EXPECT_EQ(rows[i][col("scene")], "uniform-400");
+    EXPECT_NE(rows[i][col("reason")].find("over budget"), std::string::npos);
+  }
+  EXPECT_EQ(skipped, s.skipped);
+  const nlohmann::json gb = nlohmann::json::parse(read_text_file(s.json));
+  std::size_t errors = 0;
+  for (const auto& b : gb["benchmarks"]) errors += b.value("error_occurred", false);
+  EXPECT_EQ(errors, s.skipped);
+  EXPECT_EQ(gb["context"]["experiment_hash"], e.hash);
+}
+
+TEST(Sweep, FilterRunsOnlyMatchingCells) {
+  test::TempDir dir;
+  nlohmann::json doc = test::tiny_experiment({50}, 8);
+  doc["mode"] = "count";
+  const SweepSummary s = run_sweep(test::experiment_from(doc), {dir.path, "leaf_size=4/eye", false});
+  EXPECT_EQ(s.selected, 1u);
+  EXPECT_EQ(s.ran, 1u);
+  const auto rows = read_csv(s.csv);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1][0], "uniform-50/bvh:leaf_size=4/eye-8x8/t1");
+}
+
+// Columns that legitimately differ between two runs of the same cells.
+const std::set<std::string> kTimingColumns = {"build_ms", "time_ms", "time_ms_min", "time_ms_max", "time_ms_stddev",
+                                              "mrays_per_s", "speedup_brute", "speedup_baseline", "count_ms",
+                                              "count_overhead"};
+
+std::vector<std::vector<std::string>> without_timing_columns(std::vector<std::vector<std::string>> rows) {
+  std::vector<std::size_t> drop;
+  for (std::size_t i = 0; i < rows[0].size(); ++i)
+    if (kTimingColumns.count(rows[0][i])) drop.push_back(i);
+  for (auto& r : rows)
+    for (auto it = drop.rbegin(); it != drop.rend(); ++it) r.erase(r.begin() + long(*it));
+  return rows;
+}
+
+nlohmann::json benchmark_entries_without_timings(const std::filesystem::path& p) {
+  nlohmann::json gb = nlohmann::json::parse(read_text_file(p))["benchmarks"];
+  for (auto& b : gb)
+    for (const char* k : {"real_time", "cpu_time", "iterations", "items_per_second", "build_ms", "count_overhead",
+                          "mrays_per_s", "speedup_brute", "speedup_baseline"})
+      b.erase(k);
+  return gb;
+}
+
+pid_t spawn_sweep(const std::filesystem::path& experiment, const std::filesystem::path& out, bool resume) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int devnull = ::open("/dev/null", O_WRONLY);
+    dup2(devnull, 1);
+    dup2(devnull, 2);
+    std::vector<std::string> args = {CB_CULLBENCH_EXE, "sweep", experiment.string(), "--out", out.string()};
+    if (resume) args.push_back("--resume");
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+int wait_exit(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(Sweep, KilledSweepResumesWithoutLoss) {
+  test::TempDir dir;
+  nlohmann::json doc = test::tiny_experiment({500, 2000, 4000}, 32);
+  doc["name"] = "resume";
+  doc["strategies"].push_back({{"name", "bvh-sphere"}});
+  doc["min_time"] = 0.005;
+  const std::filesystem::path experiment = dir.path / "resume.json";
+  {
+    std::ofstream(experiment) << doc.dump(1);
+  }
+  const std::size_t cells = 3 * 4 * 2;
+
+  const auto whole = dir.path / "whole", killed = dir.path / "killed";
+  ASSERT_EQ(wait_exit(spawn_sweep(experiment, whole, false)), 0);
+
+  const pid_t pid = spawn_sweep(experiment, killed, false);
+  const auto journal = killed / "journal.jsonl";
+  // Kill once a third of the cells are journaled: mid-run, with finished cells to keep.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline &&
+         (!std::filesystem::exists(journal) || line_count(journal) < 1 + cells / 3))
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  ASSERT_EQ(kill(pid, SIGKILL), 0);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the sweep finished before it could be killed";
+  const std::size_t kept = line_count(journal) - 1;
+  ASSERT_LT(kept, cells);
+  EXPECT_FALSE(std::filesystem::exists(killed / "resume.csv"));
+
+  ASSERT_EQ(wait_exit(spawn_sweep(experiment, killed, true)), 0);
+  // Every cell once in the journal: finished cells were kept, not redone.
+  EXPECT_EQ(line_count(journal), cells + 1);
+  std::set<std::string> names;
+  std::istringstream lines(read_text_file(journal));
+  std::string line;
+  std::getline(lines, line);  // header
+  while (std::getline(lines, line)) names.insert(nlohmann::json::parse(line)["cell"].get<std::string>());
+  EXPECT_EQ(names.size(), cells);
+
+  EXPECT_EQ(without_timing_columns(read_csv(killed / "resume.csv")),
+            without_timing_columns(read_csv(whole / "resume.csv")));
+  EXPECT_EQ(benchmark_entries_without_timings(killed / "resume.json"),
+            benchmark_entries_without_timings(whole / "resume.json"));
+}
+
+TEST(Sweep, ResumeRefusesAChangedExperiment) {
+  test::TempDir dir;
+  nlohmann::json doc = test::tiny_experiment({50}, 8);
+  doc["mode"] = "count";
+  Experiment e = test::experiment_from(doc);
+  e.hash = "1111";
+  run_sweep(e, {dir.path, "", false});
+  e.hash = "2222";
+  EXPECT_THROW(run_sweep(e, {dir.path, "", true}), UsageError);
+}
+
+}  // namespace
+}  // namespace cb

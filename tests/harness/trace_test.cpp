@@ -1,0 +1,59 @@
+// The two passes over a ray set: counts are the same for every thread count and every run,
+// and every exact strategy gives the reference's answers on shared ray sets.
+#include "harness/trace.hpp"
+
+#include <gtest/gtest.h>
+
+#include "harness/cells.hpp"
+#include "harness/scene_work.hpp"
+#include "harness_fixtures.hpp"
+#include "registry.hpp"
+
+namespace cb {
+namespace {
+
+TEST(Trace, CountsDoNotDependOnThreadsOrRuns) {
+  nlohmann::json doc = test::tiny_experiment({3000}, 48);
+  doc["workloads"].push_back({{"type", "diffuse"}, {"resolution", {48, 48}}, {"samples", 2}});
+  doc["workloads"].push_back({{"type", "whitted"}, {"resolution", {24, 24}}});
+  const Experiment e = test::experiment_from(doc);
+  const CellPlan plan = expand_cells(e);
+  const auto work = prepare_scene(e, plan.scenes[0]);
+  for (const char* name : {"brute", "bvh", "bvh-sphere"}) {
+    const auto s = make_strategy(name, nlohmann::json::object(), *work->prims);
+    for (const RaySet& rays : work->ray_sets) {
+      ASSERT_GT(rays.ray_count(), 0u) << rays.name;
+      TraceBuffers out;
+      const Counters one = trace_counted(*s, rays, 1, out);
+      EXPECT_EQ(count_mismatches(rays, out), 0u) << name << " " << rays.name;
+      for (int threads : {2, 3, 8}) {
+        TraceBuffers other;
+        EXPECT_EQ(trace_counted(*s, rays, threads, other), one) << name << " " << rays.name << " t" << threads;
+      }
+      TraceBuffers again;
+      EXPECT_EQ(trace_counted(*s, rays, 1, again), one);
+      // The timing pass returns the same answers as the counting pass.
+      TraceBuffers timed;
+      trace_timed(*s, rays, 2, timed);
+      EXPECT_EQ(count_mismatches(rays, timed), 0u) << name << " " << rays.name;
+      EXPECT_GT(one.prim_tests(), 0u);
+    }
+  }
+}
+
+TEST(Trace, RayCountersNameTheWorkload) {
+  const Experiment e = test::experiment_from(test::tiny_experiment({200}, 16));
+  const auto work = prepare_scene(e, expand_cells(e).scenes[0]);
+  const auto s = make_strategy("bvh", nlohmann::json::object(), *work->prims);
+  TraceBuffers out;
+  const Counters eye = trace_counted(*s, work->ray_sets[0], 1, out);
+  EXPECT_EQ(eye[Counter::eye], 256u);
+  EXPECT_LE(eye[Counter::eye_hit], 256u);
+  EXPECT_EQ(eye[Counter::shadow], 0u);
+  const Counters shadow = trace_counted(*s, work->ray_sets[1], 1, out);
+  EXPECT_EQ(shadow[Counter::shadow], work->ray_sets[1].rays.size());
+  EXPECT_EQ(shadow[Counter::eye], 0u);
+}
+
+}  // namespace
+}  // namespace cb
