@@ -4,6 +4,7 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "harness/pass_clock.hpp"
 #include "harness/ray_sets.hpp"
 #include "harness/scene_source.hpp"
 #include "registry.hpp"
@@ -75,9 +76,9 @@ void count_cell(const Strategy& s, const RaySet& rays, int threads, int passes, 
   std::vector<double> ms;
   Counters c;
   for (int i = 0; i < std::max(1, passes); ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = pass_clock_ms(threads);
     const Counters now = trace_counted(s, rays, threads, out);
-    ms.push_back(ms_since(t0));
+    ms.push_back(pass_clock_ms(threads) - t0);
     if (i > 0 && !(now == c))
       throw std::logic_error("cell " + record.value("cell", std::string("?")) +
                              ": two counting passes counted differently (a determinism bug)");

@@ -10,6 +10,7 @@
 #include "core/progress.hpp"
 #include "harness/cell_visitor.hpp"
 #include "harness/journal.hpp"
+#include "harness/pass_clock.hpp"
 #include "harness/results_files.hpp"
 
 namespace cb {
@@ -51,13 +52,14 @@ nlohmann::json run_json(const benchmark::BenchmarkReporter::Run& run) {
   return j;
 }
 
-// Median, extremes and spread of the repetitions' per-pass real times.
-nlohmann::json time_summary(const std::vector<benchmark::BenchmarkReporter::Run>& runs) {
+// Median, extremes and spread of the repetitions' per-pass times on the cell's clock.
+nlohmann::json time_summary(const std::vector<benchmark::BenchmarkReporter::Run>& runs, bool cpu_clock) {
   std::vector<double> ms;
   int64_t iterations = 0;
   for (const auto& r : runs)
     if (r.run_type == benchmark::BenchmarkReporter::Run::RT_Iteration) {
-      ms.push_back(r.GetAdjustedRealTime());  // the unit is milliseconds (set at registration)
+      // The unit is milliseconds (set at registration).
+      ms.push_back(cpu_clock ? r.GetAdjustedCPUTime() : r.GetAdjustedRealTime());
       iterations += r.iterations;
     }
   if (ms.empty()) return nullptr;
@@ -71,7 +73,8 @@ nlohmann::json time_summary(const std::vector<benchmark::BenchmarkReporter::Run>
   return {{"median_ms", median},       {"min_ms", sorted.front()},
           {"max_ms", sorted.back()},   {"mean_ms", mean},
           {"stddev_ms", n > 1 ? std::sqrt(var / double(n - 1)) : 0.0},
-          {"repetitions", n},          {"iterations", iterations}};
+          {"repetitions", n},          {"iterations", iterations},
+          {"clock", cpu_clock ? "thread_cpu" : "wall"}};
 }
 
 // Counters per ray, the way the literature reports them, as Google Benchmark user counters.
@@ -96,7 +99,8 @@ void time_cell(const Experiment& e, const Cell& cell, const Strategy& strategy, 
   CollectingReporter reporter;
   TraceBuffers buffers;
   const int threads = cell.threads;
-  benchmark::RegisterBenchmark(cell.name.c_str(),
+  const bool cpu_clock = times_on_cpu_clock(threads);
+  benchmark::internal::Benchmark* b = benchmark::RegisterBenchmark(cell.name.c_str(),
                                [&](benchmark::State& state) {
                                  for (auto _ : state) {
                                    trace_timed(strategy, rays, threads, buffers);
@@ -107,18 +111,18 @@ void time_cell(const Experiment& e, const Cell& cell, const Strategy& strategy, 
                                  set_user_counters(state, record);
                                })
       ->Unit(benchmark::kMillisecond)
-      ->UseRealTime()
       ->MinTime(e.min_time)
       ->Repetitions(e.repetitions)
       ->ComputeStatistics("min", [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); })
       ->ComputeStatistics("max", [](const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); });
+  if (!cpu_clock) b->UseRealTime();
   benchmark::RunSpecifiedBenchmarks(&reporter, ".");
   benchmark::ClearRegisteredBenchmarks();
   const auto runs = reporter.take();
   nlohmann::json gb = nlohmann::json::array();
   for (const auto& r : runs) gb.push_back(run_json(r));
   record["gbench"] = gb;
-  record["time"] = time_summary(runs);
+  record["time"] = time_summary(runs, cpu_clock);
 }
 
 // Count-only cells have no timing pass; their one "run" is the counting pass, so the JSON

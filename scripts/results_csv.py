@@ -1,0 +1,81 @@
+#!/usr/bin/python3
+"""Reading a sweep's flat CSV (results/<experiment>/<experiment>.csv) for tables.py and
+plots.py: typed rows, the path of the CSV given a folder or file, and the grouping helpers."""
+
+import csv
+import math
+import os
+import sys
+
+NUMERIC = {"size", "primitives", "rays", "threads", "build_ms", "bytes", "time_ms", "time_ms_min",
+           "time_ms_max", "time_ms_stddev", "repetitions", "mrays_per_s", "speedup_brute",
+           "speedup_baseline", "count_ms", "count_overhead", "mismatches", "prim_tests_per_ray",
+           "bound_tests_per_ray", "steps_per_ray"}
+
+
+def csv_path(results):
+    """RESULTS may be the folder results/<name>/ or the CSV itself."""
+    if os.path.isdir(results):
+        name = os.path.basename(os.path.normpath(results))
+        path = os.path.join(results, name + ".csv")
+        if not os.path.exists(path):
+            found = [f for f in os.listdir(results) if f.endswith(".csv")]
+            if len(found) != 1:
+                sys.exit(f"{results}: expected one results CSV, found {found}")
+            path = os.path.join(results, found[0])
+        return path
+    return results
+
+
+def load(results):
+    path = csv_path(results)
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+    except OSError as e:
+        sys.exit(f"{path}: {e.strerror}")
+    for r in rows:
+        for k in NUMERIC:
+            v = r.get(k, "")
+            r[k] = float(v) if v not in ("", None) else None
+    return path, rows
+
+
+def ok(rows):
+    return [r for r in rows if r["status"] == "ok"]
+
+
+def time_per_ray_ns(r):
+    if r["time_ms"] is None or not r["rays"]:
+        return None
+    return r["time_ms"] * 1e6 / r["rays"]
+
+
+def label(r):
+    return r["strategy"] + (":" + r["variant"] if r["variant"] else "")
+
+
+def parse_variant(text):
+    """"builder=median,leaf_size=2" -> {"builder": "median", "leaf_size": "2"}."""
+    out = {}
+    for part in filter(None, text.split(",")):
+        k, _, v = part.partition("=")
+        out[k] = v
+    return out
+
+
+def as_number(v):
+    try:
+        x = float(v)
+        return x if math.isfinite(x) else None
+    except ValueError:
+        return None
+
+
+def unique(seq):
+    seen, out = set(), []
+    for x in seq:
+        if x not in seen:
+            seen.add(x)
+            out.append(x)
+    return out

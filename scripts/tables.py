@@ -1,0 +1,104 @@
+#!/usr/bin/python3
+"""Markdown tables from a sweep's results: `scripts/tables.py RESULTS [-o FILE]`.
+
+One table per workload and thread count: rows scene x size, columns strategy (defaults); a cell
+is the time relative to the fastest strategy in the row, then primitive tests per ray. A second
+table per parameter sweep (a strategy with several variants), and the counting overhead."""
+
+import argparse
+import os
+import statistics
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import results_csv as rc  # noqa: E402
+
+
+def fmt_cell(r, fastest):
+    if r is None:
+        return ""
+    if r["status"] != "ok":
+        return "skipped"
+    tests = r["prim_tests_per_ray"]
+    t = "–" if tests is None else f"{tests:.3g}" if tests < 1000 else f"{tests:.0f}"
+    if r["time_ms"] is not None and fastest:
+        return f"{r['time_ms'] / fastest:.2f}× · {t}"
+    return t
+
+
+def table(rows, row_key, col_key, cols, row_names):
+    by = {(row_key(r), col_key(r)): r for r in rows}
+    out = ["| scene | " + " | ".join(cols) + " |", "|---|" + "---|" * len(cols)]
+    for rk in row_names:
+        cells = [by.get((rk, c)) for c in cols]
+        times = [r["time_ms"] for r in cells if r and r["status"] == "ok" and r["time_ms"]]
+        fastest = min(times) if times else None
+        out.append(f"| {rk} | " + " | ".join(fmt_cell(r, fastest) for r in cells) + " |")
+    return "\n".join(out)
+
+
+def scene_order(rows):
+    keyed = rc.unique((r["family"], r["size"] or 0, r["scene"]) for r in rows)
+    return [s for _, _, s in sorted(keyed, key=lambda k: (k[0], k[1]))]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("results", help="results/<experiment>/ or its CSV")
+    ap.add_argument("-o", "--output", help="write here (default RESULTS/tables.md; '-' = stdout)")
+    args = ap.parse_args()
+    path, rows = rc.load(args.results)
+    if not rows:
+        sys.exit(f"{path}: no cells")
+    name = os.path.splitext(os.path.basename(path))[0]
+    md = [f"# {name}: strategies side by side", "",
+          "Cells: time relative to the fastest strategy in the row (1.00× = fastest), then "
+          "primitive tests per ray. `skipped` cells are over the experiment's budget or need "
+          "files that are absent (the CSV says why).", ""]
+    for wl in rc.unique(r["workload"] for r in rows):
+        for th in rc.unique(r["threads"] for r in rows):
+            sub = [r for r in rows if r["workload"] == wl and r["threads"] == th]
+            defaults = [r for r in sub if r["variant"] == ""]
+            if not defaults:
+                continue
+            cols = rc.unique(r["strategy"] for r in defaults)
+            md += [f"## {wl}, {int(th)} thread{'s' if th != 1 else ''} (default parameters)", "",
+                   table(defaults, lambda r: r["scene"], lambda r: r["strategy"], cols, scene_order(defaults)), ""]
+    strategies = rc.unique(r["strategy"] for r in rows)
+    for s in strategies:
+        sub = [r for r in rows if r["strategy"] == s]
+        variants = rc.unique(r["variant"] for r in sub)
+        if len(variants) < 2:
+            continue
+        cols = [v or "defaults" for v in variants]
+        md += [f"## Parameter sweep: {s}", "",
+               "Rows scene / workload; columns the variants named in the experiment.", "",
+               table(sub, lambda r: f"{r['scene']} / {r['workload']}", lambda r: r["variant"] or "defaults", cols,
+                     rc.unique(f"{r['scene']} / {r['workload']}" for r in sorted(sub, key=lambda r: (r["family"], r["size"] or 0)))),
+               ""]
+    over = {}
+    for r in rc.ok(rows):
+        if r["count_overhead"] is not None:
+            over.setdefault(rc.label(r) if r["variant"] == "" else r["strategy"], []).append(r["count_overhead"])
+    if over:
+        md += ["## Counting overhead", "",
+               "Time of the counting pass over the timing pass (median over cells; 1.0 = free).", "",
+               "| strategy | median | min | max | cells |", "|---|---|---|---|---|"]
+        for s, v in over.items():
+            md.append(f"| {s} | {statistics.median(v):.2f} | {min(v):.2f} | {max(v):.2f} | {len(v)} |")
+        md.append("")
+    bad = [r["cell"] for r in rows if (r["mismatches"] or 0) > 0]
+    if bad:
+        md += [f"**{len(bad)} cells returned hits that differ from the reference strategy:** " + ", ".join(bad[:20]), ""]
+    text = "\n".join(md)
+    out = args.output or os.path.join(os.path.dirname(path), "tables.md")
+    if out == "-":
+        print(text)
+    else:
+        with open(out, "w") as f:
+            f.write(text)
+        print(f"wrote {out}")
+
+
+if __name__ == "__main__":
+    main()
