@@ -21,6 +21,8 @@ def fmt_cell(r, fastest):
         return "skipped"
     tests = r["prim_tests_per_ray"]
     t = "–" if tests is None else f"{tests:.3g}" if tests < 1000 else f"{tests:.0f}"
+    if tests == 0 and not r["bound_tests_per_ray"] and not r["steps_per_ray"]:
+        t = "not counted"  # Embree: the time reference counts nothing
     if r["time_ms"] is not None and fastest:
         return f"{r['time_ms'] / fastest:.2f}× · {t}"
     return t

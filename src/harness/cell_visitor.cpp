@@ -35,7 +35,9 @@ void visit_cells(const Experiment& e, const CellPlan& plan, const std::vector<Ce
       }
       record["status"] = "ok";
       record["build_ms"] = built->build_ms;
-      record["bytes"] = built->info.value("bytes", 0);
+      // null when the strategy cannot tell (Embree keeps its memory to itself).
+      const auto bytes = built->info.find("bytes");
+      record["bytes"] = bytes != built->info.end() && bytes->is_number() ? *bytes : nlohmann::json();
       record["info"] = built->info;
       visit(cell, record, work.get(), built.get());
     }

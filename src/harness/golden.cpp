@@ -41,7 +41,7 @@ GoldenCounts compute_golden(const Experiment& definition) {
     }
     count_cell(*built->strategy, work->ray_sets[cell.workload], cell.threads, 1, record);
     nlohmann::json flat = {{"primitives", record["primitives"]}, {"rays", record["rays"]},
-                           {"mismatches", record["mismatches"]}};
+                           {"mismatches", record["mismatches"]}, {"t_mismatches", record["t_mismatches"]}};
     const Counters c = record["counters"].get<Counters>();
     for (std::size_t i = 0; i < kCounterCount; ++i) flat[std::string(counter_name(Counter(i)).name)] = c.value[i];
     out.cells[cell.name] = flat;

@@ -75,7 +75,7 @@ std::string results_csv(const std::vector<nlohmann::json>& records) {
   const std::vector<std::string> counters = counter_names();
   out << "cell,scene,family,size,primitives,strategy,variant,workload,rays,threads,status,reason,"
          "build_ms,bytes,time_ms,time_ms_min,time_ms_max,time_ms_stddev,repetitions,mrays_per_s,"
-         "speedup_brute,speedup_baseline,count_ms,count_overhead,mismatches,prim_tests_per_ray,"
+         "speedup_brute,speedup_baseline,count_ms,count_overhead,mismatches,t_mismatches,prim_tests_per_ray,"
          "bound_tests_per_ray,steps_per_ray";
   for (const auto& c : counters) out << "," << c;
   out << "\n";
@@ -89,7 +89,7 @@ std::string results_csv(const std::vector<nlohmann::json>& records) {
     out << "," << num(t, "median_ms") << "," << num(t, "min_ms") << "," << num(t, "max_ms") << ","
         << num(t, "stddev_ms") << "," << num(t, "repetitions");
     for (const char* k : {"mrays_per_s", "speedup_brute", "speedup_baseline", "count_ms", "count_overhead",
-                          "mismatches"})
+                          "mismatches", "t_mismatches"})
       out << "," << num(r, k);
     if (r.contains("counters") && r.value("rays", 0) > 0) {
       Counters c = r["counters"].get<Counters>();

@@ -87,7 +87,9 @@ void count_cell(const Strategy& s, const RaySet& rays, int threads, int passes, 
   std::sort(ms.begin(), ms.end());
   record["count_ms"] = ms[ms.size() / 2];
   record["counters"] = c;
-  record["mismatches"] = count_mismatches(rays, out);
+  const Mismatches m = count_mismatches(rays, out);
+  record["mismatches"] = m.prim;
+  record["t_mismatches"] = m.t;
 }
 
 nlohmann::json without_timings(nlohmann::json r) {

@@ -80,7 +80,7 @@ nlohmann::json time_summary(const std::vector<benchmark::BenchmarkReporter::Run>
 // Counters per ray, the way the literature reports them, as Google Benchmark user counters.
 void set_user_counters(benchmark::State& state, const nlohmann::json& record) {
   state.counters["build_ms"] = record.value("build_ms", 0.0);
-  state.counters["bytes"] = double(record.value("bytes", 0));
+  if (record.contains("bytes") && record["bytes"].is_number()) state.counters["bytes"] = record["bytes"].get<double>();
   state.counters["rays"] = double(record.value("rays", 0));
   if (!record.contains("counters")) return;
   const Counters c = record["counters"].get<Counters>();
@@ -92,6 +92,7 @@ void set_user_counters(benchmark::State& state, const nlohmann::json& record) {
   state.counters["prim_tests_per_ray"] = double(c.prim_tests()) / rays;
   state.counters["bound_tests_per_ray"] = double(c.bound_tests()) / rays;
   state.counters["mismatches"] = double(record.value("mismatches", 0));
+  state.counters["t_mismatches"] = double(record.value("t_mismatches", 0));
 }
 
 void time_cell(const Experiment& e, const Cell& cell, const Strategy& strategy, const RaySet& rays,

@@ -77,23 +77,25 @@ Counters trace_counted(const Strategy& s, const RaySet& rays, int threads, Trace
   return total;
 }
 
-uint64_t count_mismatches(const RaySet& rays, const TraceBuffers& out) {
-  uint64_t n = 0;
+Mismatches count_mismatches(const RaySet& rays, const TraceBuffers& out) {
+  Mismatches m;
   if (rays.render) {
     for (std::size_t i = 0; i < kCounterCount; ++i)
       if (counter_name(Counter(i)).group == "rays") {
         const uint64_t a = out.render_counters.value[i], b = rays.expected_rays.value[i];
-        n += a > b ? a - b : b - a;
+        m.prim += a > b ? a - b : b - a;
       }
-    return n;
-  }
-  if (rays.query == Query::closest) {
-    for (std::size_t i = 0; i < rays.rays.size(); ++i)
-      n += out.hits[i].prim != rays.expected_hits[i].prim || out.hits[i].t != rays.expected_hits[i].t;
+  } else if (rays.query == Query::closest) {
+    for (std::size_t i = 0; i < rays.rays.size(); ++i) {
+      const Hit& h = out.hits[i];
+      const Hit& e = rays.expected_hits[i];
+      if (h.prim != e.prim) ++m.prim;
+      else if (h.t != e.t) ++m.t;
+    }
   } else {
-    for (std::size_t i = 0; i < rays.rays.size(); ++i) n += out.blocked[i] != rays.expected_blocked[i];
+    for (std::size_t i = 0; i < rays.rays.size(); ++i) m.prim += out.blocked[i] != rays.expected_blocked[i];
   }
-  return n;
+  return m;
 }
 
 }  // namespace cb

@@ -49,8 +49,13 @@ void trace_timed(const Strategy& s, const RaySet& rays, int threads, TraceBuffer
 // eye rays), summed over threads.
 Counters trace_counted(const Strategy& s, const RaySet& rays, int threads, TraceBuffers& out);
 
-// Rays whose answer differs from the reference (closest: primitive id or t; any: the flag;
-// render: the sum of the differences of the ray counters).
-uint64_t count_mismatches(const RaySet& rays, const TraceBuffers& out);
+// Rays whose answer differs from the reference. `prim`: another primitive (or none) for closest
+// hits, the other answer for occlusion, and for renders the summed difference of the ray
+// counters; `t`: the same primitive at a different distance (an exact strategy has neither;
+// Embree, not exact, has t differences in the last bits).
+struct Mismatches {
+  uint64_t prim = 0, t = 0;
+};
+Mismatches count_mismatches(const RaySet& rays, const TraceBuffers& out);
 
 }  // namespace cb

@@ -25,7 +25,8 @@ TEST(Trace, CountsDoNotDependOnThreadsOrRuns) {
       ASSERT_GT(rays.ray_count(), 0u) << rays.name;
       TraceBuffers out;
       const Counters one = trace_counted(*s, rays, 1, out);
-      EXPECT_EQ(count_mismatches(rays, out), 0u) << name << " " << rays.name;
+      EXPECT_EQ(count_mismatches(rays, out).prim, 0u) << name << " " << rays.name;
+      EXPECT_EQ(count_mismatches(rays, out).t, 0u) << name << " " << rays.name;
       for (int threads : {2, 3, 8}) {
         TraceBuffers other;
         EXPECT_EQ(trace_counted(*s, rays, threads, other), one) << name << " " << rays.name << " t" << threads;
@@ -35,7 +36,8 @@ TEST(Trace, CountsDoNotDependOnThreadsOrRuns) {
       // The timing pass returns the same answers as the counting pass.
       TraceBuffers timed;
       trace_timed(*s, rays, 2, timed);
-      EXPECT_EQ(count_mismatches(rays, timed), 0u) << name << " " << rays.name;
+      EXPECT_EQ(count_mismatches(rays, timed).prim, 0u) << name << " " << rays.name;
+      EXPECT_EQ(count_mismatches(rays, timed).t, 0u) << name << " " << rays.name;
       EXPECT_GT(one.prim_tests(), 0u);
     }
   }
