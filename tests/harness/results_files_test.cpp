@@ -1,0 +1,38 @@
+// Results files: speed-ups compare cells of the same scene/workload/threads row, CSV quoting.
+#include "harness/results_files.hpp"
+
+#include <gtest/gtest.h>
+
+#include "harness_fixtures.hpp"
+
+namespace cb {
+namespace {
+
+nlohmann::json rec(const std::string& strategy, const std::string& scene, double ms) {
+  return {{"cell", scene + "/" + strategy}, {"scene", scene}, {"workload", "eye"}, {"threads", 1},
+          {"strategy", strategy}, {"variant", ""}, {"status", "ok"}, {"rays", 1000},
+          {"time", {{"median_ms", ms}}}, {"count_ms", 2 * ms}};
+}
+
+TEST(ResultsFiles, SpeedupsAreWithinARow) {
+  const Experiment e = test::experiment_from(test::tiny_experiment());
+  std::vector<nlohmann::json> r = {rec("brute", "a", 10), rec("bvh", "a", 2), rec("bvh", "b", 4)};
+  add_derived_figures(e, r);
+  EXPECT_DOUBLE_EQ(r[1]["speedup_brute"].get<double>(), 5.0);
+  EXPECT_DOUBLE_EQ(r[1]["speedup_baseline"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(r[0]["speedup_baseline"].get<double>(), 0.2);
+  EXPECT_FALSE(r[2].contains("speedup_brute"));  // no brute in row b
+  EXPECT_DOUBLE_EQ(r[1]["mrays_per_s"].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(r[1]["count_overhead"].get<double>(), 2.0);
+}
+
+TEST(ResultsFiles, CsvQuotesVariantsWithCommas) {
+  nlohmann::json r = rec("bvh", "a", 1);
+  r["variant"] = "builder=median,leaf_size=2";
+  const std::string csv = results_csv({r});
+  EXPECT_NE(csv.find(",\"builder=median,leaf_size=2\","), std::string::npos);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 2);
+}
+
+}  // namespace
+}  // namespace cb
