@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "io/nff.hpp"
 
 namespace cb::gen {
 
@@ -24,8 +25,7 @@ uint64_t integer_size(const GeneratorOptions& o, const char* name, const char* w
   const double s = o.size;
   if (!std::isfinite(s) || s != std::floor(s) || s < double(lo) || s > double(hi))
     throw UsageError(std::string("gen ") + name + ": size (" + what + ") must be an integer from " +
-                     std::to_string(lo) + " to " + std::to_string(hi) + ", got " +
-                     number_text(s));
+                     std::to_string(lo) + " to " + std::to_string(hi) + ", got " + number_text(s));
   return uint64_t(s);
 }
 
@@ -40,7 +40,7 @@ std::string scene_name(const char* name, const GeneratorOptions& o, const char* 
 Material nff_material(Vec3 color, float kd, float ks, float shine, float kt, float ior) {
   Material m;
   m.color = color;
-  m.ka = 1.0f;
+  m.ka = kNffAmbientWeight;
   m.kd = kd;
   m.ks = ks;
   m.shine = shine;
@@ -52,8 +52,7 @@ Material nff_material(Vec3 color, float kd, float ks, float shine, float kt, flo
 Side side_for(const Material& m) { return m.transmissive() ? Side::both : Side::front; }
 
 void set_lights(Scene& scene, std::initializer_list<Vec3> positions) {
-  const float count = float(positions.size() == 0 ? 1 : positions.size());
-  const Vec3 intensity(std::sqrt(count) / (2.0f * count));
+  const Vec3 intensity(nff_light_intensity(positions.size()));
   scene.lights.clear();
   for (const Vec3& p : positions) {
     PointLight l;

@@ -180,7 +180,7 @@ class NffReader {
       Material m;
       m.name = std::string("m").append(std::to_string(scene_.materials.size()));
       m.color = Vec3(f[0], f[1], f[2]);
-      m.ka = 1.0f;  // NFF's ambient term is Ia·C
+      m.ka = kNffAmbientWeight;
       m.kd = f[3];
       m.ks = f[4];
       m.shine = f[5];
@@ -197,7 +197,7 @@ class NffReader {
     if (material_ == kNoMaterial) {
       Material m;
       m.name = "nff_default";
-      m.ka = 1.0f;
+      m.ka = kNffAmbientWeight;
       material_ = uint32_t(scene_.materials.size());
       scene_.materials.push_back(m);
     }
@@ -246,7 +246,7 @@ class NffReader {
       cur_.fail(line, std::string(entity) + " needs its vertex count");
     if (n < 3)
       cur_.fail(line, std::string(entity) + " needs at least 3 vertices, has " + std::to_string(n));
-    if (n > (1l << 30)) cur_.fail(line, std::string(entity) + " vertex count is too large");
+    if (n > (1l << 24)) cur_.fail(line, std::string(entity) + " vertex count is too large (over 2^24)");
     const int per_vertex = patch ? 6 : 3;
     const int total = int(n) * per_vertex;
     const Operands what{entity, patch ? "x y z nx ny nz per vertex" : "x y z per vertex", line};

@@ -165,7 +165,7 @@ TEST(Nff, EntitiesMapOntoTheScene) {
   EXPECT_EQ(red.shine, 20.0f);
   EXPECT_EQ(red.kt, 0.0f);
   EXPECT_EQ(red.ior, 1.0f);  // ior 0 of an opaque material is stored as 1
-  EXPECT_EQ(red.ka, 1.0f);
+  EXPECT_EQ(red.ka, kNffAmbientWeight);
   EXPECT_EQ(s.materials[1].kt, 0.9f);
   EXPECT_EQ(s.materials[1].ior, 1.5f);
 
@@ -305,6 +305,31 @@ TEST(NffBadInput, BadMaterialsAndCameras) {
                "angle");
   expect_error("v\nfrom 0 0 0\nat 1 0 0\nup 0 0 1\nangle 45\nhither 1\nresolution 0 8\n", 7,
                "resolution");
+}
+
+// Every prefix and many single-byte corruptions of a real file either load or fail with a
+// one-line InputError naming the file: never a crash, hang or other exception.
+TEST(NffBadInput, TruncationsAndCorruptionsNeverCrash) {
+  CB_REQUIRE_SPD(spd);
+  const std::string text = read_text_file(spd / "mount-s1.nff");
+  auto check = [](const std::string& t) {
+    try {
+      parse_nff(t, "cut.nff");
+    } catch (const InputError& e) {
+      const std::string msg = e.what();
+      EXPECT_EQ(msg.rfind("cut.nff:", 0), 0u) << msg;
+      EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    }
+  };
+  for (std::size_t n = 0; n <= text.size(); ++n) check(text.substr(0, n));
+  uint32_t state = 12345;
+  const char replacements[] = {' ', '\n', '-', '.', 'e', '#', 'x', '0', '\0', 'n'};
+  for (int i = 0; i < 2000; ++i) {
+    state = state * 1664525u + 1013904223u;
+    std::string t = text;
+    t[(state >> 8) % t.size()] = replacements[(state >> 24) % sizeof replacements];
+    check(t);
+  }
 }
 
 }  // namespace
