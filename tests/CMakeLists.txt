@@ -32,9 +32,3 @@ cb_test_dir(harness smoke)
 cb_test_dir(parity full)
 cb_test_dir(stability full)
 cb_test_dir(regression golden)
-
-# The harness's kill-and-resume test runs the real `cullbench` binary.
-if(TARGET test_harness)
-  target_compile_definitions(test_harness PRIVATE CB_CULLBENCH_EXE="$<TARGET_FILE:cullbench>")
-  add_dependencies(test_harness cullbench)
-endif()

@@ -114,7 +114,7 @@ pid_t spawn_sweep(const std::filesystem::path& experiment, const std::filesystem
     const int devnull = ::open("/dev/null", O_WRONLY);
     dup2(devnull, 1);
     dup2(devnull, 2);
-    std::vector<std::string> args = {CB_CULLBENCH_EXE, "sweep", experiment.string(), "--out", out.string()};
+    std::vector<std::string> args = {CB_CLI_PATH, "sweep", experiment.string(), "--out", out.string()};
     if (resume) args.push_back("--resume");
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
