@@ -9,6 +9,8 @@ const std::vector<CommandSpec>& command_list() {
       {"build", "build a strategy on a scene and print its figures (no rays)", setup_build},
       {"gen", "write a generated scene (NFF or JSON)", setup_gen},
       {"accels", "list the strategies with their parameters and defaults", setup_accels},
+      {"sweep", "run an experiment file: every cell as a Google Benchmark, counts and times", setup_sweep},
+      {"check", "recompute the golden counts and report every counter that moved", setup_check},
   };
   return list;
 }

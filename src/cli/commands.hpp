@@ -25,5 +25,7 @@ CommandRunner setup_info(CLI::App& sub);
 CommandRunner setup_build(CLI::App& sub);
 CommandRunner setup_gen(CLI::App& sub);
 CommandRunner setup_accels(CLI::App& sub);
+CommandRunner setup_sweep(CLI::App& sub);
+CommandRunner setup_check(CLI::App& sub);
 
 }  // namespace cb
