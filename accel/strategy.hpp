@@ -17,6 +17,8 @@
 
 namespace cb {
 
+struct CameraFrame;
+
 class Strategy {
  public:
   virtual ~Strategy() = default;
@@ -36,6 +38,21 @@ class Strategy {
 
   // Name, parameters and figures: nodes, bytes, depth, build_ms, and strategy-specific ones.
   virtual nlohmann::json info() const = 0;
+
+  // Eye rays (issue 5). Before tracing a camera's sample grid the renderer announces it with
+  // prepare_eye_rays; each eye ray is then asked by its sample index, sample = y * frame.nx + x
+  // for the ray frame.eye_ray(x, y). A strategy exploiting that coherence (the z-buffer) builds
+  // per-camera data in prepare; it is const because renderers hold strategies const, so that
+  // data is a cache, and prepare must not run concurrently with queries. The defaults ignore
+  // the grid: every other strategy answers eye rays like any other ray.
+  virtual void prepare_eye_rays(const CameraFrame& /*frame*/) const {}
+  virtual bool intersect_eye(uint32_t /*sample*/, const Ray& ray, Hit& hit) const {
+    return intersect(ray, hit);
+  }
+  virtual bool intersect_eye(uint32_t /*sample*/, const Ray& ray, Hit& hit,
+                             Counters& counters) const {
+    return intersect(ray, hit, counters);
+  }
 };
 
 // Rejects a ray the kernels cannot answer meaningfully (NaN/inf origin or direction, zero
