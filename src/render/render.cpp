@@ -93,6 +93,10 @@ RenderResult render(const Scene& scene, const Strategy& strategy, const RenderSe
   if (want_t) s.t.resize(n), s.prim.resize(n);
   if (settings.heat_image) s.tests.resize(n);
   const CameraFrame frame(scene.camera, s.nx, s.ny);
+  const auto prepare_start = std::chrono::steady_clock::now();
+  strategy.prepare_eye_rays(frame);
+  const double prepare_ms = std::chrono::duration<double, std::milli>(
+                                std::chrono::steady_clock::now() - prepare_start).count();
 
   const int tiles_x = (s.nx + kTile - 1) / kTile, tiles_y = (s.ny + kTile - 1) / kTile;
   std::unique_ptr<Progress> progress;
@@ -106,8 +110,9 @@ RenderResult render(const Scene& scene, const Strategy& strategy, const RenderSe
     for (int y = y0; y < y1; ++y)
       for (int x = x0; x < x1; ++x) {
         Counters sample;  // per sample, for the heat map; then added to the thread's totals
-        const EyeSample e = integrator.trace_eye(frame.eye_ray(float(x), float(y)), sample);
         const std::size_t i = s.index(x, y);
+        const EyeSample e =
+            integrator.trace_eye(frame.eye_ray(float(x), float(y)), sample, uint32_t(i));
         s.color[i] = sanitize(e.color, local.nonfinite);
         if (want_t) s.t[i] = e.t, s.prim[i] = e.prim;
         if (settings.heat_image) s.tests[i] = float(sample.prim_tests() + sample.bound_tests());
@@ -123,6 +128,7 @@ RenderResult render(const Scene& scene, const Strategy& strategy, const RenderSe
   if (progress) progress->finish();
 
   RenderResult result;
+  result.prepare_ms = prepare_ms;
   for (const ThreadTotals& t : totals) {
     result.counters += t.counters;
     result.nonfinite += t.nonfinite;

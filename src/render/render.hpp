@@ -18,6 +18,9 @@ struct RenderResult {
   Image image;          // linear RGB
   Counters counters;    // rays by type (always), strategy tests (when settings.count)
   double render_ms = 0.0;
+  // Of render_ms: the strategy's per-camera preprocessing (Strategy::prepare_eye_rays, e.g. the
+  // z-buffer's item buffer), which the SPD rules count as preprocessing, not rendering.
+  double prepare_ms = 0.0;
   // Extra outputs, grey: eye-ray t (-1 = miss), primitive id (-1 = miss), and intersection
   // tests (prim_* + bound_*) of everything traced for the pixel. In SPD mode depth and id come
   // from the pixel's upper-left corner ray and the heat is the mean of its four corners.

@@ -44,15 +44,23 @@ bool WhittedIntegrator::intersect(const Ray& ray, Hit& hit, Counters& counters) 
   return count_ ? strategy_.intersect(ray, hit, counters) : strategy_.intersect(ray, hit);
 }
 
+bool WhittedIntegrator::intersect_eye(uint32_t sample, const Ray& ray, Hit& hit,
+                                      Counters& counters) const {
+  if (sample == kNoSample) return intersect(ray, hit, counters);
+  return count_ ? strategy_.intersect_eye(sample, ray, hit, counters)
+                : strategy_.intersect_eye(sample, ray, hit);
+}
+
 bool WhittedIntegrator::occluded(const Ray& ray, Counters& counters) const {
   return count_ ? strategy_.occluded(ray, counters) : strategy_.occluded(ray);
 }
 
-EyeSample WhittedIntegrator::trace_eye(const Ray& ray, Counters& counters) const {
+EyeSample WhittedIntegrator::trace_eye(const Ray& ray, Counters& counters,
+                                       uint32_t sample) const {
   EyeSample out;
   ++counters[Counter::eye];
   Hit hit;
-  if (!intersect(ray, hit, counters)) {
+  if (!intersect_eye(sample, ray, hit, counters)) {
     out.color = scene_.background;
     return out;
   }

@@ -29,7 +29,10 @@ class WhittedIntegrator {
                     const EffectsPlan& plan, const RenderSettings& settings);
 
   // Traces one eye ray and its whole ray tree; rays and (when counting) tests go to `counters`.
-  EyeSample trace_eye(const Ray& ray, Counters& counters) const;
+  // `sample` is the ray's index in the grid announced by Strategy::prepare_eye_rays, or
+  // kNoSample when none was: the eye ray then goes to the strategy as an ordinary ray.
+  static constexpr uint32_t kNoSample = 0xffffffffu;
+  EyeSample trace_eye(const Ray& ray, Counters& counters, uint32_t sample = kNoSample) const;
 
   Vec3 ambient() const { return ambient_; }
   const std::vector<PointLight>& lights() const { return lights_; }
@@ -41,6 +44,7 @@ class WhittedIntegrator {
   };
 
   bool intersect(const Ray& ray, Hit& hit, Counters& counters) const;
+  bool intersect_eye(uint32_t sample, const Ray& ray, Hit& hit, Counters& counters) const;
   bool occluded(const Ray& ray, Counters& counters) const;
 
   Vec3 trace(const Ray& ray, Counter kind, Path path, Counters& counters) const;
