@@ -2,6 +2,7 @@
 
 #include "brute/brute.hpp"
 #include "bvh/bvh.hpp"
+#include "zbuffer/zbuffer.hpp"
 #ifdef CB_HAVE_EMBREE
 #include "embree/embree_strategy.hpp"
 #endif
@@ -14,6 +15,7 @@ const std::vector<StrategyEntry>& strategy_registry() {
       brute_entry(),
       bvh_entry(),
       bvh_sphere_entry(),
+      zbuffer_entry(),
 #ifdef CB_HAVE_EMBREE
       embree_entry(),
 #endif

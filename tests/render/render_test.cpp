@@ -137,3 +137,38 @@ TEST(Render, BadSettingsAreUsageErrors) {
 
 }  // namespace
 }  // namespace cb
+
+namespace cb {
+namespace {
+
+// Issue 5: the renderer hands its sample grid to the strategy; with the z-buffer the render
+// must be the bvh render, pixel for pixel and ray for ray, in both sampling modes.
+TEST(Render, ZBufferRenderEqualsBvhRender) {
+  const Scene s = test::mixed_scene();
+  const PrimitiveSet prims(s);
+  const auto bvh = make_strategy("bvh", nullptr, prims);
+  for (const bool spd : {false, true})
+    for (const char* coverage : {"exact", "conservative"}) {
+      const auto zb = make_strategy("zbuffer", {{"coverage", coverage}}, prims);
+      RenderSettings rs;
+      rs.spd = spd;
+      rs.width = rs.height = 48;
+      rs.progress = false;
+      rs.prim_image = rs.depth_image = true;
+      const RenderResult a = render(s, *bvh, rs), b = render(s, *zb, rs);
+      EXPECT_EQ(a.image.pixels, b.image.pixels) << spd << coverage;
+      EXPECT_EQ(a.depth->pixels, b.depth->pixels) << spd << coverage;
+      EXPECT_EQ(a.prim_id->pixels, b.prim_id->pixels) << spd << coverage;
+      for (const Counter c : {Counter::eye, Counter::eye_hit, Counter::shadow,
+                              Counter::reflection, Counter::refraction})
+        EXPECT_EQ(a.counters[c], b.counters[c]) << counter_name(c).name;
+      EXPECT_EQ(b.counters[Counter::eye], uint64_t(spd ? 49 * 49 : 48 * 48));
+      EXPECT_LT(b.counters[Counter::fallback], b.counters[Counter::eye] / 4);
+      EXPECT_GT(b.counters[Counter::fragment], 0u);
+      EXPECT_GE(b.prepare_ms, 0.0);
+      EXPECT_EQ(a.counters[Counter::fallback] + a.counters[Counter::fragment], 0u);
+    }
+}
+
+}  // namespace
+}  // namespace cb
