@@ -76,6 +76,11 @@ EffectsPlan plan_effects(const Scene& scene, bool spd_mode) {
   EffectsPlan p;
   const std::vector<bool> used = used_materials(scene);
 
+  for (uint32_t i = 0; i < scene.materials.size(); ++i)
+    if (used[i] && !scene.materials[i].raytrace) p.local_only.push_back({i, scene.materials[i].name, 0});
+  for (uint32_t id = 0; id < scene.prims.size(); ++id)
+    for (EffectsPlan::LocalOnly& l : p.local_only) l.primitives += scene.material_of(id) == l.material;
+
   const std::size_t lights = scene.lights.size();
   p.shadow = lights > 0;
   p.reasons.emplace_back("shadow", lights > 0 ? plural(lights, "light", "lights") : "no lights");
@@ -143,6 +148,10 @@ nlohmann::json to_json(const EffectsPlan& plan) {
   };
   nlohmann::json j = nlohmann::json::object();
   for (const auto& [name, on] : flags) j[name] = {{"enabled", on}, {"reason", plan.reason(name)}};
+  j["local_only"] = nlohmann::json::array();
+  for (const EffectsPlan::LocalOnly& l : plan.local_only)
+    j["local_only"].push_back(
+        {{"material", l.material}, {"name", l.name}, {"primitives", l.primitives}});
   return j;
 }
 

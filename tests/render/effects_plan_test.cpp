@@ -77,6 +77,27 @@ TEST(EffectsPlan, RaytraceOffMaterialsSpawnNothing) {
   EXPECT_TRUE(p.transmissive_shadows);
 }
 
+TEST(EffectsPlan, ListsLocalOnlyMaterials) {
+  Material lamp = test::mirror(0.5f);
+  lamp.name = "lamp";
+  lamp.raytrace = false;
+  Material unused = lamp;
+  unused.name = "unused";
+  Scene s = spheres_with({test::mirror(0.5f), lamp, lamp});
+  s.add_material(unused);  // used by nothing: not listed
+  const EffectsPlan p = plan_effects(s, false);
+  ASSERT_EQ(p.local_only.size(), 2u);
+  EXPECT_EQ(p.local_only[0].material, 1u);
+  EXPECT_EQ(p.local_only[0].name, "lamp");
+  EXPECT_EQ(p.local_only[0].primitives, 1u);
+  EXPECT_EQ(p.local_only[1].material, 2u);
+  EXPECT_TRUE(p.reflection);  // the first mirror still traces
+  const nlohmann::json j = to_json(p);
+  EXPECT_EQ(j["local_only"][0], (nlohmann::json{{"material", 1}, {"name", "lamp"}, {"primitives", 1}}));
+  EXPECT_TRUE(to_json(plan_effects(spheres_with({lamp}), false))["local_only"].size() == 1);
+  EXPECT_TRUE(to_json(plan_effects(spheres_with({test::mirror(0.5f)}), false))["local_only"].empty());
+}
+
 TEST(EffectsPlan, UnusedMaterialsDoNotCount) {
   Scene s = spheres_with({test::diffuse(Vec3(1.0f))});
   s.add_material(test::glass(0.9f, 1.5f, 0.5f));  // no primitive uses it

@@ -299,3 +299,29 @@ TEST(Whitted, NoShadowAcneFarFromOrigin) {
 
 }  // namespace
 }  // namespace cb
+
+namespace cb {
+namespace {
+
+// Selective ray tracing (issue 5): a local-only mirror spawns no secondary ray. Its reflection
+// count is exactly that of the same scene with the mirror made matte (its eye and shadow rays
+// unchanged), and strictly below the count with the mirror traced.
+TEST(Whitted, LocalOnlyObjectsSpawnNoSecondaryRays) {
+  Scene traced = test::mixed_scene();
+  traced.materials[1].kd = 0.3f;  // the chrome sphere's material: a mirror with some diffuse
+  Scene local = traced, matte = traced;
+  local.materials[1].raytrace = false;
+  matte.materials[1].ks = 0.0f;
+  RenderSettings rs;
+  rs.width = rs.height = 32;
+  const RenderResult t = test::render_brute(traced, rs), l = test::render_brute(local, rs),
+                     m = test::render_brute(matte, rs);
+  EXPECT_GT(t.counters[Counter::reflection], l.counters[Counter::reflection]);
+  EXPECT_EQ(l.counters[Counter::reflection], m.counters[Counter::reflection]);
+  EXPECT_EQ(l.counters[Counter::refraction], m.counters[Counter::refraction]);
+  EXPECT_EQ(l.counters[Counter::eye_hit], t.counters[Counter::eye_hit]);
+  EXPECT_GT(l.counters[Counter::reflection], 0u);  // the glass sphere still reflects
+}
+
+}  // namespace
+}  // namespace cb
