@@ -5,7 +5,7 @@
 //   <scene>/zbuffer/build    the item buffer (Strategy::prepare_eye_rays), preprocessing
 //   <scene>/zbuffer/eye      all eye rays through the prepared buffer (fallbacks included)
 //   <scene>/zbuffer/render   the whole render with zbuffer {secondary: bvh}, buffer included
-// Run: build/release/experiments/micro_zbuffer --benchmark_repetitions=5
+// Run: build/release/experiments/micro_zbuffer --benchmark_repetitions=3
 //        --benchmark_report_aggregates_only=true
 // Skips (exit 0 with a message) when ../shared/scenes/spd is absent.
 #include <benchmark/benchmark.h>
@@ -85,7 +85,13 @@ void register_case(const std::string& name, Case& c) {
     trace_eye_rays(s, c, true);
   });
   add("zbuffer/render", [&c](benchmark::State& s) {
-    for (auto _ : s) benchmark::DoNotOptimize(render(c.scene, *c.zbuffer, spd_settings()).image);
+    double prepare_ms = 0;
+    for (auto _ : s) {
+      const RenderResult r = render(c.scene, *c.zbuffer, spd_settings());
+      prepare_ms = r.prepare_ms;
+      benchmark::DoNotOptimize(r.image);
+    }
+    s.counters["prepare_ms"] = prepare_ms;  // of the last iteration, wall clock
   });
 }
 
