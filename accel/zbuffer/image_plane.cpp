@@ -54,6 +54,19 @@ SampleRect ImagePlane::rect_of_plane(double X0, double X1, double Y0, double Y1)
   return r;
 }
 
+double ImagePlane::near_t(const Box3& box) const {
+  double zmin = INFINITY, reach = 0.0;
+  for (int k = 0; k < 8; ++k) {
+    const DVec3 c = to_camera(Vec3((k & 1) ? box.hi.x : box.lo.x, (k & 2) ? box.hi.y : box.lo.y,
+                                   (k & 4) ? box.hi.z : box.lo.z));
+    zmin = std::min(zmin, c.z);
+    reach = std::max(reach, glm::length(c));
+  }
+  // depth = t·(d·f) <= t·(1 + 1e-6) for a float unit direction d and forward f.
+  const double bound = (zmin - kPositionRel * reach) * (1.0 - 1e-6);
+  return bound > 0.0 && std::isfinite(bound) ? bound : 0.0;
+}
+
 SampleRect ImagePlane::rect_of(const Box3& box, bool* full) const {
   if (full) *full = false;
   DVec3 c[8];

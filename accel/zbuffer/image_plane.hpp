@@ -22,8 +22,10 @@ struct SampleRect {
 // of exactness in zbuffer.hpp rests on them): a kernel hit lies within kPositionRel·R of the
 // exact primitive (R = distance from the eye to the primitive's far box corner), and a
 // triangle's kernel t is within kDepthRel·R of its exact plane depth where the ray meets the
-// plane at least kMinCosine from grazing.
-inline constexpr double kPositionRel = 1e-4;
+// plane at least kMinCosine from grazing. (A float32 kernel's hit is off by a few ulps of the
+// coordinates, ~1e-7·R; 1e-5 is a hundredfold that. A smaller position margin lets more
+// primitives near the eye be clipped instead of tested at every sample.)
+inline constexpr double kPositionRel = 1e-5;
 inline constexpr double kDepthRel = 1e-3;
 inline constexpr double kMinCosine = 1e-2;
 
@@ -53,6 +55,9 @@ class ImagePlane {
   SampleRect rect_of(const Box3& box, bool* full = nullptr) const;
   // Samples covering the image-plane rectangle [X0, X1] x [Y0, Y1] (X0 <= X1, Y0 <= Y1).
   SampleRect rect_of_plane(double X0, double X1, double Y0, double Y1) const;
+  // A lower bound on the t of every eye-ray hit on geometry inside `box` (0 when none is known):
+  // t >= the hit's depth, and the geometry is within the position margin of the box.
+  double near_t(const Box3& box) const;
   SampleRect full_rect() const { return {0, 0, frame_.nx - 1, frame_.ny - 1}; }
 
  private:

@@ -35,6 +35,7 @@ class Rasteriser {
         tested_(out.size(), kNoPrim) {}
 
   void primitive(uint32_t id, Coverage coverage) {
+    near_t_ = float_below(plane_.near_t(prims_.bounds(id)));
     bool full = false;
     const SampleRect rect = plane_.rect_of(prims_.bounds(id), &full);
     if (full) ++figures_.whole_grid;
@@ -50,10 +51,10 @@ class Rasteriser {
  private:
   std::size_t index(int x, int y) const { return std::size_t(y) * std::size_t(plane_.nx()) + std::size_t(x); }
 
-  void insert(std::size_t i, uint32_t id, float lo) {
+  void insert(std::size_t i, uint32_t id, float lo, bool fragment = true) {
     ItemSample& s = out_[i];
-    ++s.fragments;
-    ++figures_.fragments;
+    s.fragments += fragment;
+    figures_.fragments += fragment;
     if (id == s.best) {
       s.best_lo = std::min(s.best_lo, lo);
     } else if (lo < s.best_lo || (lo == s.best_lo && id < s.best)) {
@@ -73,6 +74,13 @@ class Rasteriser {
     const std::size_t i = index(x, y);
     if (tested_[i] == id) return;  // a polygon's triangles share samples near their edges
     tested_[i] = id;
+    if (near_t_ > out_[i].best_lo) {
+      // Behind the candidate (front-to-back order makes this common): the box's bound is a
+      // valid lower bound of this primitive's t here, and the kernel is not needed.
+      insert(i, id, near_t_, false);
+      ++figures_.depth_culled;
+      return;
+    }
     ++figures_.exact_tests;
     const Ray ray = plane_.frame().eye_ray(float(x), float(y));
     const PreparedRay r(ray);
@@ -150,14 +158,21 @@ class Rasteriser {
   std::vector<ItemSample>& out_;
   ItemBufferFigures& figures_;
   std::vector<uint32_t> tested_;  // last primitive given the exact test at each sample
+  float near_t_ = 0.0f;           // the current primitive's ImagePlane::near_t
 };
 
 }  // namespace
 
 ItemBuffer::ItemBuffer(const PrimitiveSet& prims, const CameraFrame& frame, Coverage coverage)
     : frame_(frame), samples_(std::size_t(std::max(frame.nx, 0)) * std::size_t(std::max(frame.ny, 0))) {
+  // Front to back (by the nearest possible t, then id), so that hidden primitives mostly skip
+  // their exact tests; the order changes no answer, only how many rays fall back.
+  const ImagePlane plane(frame);
+  std::vector<std::pair<double, uint32_t>> order(prims.size());
+  for (uint32_t id = 0; id < prims.size(); ++id) order[id] = {plane.near_t(prims.bounds(id)), id};
+  std::sort(order.begin(), order.end());
   Rasteriser r(prims, frame, samples_, figures_);
-  for (uint32_t id = 0; id < prims.size(); ++id) r.primitive(id, coverage);
+  for (const auto& [near, id] : order) r.primitive(id, coverage);
 }
 
 }  // namespace cb

@@ -29,6 +29,7 @@ struct ItemSample {
 struct ItemBufferFigures {
   uint64_t fragments = 0;     // all fragments written
   uint64_t exact_tests = 0;   // ray/primitive tests done while rasterising (band, spheres, cones)
+  uint64_t depth_culled = 0; // exact tests skipped: the box lies behind the sample's candidate
   uint64_t whole_grid = 0;    // primitives too close to the eye to be bounded: tested everywhere
   uint64_t kernel_prims = 0;  // triangles/polygons rasterised by exact tests (near plane, grazing)
 };

@@ -78,6 +78,7 @@ class ZBufferStrategy final : public Strategy {
                             {"bytes", buffer_bytes},
                             {"fragments", f.fragments},
                             {"exact_tests", f.exact_tests},
+                            {"depth_culled", f.depth_culled},
                             {"whole_grid_primitives", f.whole_grid},
                             {"exactly_tested_planar_primitives", f.kernel_prims}};
     }

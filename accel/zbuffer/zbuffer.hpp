@@ -11,7 +11,9 @@
 //     A primitive too close to the eye for the clip to be proven is tested at every sample.
 //  2. Every fragment's depth is a lower bound of the kernel's t on that ray: the kernel's exact
 //     t where the exact test settled the sample (edge bands, grazing samples, near-plane
-//     triangles, spheres, cones), else the plane depth minus kDepthRel·R, rounded down.
+//     triangles, spheres, cones), else the plane depth minus kDepthRel·R, rounded down; or,
+//     where the primitive's box lies behind the sample's candidate so far, the box's nearest
+//     depth minus the margin (ImagePlane::near_t), with no exact test at all.
 //  3. A query runs PrimitiveSet::intersect on the candidate with the very ray brute force sees
 //     (the query checks it is bit-identical to the grid's eye ray) and accepts the hit only if
 //     its t is strictly below the bound of every other fragment there. Then every other

@@ -82,7 +82,10 @@ TEST(ZBuffer, EyeRaysResolvedByTheBufferAndCountersAddUp) {
   }
   // Every sample's fragments are reported once, by the query of its eye ray.
   EXPECT_EQ(c[Counter::fragment], info["item_buffer"]["fragments"].get<uint64_t>());
-  EXPECT_GT(c[Counter::fragment], 64u * 64u / 2);
+  EXPECT_GE(c[Counter::fragment], r.hits);  // a hit sample holds at least its candidate
+  // The small quad is rasterised first (front to back): the big one's exact tests behind it
+  // are culled by depth.
+  EXPECT_GT(info["item_buffer"]["depth_culled"].get<uint64_t>(), 0u);
 }
 
 TEST(ZBuffer, InterpenetratingAndDuplicatePrimitives) {

@@ -46,7 +46,8 @@ TEST(ZBufferParity, CameraInsideTheScene) {
   // entirely behind the camera, some enclose it.
   for (uint32_t seed : {6u, 7u}) {
     Scene s = random_scene(seed, 250);
-    for (const float hither : {1e-3f, 0.2f, 0.6f}) {
+    // 1e-6: too near for the clip to be proven, primitives around the eye cover the whole grid.
+    for (const float hither : {1e-6f, 1e-3f, 0.2f, 0.6f}) {
       s.camera.from = {0.1f, -0.05f, 0.2f};
       s.camera.at = {0.9f, 0.3f, -0.4f};
       s.camera.up = {0.0f, 1.0f, 0.0f};
