@@ -26,6 +26,11 @@ float float_below(double x) {
   if (double(f) > x) f = std::nextafter(f, -kInf);
   return f;
 }
+float float_above(double x) {
+  float f = float(x);
+  if (double(f) < x) f = std::nextafter(f, kInf);
+  return f;
+}
 
 class Rasteriser {
  public:
@@ -51,18 +56,21 @@ class Rasteriser {
  private:
   std::size_t index(int x, int y) const { return std::size_t(y) * std::size_t(plane_.nx()) + std::size_t(x); }
 
-  void insert(std::size_t i, uint32_t id, float lo, bool fragment = true) {
+  // A fragment of `id` whose t, if the kernel hits, lies in [lo, hi].
+  void insert(std::size_t i, uint32_t id, float lo, float hi, bool fragment = true) {
     ItemSample& s = out_[i];
     s.fragments += fragment;
     figures_.fragments += fragment;
     if (id == s.best) {
       s.best_lo = std::min(s.best_lo, lo);
+      s.best_hi = std::max(s.best_hi, hi);
     } else if (lo < s.best_lo || (lo == s.best_lo && id < s.best)) {
       // The old candidate joins the others. (If `id` itself had lost here before, its bound
       // stays among the others too: only more conservative.)
       s.other_lo = std::min(s.other_lo, s.best_lo);
       s.best = id;
       s.best_lo = lo;
+      s.best_hi = hi;
     } else {
       s.other_lo = std::min(s.other_lo, lo);
     }
@@ -74,10 +82,11 @@ class Rasteriser {
     const std::size_t i = index(x, y);
     if (tested_[i] == id) return;  // a polygon's triangles share samples near their edges
     tested_[i] = id;
-    if (near_t_ > out_[i].best_lo) {
+    if (near_t_ > out_[i].best_hi) {
       // Behind the candidate (front-to-back order makes this common): the box's bound is a
-      // valid lower bound of this primitive's t here, and the kernel is not needed.
-      insert(i, id, near_t_, false);
+      // valid lower bound of this primitive's t here, above the candidate's, so the kernel
+      // could change nothing.
+      insert(i, id, near_t_, kInf, false);
       ++figures_.depth_culled;
       return;
     }
@@ -87,7 +96,7 @@ class Rasteriser {
     Hit h;
     h.t = ray.tmax;
     NoStats none;
-    if (prims_.intersect(id, r, h, none)) insert(i, id, h.t);
+    if (prims_.intersect(id, r, h, none)) insert(i, id, h.t, h.t);
   }
 
   // Scan conversion of a triangle or polygon; false when it cannot be bounded this way (a
@@ -140,7 +149,9 @@ class Rasteriser {
             exact_test(id, x, y);  // grazing: the plane depth says too little about the kernel's t
             continue;
           }
-          insert(index(x, y), id, float_below(nd0 / nd - kDepthRel * reach));
+          const double t = nd0 / nd;
+          insert(index(x, y), id, float_below(t - kDepthRel * reach),
+                 float_above(t + kDepthRel * reach));
         }
     }
     return true;

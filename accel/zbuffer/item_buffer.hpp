@@ -22,6 +22,7 @@ Coverage coverage_from(const std::string& name);  // throws UsageError
 struct ItemSample {
   uint32_t best = kNoPrim;  // candidate: no primitive can be hit here when kNoPrim
   float best_lo = kInf;     // its depth lower bound (its exact t when an exact test found it)
+  float best_hi = kInf;     // and upper bound, should it be hit (rasterising uses it to cull)
   float other_lo = kInf;    // lower bound on the eye-ray t of every other primitive
   uint32_t fragments = 0;   // fragments rasterised into this sample
 };
