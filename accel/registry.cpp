@@ -5,6 +5,7 @@
 #include "grid/grid.hpp"
 #include "hybrid/hybrid.hpp"
 #include "octree/octree.hpp"
+#include "zbuffer/zbuffer.hpp"
 #ifdef CB_HAVE_EMBREE
 #include "embree/embree_strategy.hpp"
 #endif
@@ -20,6 +21,7 @@ const std::vector<StrategyEntry>& strategy_registry() {
       grid_entry(),
       octree_entry(),
       hybrid_entry(),
+      zbuffer_entry(),
 #ifdef CB_HAVE_EMBREE
       embree_entry(),
 #endif
