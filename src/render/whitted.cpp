@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/direct_light.hpp"
 #include "render/spawn.hpp"
 
 namespace cb {
@@ -28,9 +29,7 @@ WhittedIntegrator::WhittedIntegrator(const Scene& scene, const SurfaceGeometry& 
       max_depth_(settings.spd ? 5 : settings.max_depth),
       cutoff_(settings.spd ? 0.0f : settings.cutoff),
       lights_(scene.lights),
-      ambient_(scene.ambient),
-      // A shadow ray crosses each primitive at most twice (spheres, cones) before the light.
-      max_shadow_segments_(2 * uint64_t(scene.primitive_count()) + 1) {
+      ambient_(scene.ambient) {
   if (spd_ && !lights_.empty()) {
     // SPD's suggested relative intensity for each of the L lights and for the ambient term.
     const float n = float(lights_.size());
@@ -75,24 +74,6 @@ bool WhittedIntegrator::spawn_allowed(Path path, float k) const {
   return spd_ || !(path.weight * k < cutoff_);
 }
 
-float WhittedIntegrator::light_visibility(const SurfacePoint& s, const PointLight& light,
-                                          Counters& counters) const {
-  Ray ray = spawn_ray_to(s, light.position);
-  ++counters[Counter::shadow];
-  if (!plan_.transmissive_shadows) return occluded(ray, counters) ? 0.0f : 1.0f;
-  // Through transmissive blockers: each segment up to the next blocker is one shadow ray.
-  float visibility = 1.0f;
-  for (uint64_t segment = 1;; ++segment) {
-    Hit hit;
-    if (!intersect(ray, hit, counters)) return visibility;
-    const float kt = scene_.materials[scene_.material_of(hit.prim)].kt;
-    if (!(kt > 0.0f) || segment >= max_shadow_segments_) return 0.0f;
-    visibility *= kt;
-    ray = spawn_ray_to(surfaces_.at(ray, hit), light.position);
-    ++counters[Counter::shadow];
-  }
-}
-
 Vec3 WhittedIntegrator::shade(const Ray& ray, const Hit& hit, Path path,
                               Counters& counters) const {
   const SurfacePoint s = surfaces_.at(ray, hit);
@@ -102,20 +83,9 @@ Vec3 WhittedIntegrator::shade(const Ray& ray, const Hit& hit, Path path,
   const Vec3 v = -d;
 
   Vec3 color = m.ka * ambient_ * m.color;
-  for (const PointLight& light : lights_) {
-    Vec3 l = light.position - s.p;
-    const float dist = glm::length(l);
-    if (!(dist > 0.0f)) continue;
-    l /= dist;
-    const float n_dot_l = glm::dot(n, l);
-    if (!(n_dot_l > 0.0f)) continue;  // no shadow ray where the normal faces away
-    const float visibility = plan_.shadow ? light_visibility(s, light, counters) : 1.0f;
-    if (visibility == 0.0f) continue;
-    const Vec3 r = 2.0f * n_dot_l * n - l;
-    const float r_dot_v = std::max(0.0f, glm::dot(r, v));
-    const float highlight = m.ks > 0.0f ? m.ks * std::pow(r_dot_v, m.shine) : 0.0f;
-    color += visibility * light.f_att(dist) * light.color * (m.kd * m.color * n_dot_l + highlight);
-  }
+  const ShadowContext shadows{scene_, surfaces_, Tracer{strategy_, count_},
+                              plan_.transmissive_shadows};
+  add_point_lights(shadows, lights_, plan_.shadow, s, m, v, color, counters);
 
   if (!m.raytrace) return color;  // selective ray tracing: local illumination only
 

@@ -45,8 +45,6 @@ class WhittedIntegrator {
 
   Vec3 trace(const Ray& ray, Counter kind, Path path, Counters& counters) const;
   Vec3 shade(const Ray& ray, const Hit& hit, Path path, Counters& counters) const;
-  // S_i: 1 = unblocked, 0 = an opaque blocker, the product of kt over transmissive blockers.
-  float light_visibility(const SurfacePoint& s, const PointLight& light, Counters& counters) const;
   // Whether a child ray of coefficient `k` is worth tracing (max depth, adaptive cutoff).
   bool spawn_allowed(Path path, float k) const;
 
@@ -59,7 +57,6 @@ class WhittedIntegrator {
   float cutoff_;
   std::vector<PointLight> lights_;  // with the SPD intensities applied
   Vec3 ambient_;
-  uint64_t max_shadow_segments_;
 };
 
 // Mirror direction of `d` about unit normal `n`.
