@@ -1,9 +1,12 @@
 // `cullbench render SCENE [--accel NAME] [--param k=v ...] [--res W H] [--spd] [--max-depth N]
 // [--cutoff X] [--threads N] [-o image.png] [--stats stats.json] [--depth F] [--prim-id F]
-// [--heat F] [--no-count]`: one render, its counts printed and optionally saved.
+// [--heat F] [--no-count] [--integrator whitted|distributed|path] [--spp N] [--light-samples N]
+// [--uniform] [--disable EFFECT ...] [--reference IMAGE]`: one render, its counts printed and
+// optionally saved; with a reference image, its error against it too.
 #include <chrono>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include <tbb/global_control.h>
 #include <tbb/info.h>
@@ -13,6 +16,7 @@
 #include "io/atomic_write.hpp"
 #include "io/scene_io.hpp"
 #include "registry.hpp"
+#include "render/image_error.hpp"
 #include "render/render.hpp"
 #include "run_stats.hpp"
 
@@ -20,8 +24,11 @@ namespace cb {
 
 CommandRunner setup_render(CLI::App& sub) {
   struct Options {
-    std::string scene, accel = "bvh", output, stats, depth, prim_id, heat;
-    std::vector<std::string> params;
+    std::string scene, accel = "bvh", output, stats, depth, prim_id, heat, reference;
+    std::string integrator = "whitted";
+    std::vector<std::string> params, disabled;
+    int spp = 1, light_samples = 0, map_width = 128;
+    bool uniform = false;
     std::vector<int> res;
     bool spd = false, no_count = false;
     int max_depth = 5, threads = 0;
@@ -43,6 +50,17 @@ CommandRunner setup_render(CLI::App& sub) {
   sub.add_option("--prim-id", o->prim_id, "write the primitive-id image");
   sub.add_option("--heat", o->heat, "write the per-pixel intersection-test heat map");
   sub.add_flag("--no-count", o->no_count, "time the non-counting variant (no test counts)");
+  sub.add_option("--integrator", o->integrator, "whitted, distributed or path")
+      ->check(CLI::IsMember({"whitted", "distributed", "path"}));
+  sub.add_option("--spp", o->spp, "samples per pixel (stratified; 1 = the pixel centre)");
+  sub.add_option("--light-samples", o->light_samples,
+                 "samples per area light and hit (0 = each light's own)");
+  sub.add_flag("--uniform", o->uniform, "sample lobes uniformly on the hemisphere (no importance)");
+  sub.add_option("--disable", o->disabled,
+                 "switch an effect off: area_light, glossy, depth_of_field, environment_map, "
+                 "reflection_map, diffuse (repeatable)");
+  sub.add_option("--reflection-map-width", o->map_width, "width of baked reflection maps");
+  sub.add_option("--reference", o->reference, "reference image: report the error against it");
   return [o] {
     using Clock = std::chrono::steady_clock;
     nlohmann::json params = nlohmann::json::object();
@@ -65,6 +83,16 @@ CommandRunner setup_render(CLI::App& sub) {
     s.depth_image = !o->depth.empty();
     s.prim_image = !o->prim_id.empty();
     s.heat_image = !o->heat.empty();
+    s.integrator = o->integrator == "path"          ? IntegratorKind::path
+                   : o->integrator == "distributed" ? IntegratorKind::distributed
+                                                    : IntegratorKind::whitted;
+    s.spp = o->spp;
+    s.light_samples = o->light_samples;
+    s.uniform_lobes = o->uniform;
+    s.disabled = o->disabled;
+    s.reflection_map_width = o->map_width;
+    std::optional<Image> reference;
+    if (!o->reference.empty()) reference = read_image(o->reference);  // fail before rendering
     if (s.threads < 0) throw UsageError("--threads must be >= 0");
     std::unique_ptr<tbb::global_control> limit;
     if (s.threads > 0)
@@ -94,7 +122,19 @@ CommandRunner setup_render(CLI::App& sub) {
     if (r.depth) write_image(*r.depth, o->depth);
     if (r.prim_id) write_image(*r.prim_id, o->prim_id);
     if (r.heat) write_image(*r.heat, o->heat);
-    if (!o->stats.empty()) write_file_atomically(o->stats, to_json(stats).dump(2) + "\n");
+    nlohmann::json j = to_json(stats);
+    j["integrator"] = o->integrator;
+    j["spp"] = s.spp;
+    j["light_samples"] = s.light_samples;
+    j["uniform_lobes"] = s.uniform_lobes;
+    j["disabled"] = s.disabled;
+    if (reference) {
+      const ImageError e = image_error(r.image, *reference);
+      j["error"] = to_json(e);
+      std::cout << "error: rmse " << e.rmse << ", rel_mse " << e.rel_mse << ", psnr " << e.psnr
+                << " dB, worst " << e.worst << " at (" << e.worst_x << ", " << e.worst_y << ")\n";
+    }
+    if (!o->stats.empty()) write_file_atomically(o->stats, j.dump(2) + "\n");
     print_summary(std::cout, stats);
     return 0;
   };

@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/error.hpp"
+
 namespace cb {
 
 namespace {
@@ -58,9 +60,9 @@ std::string traced_reason(const MaterialCount& c, const std::string& what) {
   return s;
 }
 
-std::string not_rendered(std::size_t n, const char* one, const char* many) {
-  if (n == 0) return std::string("scene has no ") + many;
-  return "not rendered yet (scene has " + plural(n, one, many) + ")";
+// "2 area lights" / "scene has no area lights".
+std::string has(std::size_t n, const char* one, const char* many) {
+  return n == 0 ? std::string("scene has no ") + many : plural(n, one, many);
 }
 
 }  // namespace
@@ -106,27 +108,76 @@ EffectsPlan plan_effects(const Scene& scene, bool spd_mode) {
                                          (p.transmissive_shadows ? ": shadow rays pass through them"
                                                                  : ": shadow rays use any-hit"));
 
+  const std::size_t areas = scene.area_lights.size();
+  p.area_light = areas > 0;
+  p.reasons.emplace_back("area_light", has(areas, "area light", "area lights"));
+
+  // A lobe matters only where its ray is traced (raytrace on; ks or kt > 0 then implies the
+  // reflection or refraction ray).
+  const MaterialCount glossy = count_materials(scene, used, [](const Material& m) {
+    return (m.ks > 0.0f && m.glossy_exponent > 0.0f) ||
+           (m.kt > 0.0f && m.translucency_exponent > 0.0f);
+  });
+  p.glossy = glossy.traced > 0;
+  p.reasons.emplace_back("glossy",
+                         traced_reason(glossy, "a glossy (ks) or translucent (kt) lobe exponent"));
+
+  p.depth_of_field = scene.camera.aperture > 0.0f;
+  p.reasons.emplace_back("depth_of_field", p.depth_of_field ? "camera aperture > 0"
+                                                            : "pinhole camera (aperture 0)");
+
   std::size_t moving = 0;
   for (const Motion& m : scene.motions)
     if (m.velocity != Vec3(0.0f)) ++moving;
-  const MaterialCount glossy = count_materials(scene, used, [](const Material& m) {
-    return m.glossy_exponent > 0.0f || m.translucency_exponent > 0.0f;
-  });
-  p.reasons.emplace_back("area_light", not_rendered(scene.area_lights.size(), "area light",
-                                                    "area lights"));
-  p.reasons.emplace_back("glossy", glossy.matching() == 0
-                                       ? std::string("scene has no glossy or translucent materials")
-                                       : not_rendered(glossy.matching(), "glossy material",
-                                                      "glossy materials"));
-  p.reasons.emplace_back("depth_of_field", scene.camera.aperture > 0.0f
-                                               ? "not rendered yet (camera aperture > 0)"
-                                               : "pinhole camera (aperture 0)");
-  p.reasons.emplace_back("motion_blur", not_rendered(moving, "moving primitive",
-                                                     "moving primitives"));
-  p.reasons.emplace_back("environment_map", scene.environment_map.empty()
-                                                ? "scene has no environment map"
-                                                : "not rendered yet (scene has one)");
+  p.reasons.emplace_back("motion_blur", moving == 0 ? std::string("scene has no moving primitives")
+                                                    : "not rendered yet (scene has " +
+                                                          plural(moving, "moving primitive",
+                                                                 "moving primitives") + ")");
+
+  p.environment_map = !scene.environment_map.empty();
+  p.reasons.emplace_back("environment_map", p.environment_map
+                                                ? "scene has one: " + scene.environment_map
+                                                : "scene has no environment map");
+
+  const MaterialCount mapped = count_materials(
+      scene, used, [](const Material& m) { return m.ks > 0.0f && !m.reflection_map.empty(); });
+  p.reflection_map = mapped.traced > 0;
+  p.reasons.emplace_back("reflection_map", traced_reason(mapped, "ks > 0 and a reflection map"));
+
+  const MaterialCount matte = count_materials(
+      scene, used, [](const Material& m) { return m.kd > 0.0f && max_component(m.color) > 0.0f; });
+  p.diffuse = matte.matching() > 0;
+  p.reasons.emplace_back("diffuse", material_reason(matte.matching(), matte, "kd > 0") +
+                                        (p.diffuse ? " (interreflection: path integrator)" : ""));
   return p;
+}
+
+const std::vector<std::string>& effect_names() {
+  static const std::vector<std::string> names = {
+      "shadow", "reflection", "refraction", "transmissive_shadows", "area_light", "glossy",
+      "depth_of_field", "motion_blur", "environment_map", "reflection_map", "diffuse"};
+  return names;
+}
+
+void disable_effects(EffectsPlan& plan, const std::vector<std::string>& names) {
+  const std::pair<const char*, bool*> switchable[] = {
+      {"area_light", &plan.area_light},         {"glossy", &plan.glossy},
+      {"depth_of_field", &plan.depth_of_field}, {"environment_map", &plan.environment_map},
+      {"reflection_map", &plan.reflection_map}, {"diffuse", &plan.diffuse},
+  };
+  for (const std::string& name : names) {
+    bool* flag = nullptr;
+    for (const auto& [n, f] : switchable)
+      if (name == n) flag = f;
+    if (!flag)
+      throw UsageError("cannot switch off effect '" + name +
+                       "' (one of area_light, glossy, depth_of_field, environment_map, "
+                       "reflection_map, diffuse)");
+    if (!*flag) continue;
+    *flag = false;
+    for (auto& [n, why] : plan.reasons)
+      if (n == name) why = "switched off (" + why + ")";
+  }
 }
 
 nlohmann::json to_json(const EffectsPlan& plan) {
@@ -140,6 +191,8 @@ nlohmann::json to_json(const EffectsPlan& plan) {
       {"depth_of_field", plan.depth_of_field},
       {"motion_blur", plan.motion_blur},
       {"environment_map", plan.environment_map},
+      {"reflection_map", plan.reflection_map},
+      {"diffuse", plan.diffuse},
   };
   nlohmann::json j = nlohmann::json::object();
   for (const auto& [name, on] : flags) j[name] = {{"enabled", on}, {"reason", plan.reason(name)}};

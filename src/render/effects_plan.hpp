@@ -18,9 +18,14 @@ struct EffectsPlan {
   bool reflection = false;            // mirror-reflection rays
   bool refraction = false;            // Snell refraction rays
   bool transmissive_shadows = false;  // shadow rays continue through kt > 0 blockers
-  // Effects of the distributed ray tracer (issue 8); not rendered yet, so always false.
-  bool area_light = false, glossy = false, depth_of_field = false, motion_blur = false,
-       environment_map = false;
+  // Effects of the Monte Carlo integrators (distributed, path); Whitted renders none of them.
+  bool area_light = false;       // soft shadows: stratified samples of area lights
+  bool glossy = false;           // Phong-lobe sampling about the mirror / refraction direction
+  bool depth_of_field = false;   // thin-lens camera
+  bool motion_blur = false;      // not rendered yet: always false
+  bool environment_map = false;  // rays leaving the scene look up the environment
+  bool reflection_map = false;   // mirror rays replaced by reflection-map lookups
+  bool diffuse = false;          // diffuse interreflection (path integrator only)
   // effect name -> why it is on or off, in the order above.
   std::vector<std::pair<std::string, std::string>> reasons;
 
@@ -28,6 +33,13 @@ struct EffectsPlan {
 };
 
 EffectsPlan plan_effects(const Scene& scene, bool spd_mode);
+
+// Every effect name, in the order of the reasons.
+const std::vector<std::string>& effect_names();
+
+// Switches the named effects off (the reason says so): the ablation experiments. Only effects
+// that the Monte Carlo integrators add can be switched off; anything else is a UsageError.
+void disable_effects(EffectsPlan& plan, const std::vector<std::string>& names);
 
 // {"shadow": {"enabled": true, "reason": "3 lights"}, ...}: every effect, on or off.
 nlohmann::json to_json(const EffectsPlan& plan);

@@ -5,6 +5,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <system_error>
 
@@ -65,6 +66,26 @@ void write_image(const Image& image, const std::filesystem::path& path) {
     std::filesystem::remove(tmp, ec);
     fail(path, "cannot rename into place: " + why);
   }
+}
+
+Image read_image(const std::filesystem::path& path) {
+  auto in = OIIO::ImageInput::open(path.string());
+  if (!in) throw InputError(path.string() + ": cannot read image: " + OIIO::geterror());
+  const OIIO::ImageSpec spec = in->spec();
+  const int channels = spec.nchannels;
+  if (spec.width <= 0 || spec.height <= 0 || channels < 1)
+    throw InputError(path.string() + ": image has no pixels");
+  std::vector<float> data(std::size_t(spec.width) * std::size_t(spec.height) * std::size_t(channels));
+  if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, data.data()))
+    throw InputError(path.string() + ": cannot read image: " + in->geterror());
+  Image img(spec.width, spec.height);
+  for (std::size_t i = 0; i < img.pixels.size(); ++i)
+    for (int c = 0; c < 3; ++c) {
+      const float v = data[i * std::size_t(channels) + std::size_t(std::min(c, channels - 1))];
+      if (!std::isfinite(v)) throw InputError(path.string() + ": image has a NaN or infinite pixel");
+      img.pixels[i][c] = v;
+    }
+  return img;
 }
 
 }  // namespace cb

@@ -1,4 +1,4 @@
-// A linear-RGB float image and its writer (OpenImageIO, format by extension). Single-valued
+// A linear-RGB float image, its writer (OpenImageIO, format by extension) and its reader. Single-valued
 // outputs (depth, primitive id, heat) are stored grey, the value in all three channels.
 #pragma once
 
@@ -27,5 +27,9 @@ struct Image {
 // get 8 bits, clamped to [0, 1], no transfer curve (the values are written as computed).
 // An unknown extension or an unwritable path throws InputError naming the path.
 void write_image(const Image& image, const std::filesystem::path& path);
+
+// Reads any image OpenImageIO reads, as float linear RGB (grey images fill all three channels).
+// A missing or unreadable file, or a NaN / infinite pixel, throws InputError naming the path.
+Image read_image(const std::filesystem::path& path);
 
 }  // namespace cb

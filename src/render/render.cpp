@@ -10,7 +10,10 @@
 
 #include "core/error.hpp"
 #include "core/progress.hpp"
+#include "render/camera_sample.hpp"
+#include "render/distributed.hpp"
 #include "render/effects_plan.hpp"
+#include "render/path.hpp"
 #include "render/surface.hpp"
 #include "render/whitted.hpp"
 
@@ -30,7 +33,21 @@ void check_settings(const RenderSettings& s) {
   if (s.threads < 0) throw UsageError("render: threads must not be negative");
   if (s.heat_image && !s.count)
     throw UsageError("render: the heat map needs the counting variant (count = true)");
+  if (s.spp < 1) throw UsageError("render: spp must be at least 1");
+  if (s.light_samples < 0) throw UsageError("render: light_samples must not be negative");
+  if (s.reflection_map_width < 2) throw UsageError("render: reflection_map_width must be >= 2");
+  if (s.spd && (s.integrator != IntegratorKind::whitted || s.spp != 1))
+    throw UsageError("render: SPD mode is Whitted with one ray per pixel corner");
 }
+
+// Whitted through the same pixel samples as the others (one sample: the pixel centre).
+struct WhittedSampler {
+  const WhittedIntegrator& integrator;
+  const Camera& camera;
+  EyeSample trace_eye(const CameraFrame& frame, const PixelSample& ps, Counters& c) const {
+    return integrator.trace_eye(camera_ray(frame, camera, false, ps), c);
+  }
+};
 
 // The sample grid: pixel centres, or in SPD mode the (W+1)×(H+1) pixel corners.
 struct Samples {
@@ -68,22 +85,12 @@ Image grey(int w, int h, const Samples& s, const std::vector<float>& values, boo
   return img;
 }
 
-}  // namespace
-
-RenderResult render(const Scene& scene, const Strategy& strategy, const RenderSettings& settings) {
-  check_settings(settings);
-  const auto start = std::chrono::steady_clock::now();
-  int width = settings.width, height = settings.height;
-  if (width == 0) {
-    width = settings.spd ? 512 : scene.camera.width;
-    height = settings.spd ? 512 : scene.camera.height;
-  }
-  if (width <= 0 || height <= 0) throw UsageError("render: the camera has no pixels");
-
-  const EffectsPlan plan = plan_effects(scene, settings.spd);
-  const SurfaceGeometry surfaces(scene);
-  const WhittedIntegrator integrator(scene, surfaces, strategy, plan, settings);
+// The tile loop, the same for every integrator: `integrator.trace_eye(frame, ps, counters)`.
+template <class Integrator>
+RenderResult render_with(const Integrator& integrator, const RenderSettings& settings, int width,
+                         int height, const Scene& scene) {
   const bool want_t = settings.depth_image || settings.prim_image;
+  const uint32_t spp = uint32_t(settings.spp);
 
   Samples s;
   s.nx = settings.spd ? width + 1 : width;
@@ -105,11 +112,16 @@ RenderResult render(const Scene& scene, const Strategy& strategy, const RenderSe
     const int x1 = std::min(x0 + kTile, s.nx), y1 = std::min(y0 + kTile, s.ny);
     for (int y = y0; y < y1; ++y)
       for (int x = x0; x < x1; ++x) {
-        Counters sample;  // per sample, for the heat map; then added to the thread's totals
-        const EyeSample e = integrator.trace_eye(frame.eye_ray(float(x), float(y)), sample);
+        Counters sample;  // per pixel, for the heat map; then added to the thread's totals
         const std::size_t i = s.index(x, y);
-        s.color[i] = sanitize(e.color, local.nonfinite);
-        if (want_t) s.t[i] = e.t, s.prim[i] = e.prim;
+        Vec3 sum(0.0f);
+        for (uint32_t k = 0; k < spp; ++k) {
+          const PixelSample ps{x, y, uint32_t(i), k, spp};
+          const EyeSample e = integrator.trace_eye(frame, ps, sample);
+          sum += sanitize(e.color, local.nonfinite);
+          if (want_t && k == 0) s.t[i] = e.t, s.prim[i] = e.prim;
+        }
+        s.color[i] = sum / float(spp);
         if (settings.heat_image) s.tests[i] = float(sample.prim_tests() + sample.bound_tests());
         local.counters += sample;
       }
@@ -141,6 +153,44 @@ RenderResult render(const Scene& scene, const Strategy& strategy, const RenderSe
     result.prim_id = grey(width, height, s, ids, settings.spd, false);
   }
   if (settings.heat_image) result.heat = grey(width, height, s, s.tests, settings.spd, true);
+  return result;
+}
+
+}  // namespace
+
+RenderResult render(const Scene& scene, const Strategy& strategy, const RenderSettings& settings) {
+  check_settings(settings);
+  const auto start = std::chrono::steady_clock::now();
+  int width = settings.width, height = settings.height;
+  if (width == 0) {
+    width = settings.spd ? 512 : scene.camera.width;
+    height = settings.spd ? 512 : scene.camera.height;
+  }
+  if (width <= 0 || height <= 0) throw UsageError("render: the camera has no pixels");
+
+  EffectsPlan plan = plan_effects(scene, settings.spd);
+  disable_effects(plan, settings.disabled);
+  const SurfaceGeometry surfaces(scene);
+  RenderResult result;
+  switch (settings.integrator) {
+    case IntegratorKind::whitted: {
+      const WhittedIntegrator whitted(scene, surfaces, strategy, plan, settings);
+      result = render_with(WhittedSampler{whitted, scene.camera}, settings, width, height, scene);
+      break;
+    }
+    case IntegratorKind::distributed: {
+      const DistributedIntegrator integrator(scene, surfaces, strategy, plan, settings);
+      result = render_with(integrator, settings, width, height, scene);
+      result.counters += integrator.setup_counters();
+      break;
+    }
+    case IntegratorKind::path: {
+      const PathIntegrator integrator(scene, surfaces, strategy, plan, settings);
+      result = render_with(integrator, settings, width, height, scene);
+      result.counters += integrator.setup_counters();
+      break;
+    }
+  }
   result.render_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return result;

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/error.hpp"
 #include "test_scenes.hpp"
 
 namespace cb {
@@ -86,20 +87,52 @@ TEST(EffectsPlan, UnusedMaterialsDoNotCount) {
   EXPECT_EQ(p.reason("refraction"), "no material has kt > 0 (1 unused material ignored)");
 }
 
-TEST(EffectsPlan, LaterEffectsAreOffAndSayWhy) {
+TEST(EffectsPlan, MonteCarloEffectsFollowTheScene) {
   Scene s = spheres_with({test::diffuse(Vec3(1.0f))});
+  EXPECT_FALSE(plan_effects(s, false).area_light || plan_effects(s, false).glossy);
+  EXPECT_EQ(plan_effects(s, false).reason("area_light"), "scene has no area lights");
+  EXPECT_EQ(plan_effects(s, false).reason("depth_of_field"), "pinhole camera (aperture 0)");
   s.area_lights.resize(2);
   s.camera.aperture = 0.1f;
   s.environment_map = "sky.exr";
   s.motions.push_back({0, Vec3(1, 0, 0)});
   const EffectsPlan p = plan_effects(s, false);
-  EXPECT_FALSE(p.area_light || p.glossy || p.depth_of_field || p.motion_blur || p.environment_map);
-  EXPECT_EQ(p.reason("area_light"), "not rendered yet (scene has 2 area lights)");
+  EXPECT_TRUE(p.area_light && p.depth_of_field && p.environment_map && p.diffuse);
+  EXPECT_FALSE(p.motion_blur);
+  EXPECT_EQ(p.reason("area_light"), "2 area lights");
   EXPECT_EQ(p.reason("motion_blur"), "not rendered yet (scene has 1 moving primitive)");
-  EXPECT_NE(p.reason("depth_of_field").find("not rendered yet"), std::string::npos);
-  EXPECT_NE(p.reason("environment_map").find("not rendered yet"), std::string::npos);
-  EXPECT_EQ(plan_effects(Scene{}, false).reason("glossy"),
-            "scene has no glossy or translucent materials");
+  EXPECT_EQ(p.reason("depth_of_field"), "camera aperture > 0");
+  EXPECT_EQ(p.reason("environment_map"), "scene has one: sky.exr");
+}
+
+TEST(EffectsPlan, GlossyAndReflectionMapsOnlyWhereTheirRayIsTraced) {
+  Material brushed = test::mirror(0.5f);
+  brushed.glossy_exponent = 20.0f;
+  Material frosted = test::glass(0.8f, 1.5f);
+  frosted.translucency_exponent = 50.0f;
+  Material mapped = test::mirror(0.5f);
+  mapped.reflection_map = "baked";
+  Material lobe_without_ks = test::diffuse(Vec3(1.0f));
+  lobe_without_ks.glossy_exponent = 20.0f;  // no reflection to make glossy
+  const EffectsPlan p = plan_effects(spheres_with({brushed, frosted, mapped, lobe_without_ks}), false);
+  EXPECT_TRUE(p.glossy && p.reflection_map);
+  EXPECT_NE(p.reason("glossy").find("2 of 4 materials"), std::string::npos) << p.reason("glossy");
+  EXPECT_NE(p.reason("reflection_map").find("1 of 4"), std::string::npos);
+  brushed.raytrace = false;
+  const EffectsPlan q = plan_effects(spheres_with({brushed}), false);
+  EXPECT_FALSE(q.glossy);
+  EXPECT_NE(q.reason("glossy").find("1 more with raytrace off"), std::string::npos);
+}
+
+TEST(EffectsPlan, DisablingSaysSoAndRejectsUnknownNames) {
+  Scene s = spheres_with({test::diffuse(Vec3(1.0f))});
+  s.area_lights.resize(1);
+  EffectsPlan p = plan_effects(s, false);
+  disable_effects(p, {"area_light", "glossy"});
+  EXPECT_FALSE(p.area_light);
+  EXPECT_EQ(p.reason("area_light"), "switched off (1 area light)");
+  EXPECT_THROW(disable_effects(p, {"shadow"}), UsageError);
+  EXPECT_THROW(disable_effects(p, {"sparkle"}), UsageError);
 }
 
 TEST(EffectsPlan, JsonHoldsEveryEffectWithReason) {
@@ -108,7 +141,7 @@ TEST(EffectsPlan, JsonHoldsEveryEffectWithReason) {
   const nlohmann::json j = to_json(plan_effects(s, false));
   for (const char* name : {"shadow", "reflection", "refraction", "transmissive_shadows",
                            "area_light", "glossy", "depth_of_field", "motion_blur",
-                           "environment_map"}) {
+                           "environment_map", "reflection_map", "diffuse"}) {
     ASSERT_TRUE(j.contains(name)) << name;
     EXPECT_TRUE(j[name]["enabled"].is_boolean());
     EXPECT_FALSE(j[name]["reason"].get<std::string>().empty()) << name;

@@ -1,0 +1,129 @@
+// The distributed ray tracer: Whitted's shading with sampled lights, lobes, pixel and lens.
+#include "render/distributed.hpp"
+
+#include <algorithm>
+
+#include "render/sampling.hpp"
+#include "render/spawn.hpp"
+
+namespace cb {
+
+namespace {
+enum : uint32_t { kPurposeGlossy = 3, kPurposeTranslucent = 4 };
+}
+
+DistributedIntegrator::DistributedIntegrator(const Scene& scene, const SurfaceGeometry& surfaces,
+                                             const Strategy& strategy, const EffectsPlan& plan,
+                                             const RenderSettings& settings)
+    : scene_(scene),
+      surfaces_(surfaces),
+      plan_(plan),
+      tracer_{strategy, settings.count},
+      lighting_(scene, surfaces, tracer_, plan, settings),
+      max_depth_(settings.max_depth),
+      cutoff_(settings.cutoff),
+      uniform_(settings.uniform_lobes) {
+  // The map is seen from one point, through first hits only: local shading, no children.
+  const PixelSample bake_sample{};
+  lighting_.bake(
+      [&](const Ray& ray, const Hit& hit, uint32_t texel, Counters& c) {
+        PixelSample ps = bake_sample;
+        ps.pixel = texel;
+        return shade(ray, hit, Node{max_depth_, 1.0f, 1, &ps}, c);
+      },
+      setup_);
+}
+
+EyeSample DistributedIntegrator::trace_eye(const CameraFrame& frame, const PixelSample& ps,
+                                           Counters& counters) const {
+  EyeSample out;
+  const Ray ray = camera_ray(frame, scene_.camera, plan_.depth_of_field, ps);
+  ++counters[Counter::eye];
+  Hit hit;
+  if (!tracer_.intersect(ray, hit, counters)) {
+    out.color = lighting_.miss(ray.dir);
+    return out;
+  }
+  ++counters[Counter::eye_hit];
+  out.t = hit.t;
+  out.prim = hit.prim;
+  out.color = shade(ray, hit, Node{1, 1.0f, 1, &ps}, counters);
+  return out;
+}
+
+Vec3 DistributedIntegrator::trace(const Ray& ray, Counter kind, Node node,
+                                  Counters& counters) const {
+  ++counters[kind];
+  Hit hit;
+  if (!tracer_.intersect(ray, hit, counters)) return lighting_.miss(ray.dir);
+  return shade(ray, hit, node, counters);
+}
+
+bool DistributedIntegrator::spawn_allowed(Node node, float k) const {
+  return node.depth < max_depth_ && !(node.weight * k < cutoff_);
+}
+
+Vec2 DistributedIntegrator::sample_2d(Node node, uint32_t purpose) const {
+  const PixelSample& ps = *node.ps;
+  Rng rng(RngKey{ps.pixel, ps.index, node.id, purpose});
+  const Vec2 jitter(rng.uniform(), rng.uniform());
+  if (node.id != 1 || ps.count <= 1) return jitter;
+  return shuffled_stratum(ps.index, ps.count, uint32_t(mix64(uint64_t(ps.pixel) << 8 | purpose)),
+                          jitter);
+}
+
+Vec3 DistributedIntegrator::child(const SurfacePoint& s, Vec3 axis, Vec3 side, float exponent,
+                                  float k, Counter perfect, Node node, uint32_t which,
+                                  Counters& counters) const {
+  const Node next{node.depth + 1, node.weight * k, 2 * node.id + which, node.ps};
+  if (!(plan_.glossy && exponent > 0.0f))
+    return k * trace(spawn_ray(s, axis), perfect, next, counters);
+  const LobeSample lobe = sample_lobe(axis, side, exponent, uniform_,
+                                      sample_2d(node, which ? kPurposeTranslucent : kPurposeGlossy));
+  if (lobe.weight == 0.0f) return Vec3(0.0f);  // the lobe dips below the surface: absorbed
+  return (k * lobe.weight) * trace(spawn_ray(s, lobe.dir), Counter::glossy, next, counters);
+}
+
+Vec3 DistributedIntegrator::shade(const Ray& ray, const Hit& hit, Node node,
+                                  Counters& counters) const {
+  const SurfacePoint s = surfaces_.at(ray, hit);
+  const Material& m = scene_.materials[s.material];
+  const Vec3 d = glm::normalize(ray.dir);
+  const Vec3 n = s.ns;
+
+  Vec3 color = m.ka * scene_.ambient * m.color;
+  const LightStrata strata{1, node.id == 1 ? node.ps->count : 1u, node.ps->index};
+  lighting_.add_direct(s, m, -d, RngKey{node.ps->pixel, node.ps->index, node.id, 0}, strata,
+                       color, counters);
+  color += m.emission;
+  if (!m.raytrace) return color;
+
+  // Which children, as in Whitted (TIR folds the transmitted part into the mirror ray).
+  float reflect_k = m.ks;
+  bool reflect = plan_.reflection && m.ks > 0.0f;
+  Vec3 refracted;
+  bool refract = false;
+  if (plan_.refraction && m.kt > 0.0f) {
+    const bool entering = glm::dot(d, s.ng) < 0.0f;
+    const float ior = m.ior > 0.0f ? m.ior : 1.0f;
+    refract = refract_dir(d, n, entering ? 1.0f / ior : ior, refracted);
+    if (!refract) {
+      reflect_k = m.ks + m.kt;
+      reflect = plan_.reflection;
+    }
+  }
+  if (reflect && spawn_allowed(node, reflect_k)) {
+    const Vec3 mirror = reflect_dir(d, n);
+    if (const EnvironmentMap* map = lighting_.reflection_map(s.material))
+      color += reflect_k * map->lookup(mirror);  // Blinn & Newell: no ray
+    else
+      color += child(s, mirror, s.nf, m.glossy_exponent, reflect_k, Counter::reflection, node, 0,
+                     counters);
+  }
+  if (refract && spawn_allowed(node, m.kt))
+    color += child(s, refracted, -s.nf, m.translucency_exponent, m.kt, Counter::refraction, node,
+                   1, counters);
+  return color;
+}
+
+}  // namespace cb

@@ -1,0 +1,55 @@
+// Distributed ray tracing (Cook, Porter & Carpenter 1984): the Whitted ray tree with its rays
+// distributed over the dimensions a scene calls for — pixel area (antialiasing), area lights
+// (soft shadows), Phong lobes about the mirror and refraction directions (glossy reflection,
+// translucency; importance-sampled, or uniform on the hemisphere to show the gain) and the lens
+// (depth of field) — plus reflection maps. With every effect off and one sample it is Whitted.
+#pragma once
+
+#include "render/camera_sample.hpp"
+#include "render/render_settings.hpp"
+#include "render/scene_lighting.hpp"
+#include "render/whitted.hpp"
+
+namespace cb {
+
+class DistributedIntegrator {
+ public:
+  // Keeps references; bakes the reflection maps the plan asks for (their rays: setup_counters).
+  DistributedIntegrator(const Scene& scene, const SurfaceGeometry& surfaces,
+                        const Strategy& strategy, const EffectsPlan& plan,
+                        const RenderSettings& settings);
+
+  EyeSample trace_eye(const CameraFrame& frame, const PixelSample& ps, Counters& counters) const;
+  const Counters& setup_counters() const { return setup_; }
+
+ private:
+  // A ray of the tree: depth (eye = 1), weight (product of coefficients), and a node id that
+  // keys its random numbers (root 1, children 2i and 2i+1), plus the pixel sample it serves.
+  struct Node {
+    int depth;
+    float weight;
+    uint32_t id;
+    const PixelSample* ps;
+  };
+
+  Vec3 trace(const Ray& ray, Counter kind, Node node, Counters& counters) const;
+  Vec3 shade(const Ray& ray, const Hit& hit, Node node, Counters& counters) const;
+  bool spawn_allowed(Node node, float k) const;
+  // A 2D sample for `purpose` at this node: the eye hit's are stratified over the pixel.
+  Vec2 sample_2d(Node node, uint32_t purpose) const;
+  // A mirror (perfect or glossy) or transmitted child ray of weight k about `axis`.
+  Vec3 child(const SurfacePoint& s, Vec3 axis, Vec3 side, float exponent, float k,
+             Counter perfect, Node node, uint32_t which, Counters& counters) const;
+
+  const Scene& scene_;
+  const SurfaceGeometry& surfaces_;
+  const EffectsPlan& plan_;
+  Tracer tracer_;
+  SceneLighting lighting_;
+  int max_depth_;
+  float cutoff_;
+  bool uniform_;
+  Counters setup_;
+};
+
+}  // namespace cb
