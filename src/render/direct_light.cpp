@@ -60,8 +60,9 @@ LightSample sample_area_light(const AreaLight& light, Vec3 p, Vec2 u) {
       out.point = light.position + u.x * light.u + u.y * light.v;
       const Vec3 c = glm::cross(light.u, light.v);
       area = glm::length(c);
-      // Rectangles emit from both faces (the format gives them no facing).
-      cos_light = std::fabs(glm::dot(c / area, glm::normalize(p - out.point)));
+      // One-sided, toward u × v (a two-sided lamp under a ceiling would light the ceiling
+      // through its back at point-blank range).
+      cos_light = glm::dot(c / area, glm::normalize(p - out.point));
       break;
     }
     case AreaShape::disk: {

@@ -51,6 +51,7 @@ void add_point_lights(const ShadowContext& ctx, std::span<const PointLight> ligh
 // that sample stands for. A light of radiance Le lights a surface like a point light of
 // intensity Le·Ω/π (Ω its solid angle), so a diffuse surface reflects Le·kd·C·(N·L)/π, exactly
 // the Lambertian BRDF kd·C/π of the path tracer. Zero intensity = sample faces away.
+// Rectangles emit toward u × v only, disks toward `normal`, spheres everywhere.
 struct LightSample {
   Vec3 point{0.0f};
   Vec3 intensity{0.0f};

@@ -80,6 +80,33 @@ TEST(Cli, BadUsageExitsTwoAndNamesTheParameter) {
   EXPECT_EQ(run_cli("render --help").exit_code, 0);
 }
 
+TEST(Cli, MonteCarloIntegratorsAndErrorAgainstAReference) {
+  const std::string scene = temp("mc_balls.json").string();
+  ASSERT_EQ(run_cli("gen balls --size 1 -o " + scene).exit_code, 0);
+  const std::string ref = temp("mc_ref.exr").string(), stats = temp("mc.stats.json").string();
+  const std::string base = "render " + scene + " --res 12 12 --integrator distributed --spp 2 ";
+  ASSERT_EQ(run_cli(base + "-o " + ref).exit_code, 0);
+  // The same render against itself: deterministic, so no error at all.
+  const CliResult r = run_cli(base + "--reference " + ref + " --stats " + stats);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(stats);
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["integrator"], "distributed");
+  EXPECT_EQ(j["spp"], 2);
+  EXPECT_EQ(j["error"]["rmse"], 0.0);
+  EXPECT_EQ(j["rays"]["eye"], 12 * 12 * 2);
+  const CliResult p = run_cli("render " + scene + " --res 12 12 --integrator path --spp 1 " +
+                              "--reference " + ref);
+  ASSERT_EQ(p.exit_code, 0) << p.err;
+  EXPECT_NE(p.out.find("error: rmse"), std::string::npos);
+
+  EXPECT_EQ(run_cli(base + "--reference " + temp("missing.exr").string()).exit_code, 1);
+  EXPECT_EQ(run_cli(base + "--disable sparkle").exit_code, 2);
+  EXPECT_EQ(run_cli(base + "--spd").exit_code, 2);
+  EXPECT_EQ(run_cli("render " + scene + " --integrator magic").exit_code, 2);
+  EXPECT_EQ(run_cli(base + "--spp 0").exit_code, 2);
+}
+
 TEST(Cli, AccelsListsTheRegistry) {
   const CliResult r = run_cli("accels --json");
   ASSERT_EQ(r.exit_code, 0);

@@ -52,17 +52,17 @@ TEST(AreaLight, RectangleMatchesADiskOfTheSameSmallArea) {
   // Far away, a light's shape does not matter: only area, distance and orientation do.
   AreaLight rect;
   rect.position = {-0.1f, -0.1f, 10.0f};
-  rect.u = {0.2f, 0, 0};
-  rect.v = {0, 0.2f, 0};
+  rect.u = {0, 0.2f, 0};  // u × v = −z: facing the origin
+  rect.v = {0.2f, 0, 0};
   AreaLight disk;
   disk.shape = AreaShape::disk;
   disk.position = {0, 0, 10};
   disk.normal = {0, 0, -1};
   disk.radius = 0.2f / std::sqrt(kPi);
   EXPECT_NEAR(mean_irradiance(rect, 256) / mean_irradiance(disk, 256), 1.0, 1e-3);
-  // Rectangles emit from both faces.
+  // Rectangles emit toward u × v only.
   std::swap(rect.u, rect.v);
-  EXPECT_GT(mean_irradiance(rect, 16), 0.0);
+  EXPECT_EQ(mean_irradiance(rect, 16), 0.0);
 }
 
 TEST(AreaLight, PixelStrataCoverTheLightOnce) {
