@@ -153,7 +153,9 @@ def halving_cost(rows):
     mx, my = sum(p[0] for p in pts) / n, sum(p[1] for p in pts) / n
     sxx = sum((p[0] - mx) ** 2 for p in pts)
     slope = sum((p[0] - mx) * (p[1] - my) for p in pts) / sxx if sxx > 0 else 0.0
-    return slope, (2.0 ** (-1.0 / slope) if slope < 0 else None)
+    # A slope near 0 or positive: the error does not fall with time (a bias floor, or outliers
+    # that more samples keep adding): no finite cost per halving.
+    return slope, (2.0 ** (-1.0 / slope) if slope < -0.1 else None)
 
 
 def plot(rows, scene, out):
@@ -210,7 +212,7 @@ def tables(rows, plots, args):
         if slope is None:
             continue
         lines.append(f"| {scene} | {series} | {len(rs)} | {slope:.2f} | "
-                     f"{'%.1f' % factor if factor else '—'} |")
+                     f"{'%.1f' % factor if factor else '— (error does not fall)'} |")
     lines += ["", "## All points", "",
               "| scene | series | settings | time ms | RMSE | rel MSE | PSNR dB | worst |",
               "|---|---|---|---|---|---|---|---|"]
@@ -245,7 +247,16 @@ def main():
     ap.add_argument("--max-spp", type=int, default=1024)
     ap.add_argument("--ref-spp", type=int, default=2048)
     ap.add_argument("--out", default=RESULTS)
+    ap.add_argument("--tables-only", action="store_true",
+                    help="redo tables and plots from OUT/results.json without rendering")
     args = ap.parse_args()
+    if args.tables_only:
+        with open(os.path.join(args.out, "results.json")) as f:
+            rows = json.load(f)["rows"]
+        plots = [plot(rows, s, args.out) for s in sorted({r["scene"] for r in rows})]
+        with open(os.path.join(args.out, "README.md"), "w") as f:
+            f.write(tables(rows, plots, args))
+        return
     if not os.path.exists(BIN):
         sys.exit(f"{BIN} missing: build first (cmake --build --preset release)")
     os.makedirs(args.out, exist_ok=True)

@@ -9,9 +9,9 @@ namespace cb {
 
 struct PixelSample {
   int x = 0, y = 0;
-  uint32_t pixel = 0;   // y · width + x: the key of every random number of the pixel
-  uint32_t index = 0;   // which of the pixel's samples
-  uint32_t count = 1;   // samples per pixel
+  uint32_t pixel = 0;  // y · width + x: the key of every random number of the pixel
+  uint32_t index = 0;  // which of the pixel's samples
+  uint32_t count = 1;  // samples per pixel
 };
 
 // Eye ray for one sample; with `lens` the ray starts on a disk of the camera's aperture and

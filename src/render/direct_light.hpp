@@ -6,10 +6,10 @@
 #include <span>
 #include <vector>
 
-#include "strategy.hpp"
 #include "core/rng.hpp"
 #include "core/stats.hpp"
 #include "render/surface.hpp"
+#include "strategy.hpp"
 
 namespace cb {
 

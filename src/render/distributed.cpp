@@ -78,8 +78,9 @@ Vec3 DistributedIntegrator::child(const SurfacePoint& s, Vec3 axis, Vec3 side, f
   const Node next{node.depth + 1, node.weight * k, 2 * node.id + which, node.ps};
   if (!(plan_.glossy && exponent > 0.0f))
     return k * trace(spawn_ray(s, axis), perfect, next, counters);
-  const LobeSample lobe = sample_lobe(axis, side, exponent, uniform_,
-                                      sample_2d(node, which ? kPurposeTranslucent : kPurposeGlossy));
+  const LobeSample lobe =
+      sample_lobe(axis, side, exponent, uniform_,
+                  sample_2d(node, which ? kPurposeTranslucent : kPurposeGlossy));
   if (lobe.weight == 0.0f) return Vec3(0.0f);  // the lobe dips below the surface: absorbed
   return (k * lobe.weight) * trace(spawn_ray(s, lobe.dir), Counter::glossy, next, counters);
 }
@@ -93,8 +94,8 @@ Vec3 DistributedIntegrator::shade(const Ray& ray, const Hit& hit, Node node,
 
   Vec3 color = m.ka * scene_.ambient * m.color;
   const LightStrata strata{1, node.id == 1 ? node.ps->count : 1u, node.ps->index};
-  lighting_.add_direct(s, m, -d, RngKey{node.ps->pixel, node.ps->index, node.id, 0}, strata,
-                       color, counters);
+  lighting_.add_direct(s, m, -d, RngKey{node.ps->pixel, node.ps->index, node.id, 0}, strata, color,
+                       counters);
   color += m.emission;
   if (!m.raytrace) return color;
 
@@ -121,8 +122,8 @@ Vec3 DistributedIntegrator::shade(const Ray& ray, const Hit& hit, Node node,
                      counters);
   }
   if (refract && spawn_allowed(node, m.kt))
-    color += child(s, refracted, -s.nf, m.translucency_exponent, m.kt, Counter::refraction, node,
-                   1, counters);
+    color += child(s, refracted, -s.nf, m.translucency_exponent, m.kt, Counter::refraction, node, 1,
+                   counters);
   return color;
 }
 

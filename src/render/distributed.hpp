@@ -38,8 +38,8 @@ class DistributedIntegrator {
   // A 2D sample for `purpose` at this node: the eye hit's are stratified over the pixel.
   Vec2 sample_2d(Node node, uint32_t purpose) const;
   // A mirror (perfect or glossy) or transmitted child ray of weight k about `axis`.
-  Vec3 child(const SurfacePoint& s, Vec3 axis, Vec3 side, float exponent, float k,
-             Counter perfect, Node node, uint32_t which, Counters& counters) const;
+  Vec3 child(const SurfacePoint& s, Vec3 axis, Vec3 side, float exponent, float k, Counter perfect,
+             Node node, uint32_t which, Counters& counters) const;
 
   const Scene& scene_;
   const SurfaceGeometry& surfaces_;

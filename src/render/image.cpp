@@ -1,8 +1,7 @@
 #include "render/image.hpp"
 
-#include <unistd.h>
-
 #include <OpenImageIO/imageio.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -16,7 +15,8 @@ namespace cb {
 namespace {
 
 bool float_format(std::string ext) {
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext == ".exr" || ext == ".hdr" || ext == ".pfm" || ext == ".tif" || ext == ".tiff";
 }
 
@@ -75,14 +75,16 @@ Image read_image(const std::filesystem::path& path) {
   const int channels = spec.nchannels;
   if (spec.width <= 0 || spec.height <= 0 || channels < 1)
     throw InputError(path.string() + ": image has no pixels");
-  std::vector<float> data(std::size_t(spec.width) * std::size_t(spec.height) * std::size_t(channels));
+  std::vector<float> data(std::size_t(spec.width) * std::size_t(spec.height) *
+                          std::size_t(channels));
   if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, data.data()))
     throw InputError(path.string() + ": cannot read image: " + in->geterror());
   Image img(spec.width, spec.height);
   for (std::size_t i = 0; i < img.pixels.size(); ++i)
     for (int c = 0; c < 3; ++c) {
       const float v = data[i * std::size_t(channels) + std::size_t(std::min(c, channels - 1))];
-      if (!std::isfinite(v)) throw InputError(path.string() + ": image has a NaN or infinite pixel");
+      if (!std::isfinite(v))
+        throw InputError(path.string() + ": image has a NaN or infinite pixel");
       img.pixels[i][c] = v;
     }
   return img;

@@ -1,5 +1,6 @@
-// A linear-RGB float image, its writer (OpenImageIO, format by extension) and its reader. Single-valued
-// outputs (depth, primitive id, heat) are stored grey, the value in all three channels.
+// A linear-RGB float image, its writer (OpenImageIO, format by extension) and its reader.
+// Single-valued outputs (depth, primitive id, heat) are stored grey, the value in all three
+// channels.
 #pragma once
 
 #include <filesystem>

@@ -3,7 +3,6 @@
 
 #include <cmath>
 #include <limits>
-
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
@@ -14,7 +13,8 @@ ImageError image_error(const Image& image, const Image& reference) {
   if (image.width != reference.width || image.height != reference.height)
     throw UsageError("image error: sizes differ (" + std::to_string(image.width) + "x" +
                      std::to_string(image.height) + " vs reference " +
-                     std::to_string(reference.width) + "x" + std::to_string(reference.height) + ")");
+                     std::to_string(reference.width) + "x" + std::to_string(reference.height) +
+                     ")");
   ImageError e;
   double se = 0.0, rel = 0.0;
   for (int y = 0; y < image.height; ++y)

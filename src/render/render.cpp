@@ -55,7 +55,9 @@ struct Samples {
   std::vector<Vec3> color;
   std::vector<float> t, tests;
   std::vector<uint32_t> prim;
-  std::size_t index(int x, int y) const { return std::size_t(y) * std::size_t(nx) + std::size_t(x); }
+  std::size_t index(int x, int y) const {
+    return std::size_t(y) * std::size_t(nx) + std::size_t(x);
+  }
 };
 
 struct ThreadTotals {
@@ -78,8 +80,8 @@ Image grey(int w, int h, const Samples& s, const std::vector<float>& values, boo
     for (int x = 0; x < w; ++x) {
       float v = values[s.index(x, y)];
       if (spd && mean)
-        v = 0.25f * (values[s.index(x, y)] + values[s.index(x + 1, y)] +
-                     values[s.index(x, y + 1)] + values[s.index(x + 1, y + 1)]);
+        v = 0.25f * (values[s.index(x, y)] + values[s.index(x + 1, y)] + values[s.index(x, y + 1)] +
+                     values[s.index(x + 1, y + 1)]);
       img.at(x, y) = Vec3(v);
     }
   return img;
@@ -129,9 +131,7 @@ RenderResult render_with(const Integrator& integrator, const RenderSettings& set
   };
   const int threads = settings.threads > 0 ? settings.threads : tbb::task_arena::automatic;
   tbb::task_arena arena(threads);
-  arena.execute([&] {
-    tbb::parallel_for(0, tiles_x * tiles_y, render_tile);
-  });
+  arena.execute([&] { tbb::parallel_for(0, tiles_x * tiles_y, render_tile); });
   if (progress) progress->finish();
 
   RenderResult result;

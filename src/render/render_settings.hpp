@@ -20,17 +20,17 @@ struct RenderSettings {
   int max_depth = 5;          // deepest ray traced; the eye ray is depth 1
   float cutoff = 0.0f;        // adaptive depth control: skip children weighing less
   IntegratorKind integrator = IntegratorKind::whitted;
-  int spp = 1;                // samples per pixel: stratified and jittered; 1 = the pixel centre
-  int light_samples = 0;      // samples per area light and shading point; 0 = each light's own
-  bool uniform_lobes = false; // glossy / translucent / diffuse directions uniform on the
-                              // hemisphere instead of importance-sampled (to measure the gain)
+  int spp = 1;                 // samples per pixel: stratified and jittered; 1 = the pixel centre
+  int light_samples = 0;       // samples per area light and shading point; 0 = each light's own
+  bool uniform_lobes = false;  // glossy / translucent / diffuse directions uniform on the
+                               // hemisphere instead of importance-sampled (to measure the gain)
   int reflection_map_width = 128;  // baked reflection maps: lat-long width (height = width / 2)
   // Effects of the plan switched off (names as in EffectsPlan: area_light, glossy,
   // depth_of_field, environment_map, reflection_map, diffuse): the ablation experiments.
   std::vector<std::string> disabled;
-  int threads = 0;            // 0 = all
-  bool count = true;          // counting variant of the strategy (needed for the heat map)
-  bool progress = true;       // only shown when stderr is a terminal
+  int threads = 0;       // 0 = all
+  bool count = true;     // counting variant of the strategy (needed for the heat map)
+  bool progress = true;  // only shown when stderr is a terminal
   bool depth_image = false, prim_image = false, heat_image = false;
 };
 

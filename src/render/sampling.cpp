@@ -57,7 +57,8 @@ Vec2 concentric_disk(Vec2 u) {
 
 Frame::Frame(Vec3 z_axis) : z(z_axis) {
   // A helper axis far from z (the coordinate axis of its smallest component).
-  const Vec3 a = std::fabs(z.x) < 0.5f ? Vec3(1, 0, 0) : (std::fabs(z.y) < 0.5f ? Vec3(0, 1, 0) : Vec3(0, 0, 1));
+  const Vec3 a = std::fabs(z.x) < 0.5f ? Vec3(1, 0, 0)
+                                       : (std::fabs(z.y) < 0.5f ? Vec3(0, 1, 0) : Vec3(0, 0, 1));
   x = glm::normalize(glm::cross(a, z));
   y = glm::cross(z, x);
 }

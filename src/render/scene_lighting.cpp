@@ -26,9 +26,8 @@ SceneLighting::SceneLighting(const Scene& scene, const SurfaceGeometry& surfaces
   }
 }
 
-void SceneLighting::add_direct(const SurfacePoint& s, const Material& m, Vec3 v,
-                               const RngKey& key, LightStrata strata, Vec3& color,
-                               Counters& counters) const {
+void SceneLighting::add_direct(const SurfacePoint& s, const Material& m, Vec3 v, const RngKey& key,
+                               LightStrata strata, Vec3& color, Counters& counters) const {
   add_point_lights(shadows_, scene_.lights, plan_.shadow, s, m, v, color, counters);
   if (!scene_.area_lights.empty())
     color += area_lights(shadows_, scene_.area_lights, true, !plan_.area_light, light_samples_,
@@ -53,9 +52,9 @@ void SceneLighting::bake(const FirstHitShader& shade, Counters& counters) {
     for (uint32_t id = 0; id < scene_.primitive_count(); ++id)
       if (scene_.material_of(id) == i) box.extend(scene_.bounds_of(id));
     if (box.empty()) continue;
-    maps_[i] = bake_environment_map(scene_, shadows_.surfaces, shadows_.tracer, i, box.center(),
-                                    map_width_, shade, [this](Vec3 d) { return miss(d); },
-                                    counters);
+    maps_[i] = bake_environment_map(
+        scene_, shadows_.surfaces, shadows_.tracer, i, box.center(), map_width_, shade,
+        [this](Vec3 d) { return miss(d); }, counters);
   }
 }
 

@@ -44,7 +44,7 @@ TEST(Rng, UniformInUnitIntervalWithMeanAndBinsNearExpected) {
       ++bins[int(u * 10.0f)];
     }
   }
-  EXPECT_NEAR(sum / n, 0.5, 0.005);  // σ of the mean ≈ 0.0009
+  EXPECT_NEAR(sum / n, 0.5, 0.005);                // σ of the mean ≈ 0.0009
   for (int b : bins) EXPECT_NEAR(b, n / 10, 400);  // σ ≈ 95
 }
 

@@ -112,7 +112,8 @@ TEST(Distributed, ImportanceSamplingBeatsUniformAtEqualSpp) {
   EXPECT_EQ(u.counters[Counter::eye], i.counters[Counter::eye]);
   EXPECT_GT(i.counters[Counter::glossy], 0u);
   EXPECT_LE(u.counters[Counter::glossy], i.counters[Counter::glossy]);
-  const double e_u = image_error(u.image, reference).rmse, e_i = image_error(i.image, reference).rmse;
+  const double e_u = image_error(u.image, reference).rmse,
+               e_i = image_error(i.image, reference).rmse;
   EXPECT_LT(2.0 * e_i, e_u) << "importance " << e_i << " uniform " << e_u;
 }
 

@@ -114,7 +114,8 @@ TEST(EffectsPlan, GlossyAndReflectionMapsOnlyWhereTheirRayIsTraced) {
   mapped.reflection_map = "baked";
   Material lobe_without_ks = test::diffuse(Vec3(1.0f));
   lobe_without_ks.glossy_exponent = 20.0f;  // no reflection to make glossy
-  const EffectsPlan p = plan_effects(spheres_with({brushed, frosted, mapped, lobe_without_ks}), false);
+  const EffectsPlan p =
+      plan_effects(spheres_with({brushed, frosted, mapped, lobe_without_ks}), false);
   EXPECT_TRUE(p.glossy && p.reflection_map);
   EXPECT_NE(p.reason("glossy").find("2 of 4 materials"), std::string::npos) << p.reason("glossy");
   EXPECT_NE(p.reason("reflection_map").find("1 of 4"), std::string::npos);
@@ -139,9 +140,9 @@ TEST(EffectsPlan, JsonHoldsEveryEffectWithReason) {
   Scene s = spheres_with({test::mirror(0.5f)});
   s.lights.resize(2);
   const nlohmann::json j = to_json(plan_effects(s, false));
-  for (const char* name : {"shadow", "reflection", "refraction", "transmissive_shadows",
-                           "area_light", "glossy", "depth_of_field", "motion_blur",
-                           "environment_map", "reflection_map", "diffuse"}) {
+  for (const char* name :
+       {"shadow", "reflection", "refraction", "transmissive_shadows", "area_light", "glossy",
+        "depth_of_field", "motion_blur", "environment_map", "reflection_map", "diffuse"}) {
     ASSERT_TRUE(j.contains(name)) << name;
     EXPECT_TRUE(j[name]["enabled"].is_boolean());
     EXPECT_FALSE(j[name]["reason"].get<std::string>().empty()) << name;

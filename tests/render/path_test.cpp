@@ -28,9 +28,9 @@ Scene box_scene() {
   const uint32_t white = s.add_material(test::diffuse(Vec3(0.75f), 0.0f));
   const uint32_t red = s.add_material(test::diffuse({0.75f, 0.1f, 0.1f}, 0.0f));
   const uint32_t green = s.add_material(test::diffuse({0.1f, 0.75f, 0.1f}, 0.0f));
-  add_quad(s, {0, 0, 0}, {1, 0, 0}, {0, 0, -1}, 1.0f, white, Side::both);   // floor
-  add_quad(s, {0, 2, 0}, {1, 0, 0}, {0, 0, -1}, 1.0f, white, Side::both);   // ceiling
-  add_quad(s, {0, 1, -1}, {1, 0, 0}, {0, 1, 0}, 1.0f, white, Side::both);   // back
+  add_quad(s, {0, 0, 0}, {1, 0, 0}, {0, 0, -1}, 1.0f, white, Side::both);  // floor
+  add_quad(s, {0, 2, 0}, {1, 0, 0}, {0, 0, -1}, 1.0f, white, Side::both);  // ceiling
+  add_quad(s, {0, 1, -1}, {1, 0, 0}, {0, 1, 0}, 1.0f, white, Side::both);  // back
   add_quad(s, {-1, 1, 0}, {0, 0, 1}, {0, 1, 0}, 1.0f, red, Side::both);
   add_quad(s, {1, 1, 0}, {0, 0, 1}, {0, 1, 0}, 1.0f, green, Side::both);
   add_sphere(s, {0.3f, 0.4f, -0.2f}, 0.4f, white);
