@@ -35,6 +35,7 @@ class Inserter {
     }
     // Cost of making the new primitive the sibling of node x: the new parent's area plus the
     // growth of all of x's ancestors (the "inherited" cost).
+    const double p_area = p.box.surface_area();
     uint32_t best = root_;
     double best_cost = merge(nodes_[root_].box, p.box).surface_area();
     double inherited = 0.0;
@@ -59,7 +60,10 @@ class Inserter {
         best_cost = cost;
         best = x;
       }
-      if (inherited >= best_cost) break;  // no deeper position can be cheaper
+      // A deeper position costs at least inherited + the new primitive's own area (rounding
+      // is monotone, so this holds in floating point too): stop when that cannot beat the best.
+      // Without the area term, coincident primitives descended the whole tree every time.
+      if (inherited + p_area >= best_cost) break;
     }
     attach_as_sibling(best, leaf);
   }

@@ -114,30 +114,49 @@ double sah_cost(const BuildTree& tree, float ct, float ci) {
 
 namespace {
 
-// Returns (primitive count, SAH cost numerator) of the subtree, collapsing on the way up.
-std::pair<uint32_t, double> collapse(BuildTree& t, uint32_t index, const BuildSettings& s,
-                                     std::vector<uint32_t>& order_out) {
-  BuildNode& n = t.nodes[index];
-  if (n.leaf()) {
-    const uint32_t first = uint32_t(order_out.size());
-    for (uint32_t i = 0; i < n.count; ++i) order_out.push_back(t.prim_order[n.first + i]);
-    n.first = first;
-    return {n.count, n.box.surface_area() * s.intersection_cost * n.count};
+// Collapses bottom-up (post-order with an explicit stack: the incremental builder can make
+// chains as deep as the primitive count, e.g. on coincident primitives, which overflowed the
+// call stack when this was recursive). Per subtree: (primitive count, SAH cost numerator).
+void collapse(BuildTree& t, const BuildSettings& s, std::vector<uint32_t>& order_out) {
+  struct Frame {
+    uint32_t node, first;
+    bool expanded;
+  };
+  std::vector<Frame> stack = {{t.root, 0, false}};
+  std::vector<std::pair<uint32_t, double>> done;  // results of finished subtrees
+  while (!stack.empty()) {
+    const Frame f = stack.back();
+    stack.pop_back();
+    BuildNode& n = t.nodes[f.node];
+    if (n.leaf()) {
+      const uint32_t first = uint32_t(order_out.size());
+      for (uint32_t i = 0; i < n.count; ++i) order_out.push_back(t.prim_order[n.first + i]);
+      n.first = first;
+      done.push_back({n.count, n.box.surface_area() * s.intersection_cost * n.count});
+      continue;
+    }
+    if (!f.expanded) {
+      stack.push_back({f.node, uint32_t(order_out.size()), true});
+      stack.push_back({n.child[1], 0, false});
+      stack.push_back({n.child[0], 0, false});  // on top: the first child is laid out first
+      continue;
+    }
+    const auto [cb_, costb] = done.back();
+    done.pop_back();
+    const auto [ca, costa] = done.back();
+    done.pop_back();
+    const uint32_t count = ca + cb_;
+    const double area = n.box.surface_area();
+    const double subtree = area * s.traversal_cost + costa + costb;
+    const double as_leaf = area * s.intersection_cost * count;
+    if (count <= s.leaf_size && as_leaf <= subtree) {
+      n.first = f.first;
+      n.count = count;  // children become unreachable; flatten drops them
+      done.push_back({count, as_leaf});
+    } else {
+      done.push_back({count, subtree});
+    }
   }
-  const uint32_t first = uint32_t(order_out.size());
-  const auto [ca, costa] = collapse(t, n.child[0], s, order_out);
-  const auto [cb_, costb] = collapse(t, t.nodes[index].child[1], s, order_out);
-  BuildNode& m = t.nodes[index];
-  const uint32_t count = ca + cb_;
-  const double area = m.box.surface_area();
-  const double subtree = area * s.traversal_cost + costa + costb;
-  const double as_leaf = area * s.intersection_cost * count;
-  if (count <= s.leaf_size && as_leaf <= subtree) {
-    m.first = first;
-    m.count = count;  // children become unreachable; flatten drops them
-    return {count, as_leaf};
-  }
-  return {count, subtree};
 }
 
 }  // namespace
@@ -145,7 +164,7 @@ std::pair<uint32_t, double> collapse(BuildTree& t, uint32_t index, const BuildSe
 void collapse_small_subtrees(BuildTree& tree, const BuildSettings& s) {
   std::vector<uint32_t> order;
   order.reserve(tree.prim_order.size());
-  collapse(tree, tree.root, s, order);
+  collapse(tree, s, order);
   tree.prim_order = std::move(order);
 }
 
