@@ -39,9 +39,10 @@ class Strategy {
 };
 
 // Rejects a ray the kernels cannot answer meaningfully (NaN/inf origin or direction, zero
-// direction, NaN interval): the API's guarantee that no NaN enters a traversal.
+// direction, NaN interval, tmin < 0): the API's guarantee that no NaN enters a traversal.
 inline void check_ray(const Ray& r) {
-  if (!is_valid(r)) throw UsageError("invalid ray: non-finite or zero direction, or NaN interval");
+  if (!is_valid(r))
+    throw UsageError("invalid ray: non-finite or zero direction, NaN interval or tmin < 0");
 }
 
 // Implements the interface once for every strategy: `Impl` provides

@@ -32,10 +32,12 @@ inline bool closer(float t, uint32_t prim, const Hit& best) {
 }
 
 // A ray is valid when its origin and direction are finite, the direction is non-zero and the
-// interval is not NaN. Strategies reject others at the API (the renderer never makes them).
+// interval is not NaN and starts at tmin >= 0 (as in Embree, which aborts on a negative tnear,
+// and as the slab test's rounding widening assumes). Strategies reject others at the API (the
+// renderer never makes them).
 inline bool is_valid(const Ray& r) {
   return is_finite(r.org) && is_finite(r.dir) && (r.dir.x != 0 || r.dir.y != 0 || r.dir.z != 0) &&
-         !std::isnan(r.tmin) && !std::isnan(r.tmax);
+         r.tmin >= 0.0f && !std::isnan(r.tmax);
 }
 
 }  // namespace cb
