@@ -17,6 +17,10 @@ PrimitiveSet::PrimitiveSet(const Scene& scene) {
     switch (ref.type) {
       case PrimType::sphere: {
         const Sphere& s = scene.spheres[ref.index];
+        // A zero radius is a point that the kernel still hits when a ray passes exactly
+        // through it; the loaders reject it, and so does this for scenes built in code.
+        if (!(s.radius > 0.0f))
+          throw InputError("primitive " + std::to_string(id) + ": sphere radius must be > 0");
         index = uint32_t(spheres_.size());
         spheres_.push_back({s.center, s.radius, s.side});
         centroids_[id] = s.center;
@@ -25,7 +29,15 @@ PrimitiveSet::PrimitiveSet(const Scene& scene) {
       case PrimType::triangle: {
         const Triangle& t = scene.triangles[ref.index];
         index = uint32_t(triangles_.size());
-        triangles_.push_back({t.v[0], t.v[1], t.v[2], t.side});
+        // A triangle without area (SPD's teapot has some; the loaders keep them for its
+        // counts) is stored as its first vertex three times: the watertight test then forms
+        // identical products, all edge functions are exactly 0 and det = 0, so it is never hit.
+        // Stored as given, rounding in the shear made det != 0 and rays through a vertex hit it.
+        const DVec3 e1 = DVec3(t.v[1]) - DVec3(t.v[0]), e2 = DVec3(t.v[2]) - DVec3(t.v[0]);
+        if (glm::cross(e1, e2) == DVec3(0.0))
+          triangles_.push_back({t.v[0], t.v[0], t.v[0], t.side});
+        else
+          triangles_.push_back({t.v[0], t.v[1], t.v[2], t.side});
         centroids_[id] = (t.v[0] + t.v[1] + t.v[2]) / 3.0f;
         break;
       }
@@ -53,6 +65,9 @@ PrimitiveSet::PrimitiveSet(const Scene& scene) {
       }
       case PrimType::cone: {
         const Cone& c = scene.cones[ref.index];
+        // Coincident ends have no axis: the frame would be NaN (the loaders reject them too).
+        if (c.base == c.apex)
+          throw InputError("primitive " + std::to_string(id) + ": cone base and apex coincide");
         index = uint32_t(cones_.size());
         cones_.push_back(make_cone_frame(c));
         centroids_[id] = (c.base + c.apex) * 0.5f;
