@@ -13,6 +13,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CB_MARCH "native" CACHE STRING "value for -march (e.g. native, x86-64-v3, x86-64-v2)")
 option(CB_BUILD_TESTS "build the GoogleTest suite" ON)
 option(CB_BUILD_BENCHMARKS "build the Google Benchmark micro-benchmarks" ON)
+# libFuzzer targets (clang only; the `fuzz` preset turns this on with the right flags).
+option(CB_BUILD_FUZZERS "build the libFuzzer targets in fuzz/" OFF)
 
 add_compile_options(-Wall -Wextra -ffp-contract=off)
 if(CB_MARCH)
@@ -42,4 +44,8 @@ if(CB_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+
+if(CB_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()

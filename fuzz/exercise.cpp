@@ -1,0 +1,76 @@
+// The strategy sweep shared by the fuzz targets: a fixed list of configurations covering every
+// builder, width, traversal, assignment and mailbox choice, each checked ray by ray against
+// brute force with the test suite's parity check.
+#include "exercise.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "core/error.hpp"
+#include "parity.hpp"
+#include "registry.hpp"
+
+namespace cb::fuzz {
+
+const std::vector<Config>& configs() {
+  static const std::vector<Config> list = {
+      {"bvh", {{"builder", "median"}}},
+      {"bvh", {{"builder", "sah-binned"}, {"bins", 4}}},
+      {"bvh", {{"builder", "sah-sweep"}, {"leaf_size", 1}}},
+      {"bvh", {{"builder", "goldsmith-salmon"}, {"insertion_order", "shuffled"}}},
+      {"bvh", {{"builder", "lbvh"}}},
+      {"bvh", {{"width", 4}}},
+      {"bvh", {{"width", 8}, {"builder", "median"}}},
+      {"bvh-sphere", nlohmann::json::object()},
+      {"grid", nlohmann::json::object()},
+      {"grid", {{"assign", "bbox"}, {"mailbox", true}}},
+      {"octree", {{"leaf_size", 2}}},
+      {"octree", {{"traversal", "point"}, {"split", "cost"}, {"assign", "bbox"}, {"mailbox", true}}},
+      {"hybrid", nlohmann::json::object()},
+      {"hybrid", {{"assign", "bbox"}, {"mailbox", true}, {"threshold", 2}}},
+  };
+  return list;
+}
+
+nlohmann::json with_small_caps(const std::string& strategy, nlohmann::json params) {
+  if (!params.is_object()) return params;
+  auto cap = [&](const char* key, int64_t most) {
+    const auto it = params.find(key);
+    if (it == params.end() || !it->is_number_integer() || it->get<int64_t>() > most)
+      params[key] = most;
+  };
+  if (strategy == "grid" || strategy == "hybrid") cap("max_cells", int64_t(1) << 12);
+  if (strategy == "octree") cap("max_nodes", int64_t(1) << 11);
+  if (strategy == "grid" || strategy == "hybrid" || strategy == "octree")
+    cap("max_refs", int64_t(1) << 14);
+  return params;
+}
+
+bool exercise(const Scene& scene, const std::string& strategy, const nlohmann::json& params) {
+  if (scene.primitive_count() > kMaxPrims || scene.polygon_vertices.size() > kMaxPolygonVertices)
+    return false;
+  std::vector<Ray> rays;
+  for (const Ray& r : test::camera_rays(scene, 4, 3))
+    if (is_valid(r)) rays.push_back(r);
+  for (const Ray& r : test::random_rays(scene, 7, 12))
+    if (is_valid(r)) rays.push_back(r);
+  test::ParityReport report;
+  try {
+    report = test::check_parity(scene, rays, strategy, with_small_caps(strategy, params));
+  } catch (const UsageError&) {
+    return true;  // a cap or a parameter the input chose stopped the build: a clean refusal
+  }
+  if (report.closest_mismatch + report.occluded_mismatch + report.count_mismatch != 0) {
+    std::fprintf(stderr, "cullbench fuzz: %s %s disagrees with brute force: %s\n",
+                 strategy.c_str(), params.dump().c_str(), report.first_failure.c_str());
+    std::abort();
+  }
+  return true;
+}
+
+void exercise_all(const Scene& scene) {
+  for (const Config& c : configs())
+    if (!exercise(scene, c.name, c.params)) return;
+}
+
+}  // namespace cb::fuzz
