@@ -5,6 +5,12 @@
 namespace cb {
 namespace {
 
+// A value as the error message shows it: a bare --param string may hold bytes that are not
+// UTF-8, on which a plain dump() throws instead of reporting the parameter.
+std::string shown(const nlohmann::json& v) {
+  return v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 const char* type_name(const nlohmann::json& v) {
   if (v.is_boolean()) return "a boolean";
   if (v.is_number_integer()) return "an integer";
@@ -46,17 +52,17 @@ Params::Params(const std::string& strategy, const std::vector<ParamSpec>& specs,
     }
     if (!same_kind(spec->default_value, value))
       throw UsageError("strategy '" + strategy + "': parameter '" + key + "' must be " +
-                       type_name(spec->default_value) + ", got " + value.dump());
+                       type_name(spec->default_value) + ", got " + shown(value));
     if (!spec->choices.empty()) {
       bool ok = false;
       std::string list;
       for (const auto& c : spec->choices) {
         ok = ok || c == value;
-        list += (list.empty() ? "" : ", ") + c.dump();
+        list += (list.empty() ? "" : ", ") + shown(c);
       }
       if (!ok)
         throw UsageError("strategy '" + strategy + "': parameter '" + key + "' must be one of " +
-                         list + ", got " + value.dump());
+                         list + ", got " + shown(value));
     }
     values_[key] = value;
   }
