@@ -1,10 +1,12 @@
-// `cullbench info SCENE [--json] [--spd]`: what a scene holds and which effects it calls for.
+// `cullbench info SCENE [--json] [--spd] [--max-prims N] [--max-file-mb N]`: what a scene holds
+// and which effects it calls for.
 #include <iostream>
 #include <memory>
 
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "limit_options.hpp"
 #include "io/scene_io.hpp"
 #include "render/effects_plan.hpp"
 
@@ -39,13 +41,15 @@ CommandRunner setup_info(CLI::App& sub) {
   struct Options {
     std::string scene;
     bool json = false, spd = false;
+    SceneLimits limits;
   };
   auto o = std::make_shared<Options>();
   sub.add_option("scene", o->scene, "scene file (.nff, .json, .obj)")->required();
+  add_limit_options(sub, o->limits);
   sub.add_flag("--json", o->json, "machine-readable output");
   sub.add_flag("--spd", o->spd, "the effects plan of SPD standard mode");
   return [o] {
-    const nlohmann::json j = scene_info(load_scene(o->scene), o->spd);
+    const nlohmann::json j = scene_info(load_scene(o->scene, o->limits), o->spd);
     if (o->json) {
       std::cout << j.dump(2) << "\n";
       return 0;

@@ -1,6 +1,7 @@
 // `cullbench render SCENE [--accel NAME] [--param k=v ...] [--res W H] [--spd] [--max-depth N]
 // [--cutoff X] [--threads N] [-o image.png] [--stats stats.json] [--depth F] [--prim-id F]
-// [--heat F] [--no-count]`: one render, its counts printed and optionally saved.
+// [--heat F] [--no-count] [--max-prims N] [--max-file-mb N]`: one render, its counts printed and
+// optionally saved.
 #include <chrono>
 #include <iostream>
 #include <memory>
@@ -9,6 +10,7 @@
 #include <tbb/info.h>
 
 #include "commands.hpp"
+#include "limit_options.hpp"
 #include "core/error.hpp"
 #include "io/atomic_write.hpp"
 #include "io/scene_io.hpp"
@@ -26,9 +28,11 @@ CommandRunner setup_render(CLI::App& sub) {
     bool spd = false, no_count = false;
     int max_depth = 5, threads = 0;
     float cutoff = 0.0f;
+    SceneLimits limits;
   };
   auto o = std::make_shared<Options>();
   sub.add_option("scene", o->scene, "scene file (.nff, .json, .obj)")->required();
+  add_limit_options(sub, o->limits);
   sub.add_option("--accel", o->accel, "strategy (see `cullbench accels`)");
   sub.add_option("--param", o->params, "strategy parameter name=value (repeatable)");
   sub.add_option("--res", o->res, "image size W H (default: the scene's; SPD mode 512 512)")
@@ -49,7 +53,7 @@ CommandRunner setup_render(CLI::App& sub) {
     for (const std::string& p : o->params) parse_param_assignment(p, params);
     find_strategy(o->accel);  // a bad name fails before the scene is read
     const auto t0 = Clock::now();
-    const Scene scene = load_scene(o->scene);
+    const Scene scene = load_scene(o->scene, o->limits);
     const PrimitiveSet prims(scene);
     const auto t1 = Clock::now();
     const auto strategy = make_strategy(o->accel, params, prims);

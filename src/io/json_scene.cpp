@@ -172,6 +172,7 @@ class JsonSceneReader {
   void vertex_list(JsonObject& o, const char* key, std::vector<Vec3>& out) {
     const JsonPlace at = o.place(key);
     const json& a = json_array(o.get(key), at);
+    if (a.size() > kMaxPolygonVertices) at.fail("more than 2^24 vertices");
     out.clear();
     for (std::size_t i = 0; i < a.size(); ++i) out.push_back(json_vec3(a[i], at.child(i)));
   }

@@ -246,7 +246,7 @@ class NffReader {
       cur_.fail(line, std::string(entity) + " needs its vertex count");
     if (n < 3)
       cur_.fail(line, std::string(entity) + " needs at least 3 vertices, has " + std::to_string(n));
-    if (n > (1l << 24)) cur_.fail(line, std::string(entity) + " vertex count is too large (over 2^24)");
+    if (n > long(kMaxPolygonVertices)) cur_.fail(line, std::string(entity) + " vertex count is too large (over 2^24)");
     const int per_vertex = patch ? 6 : 3;
     const int total = int(n) * per_vertex;
     const Operands what{entity, patch ? "x y z nx ny nz per vertex" : "x y z per vertex", line};

@@ -3,6 +3,7 @@
 // producing NaNs in the renderer. Each returns nullptr when fine, else a short description.
 #pragma once
 
+#include <cstddef>
 #include <span>
 
 #include "scene/camera.hpp"
@@ -11,6 +12,10 @@
 #include "scene/primitives.hpp"
 
 namespace cb {
+
+// The most vertices one polygon may have in any format (OBJ: 255, tinyobjloader's own limit):
+// beyond it a polygon is a corrupt count, not a shape anyone models.
+inline constexpr std::size_t kMaxPolygonVertices = std::size_t(1) << 24;
 
 const char* polygon_problem(std::span<const Vec3> vertices);
 const char* sphere_problem(Vec3 center, float radius);

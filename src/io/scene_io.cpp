@@ -55,8 +55,9 @@ std::string read_text_file(const std::filesystem::path& path) {
   return text;
 }
 
-Scene load_scene(const std::filesystem::path& path) {
+Scene load_scene(const std::filesystem::path& path, const SceneLimits& limits) {
   const Format format = format_of(path, false);
+  check_file_size(path, limits);
   const std::string text = read_text_file(path);
   Scene scene;
   switch (format) {
@@ -64,6 +65,7 @@ Scene load_scene(const std::filesystem::path& path) {
     case Format::json: scene = parse_json_scene(text, path.string()); break;
     case Format::obj: scene = parse_obj(text, path.string(), path.parent_path()); break;
   }
+  check_prim_count(scene, path, limits);
   scene.name = path.stem().string();
   return scene;
 }

@@ -5,13 +5,14 @@
 #include <filesystem>
 #include <string>
 
+#include "io/scene_limits.hpp"
 #include "scene/scene.hpp"
 
 namespace cb {
 
 // Scene::name is the file stem. Unknown extension: UsageError; missing, unreadable or bad
-// file: InputError naming the path (and line or JSON path).
-Scene load_scene(const std::filesystem::path& path);
+// file, or one beyond `limits`: InputError naming the path (and line, JSON path or limit).
+Scene load_scene(const std::filesystem::path& path, const SceneLimits& limits = {});
 void save_scene(const Scene& scene, const std::filesystem::path& path);
 
 // The whole file as text; InputError naming the path when it cannot be read.

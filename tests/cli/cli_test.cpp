@@ -63,6 +63,18 @@ TEST(Cli, BadInputNamesFileAndLineAndExitsOne) {
   EXPECT_NE(missing.err.find("/nonexistent/scene.nff"), std::string::npos) << missing.err;
 }
 
+TEST(Cli, SceneLimitFlagsRefuseAndRaise) {
+  const std::string scene = write("limits.nff", "s 0 0 0 1\ns 3 0 0 1\ns 6 0 0 1\n");
+  const CliResult refused = run_cli("info " + scene + " --max-prims 2");
+  EXPECT_EQ(refused.exit_code, 1);
+  EXPECT_NE(refused.err.find("--max-prims"), std::string::npos) << refused.err;
+  EXPECT_EQ(run_cli("info " + scene + " --max-prims 3").exit_code, 0);
+  const CliResult render = run_cli("render " + scene + " --res 4 4 --max-file-mb 1 --max-prims 2");
+  EXPECT_EQ(render.exit_code, 1);
+  EXPECT_NE(render.err.find("3 primitives"), std::string::npos) << render.err;
+  EXPECT_EQ(run_cli("info " + scene + " --max-prims 0").exit_code, 2);  // not a positive number
+}
+
 TEST(Cli, BadUsageExitsTwoAndNamesTheParameter) {
   const std::string scene = temp("tetra2.nff").string();
   ASSERT_EQ(run_cli("gen tetra --size 2 -o " + scene).exit_code, 0);
