@@ -6,6 +6,7 @@
 
 #include <thread>
 
+#include "one_spot.hpp"
 #include "parity.hpp"
 #include "spatial_cases.hpp"
 
@@ -178,6 +179,18 @@ TEST(Grid, EmptyAndFlatScenes) {
   ASSERT_TRUE(g->intersect(Ray{{0.3f, 0.2f, 5}, 0, {0, 0, -1}, kInf}, h));
   EXPECT_EQ(h.t, 5.0f);
   EXPECT_TRUE(g->occluded(Ray{{0.3f, 0.2f, -5}, 0, {0.01f, 0, 1}, kInf}));
+}
+
+// 10^6 spheres in one spot: every sphere lies in about half of the cells, so references
+// explode; the build must stop at max_refs with a message naming it. (A small cap keeps the
+// test fast: with the default 2^26 the same error takes minutes of exact overlap tests.)
+TEST(Grid, OverlappingSpheresInOneSpotStopAtTheReferenceCap) {
+  try {
+    make_strategy("grid", {{"max_refs", 1 << 20}}, test::one_spot_spheres());
+    FAIL() << "the build should have stopped at max_refs";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("max_refs=1048576"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

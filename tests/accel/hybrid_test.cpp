@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "one_spot.hpp"
 #include "parity.hpp"
 #include "spatial_cases.hpp"
 
@@ -121,6 +122,16 @@ TEST(Hybrid, CapsAndBadParameters) {
   EXPECT_NE(message({{"level_resolution", {0}}}).find("level_resolution"), std::string::npos);
   EXPECT_NE(message({{"sub_lambda", 0.0}}).find("sub_lambda"), std::string::npos);
   EXPECT_NE(message({{"leaf_size", 3}}).find("leaf_size"), std::string::npos);
+}
+
+// 10^6 spheres in one spot: the refinement cannot separate them; the build stops at a cap.
+TEST(Hybrid, OverlappingSpheresInOneSpotStopAtTheReferenceCap) {
+  try {
+    make_strategy("hybrid", {{"max_refs", 1 << 20}}, test::one_spot_spheres());
+    FAIL() << "the build should have stopped at max_refs";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("max_refs=1048576"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

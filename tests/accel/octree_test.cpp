@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "one_spot.hpp"
 #include "parity.hpp"
 #include "spatial_cases.hpp"
 
@@ -128,6 +129,19 @@ TEST(Octree, CapsAndBadParameters) {
   EXPECT_NE(message({{"leaf_size", 0}}).find("leaf_size"), std::string::npos);
   EXPECT_NE(message({{"traversal", "neighbor"}}).find("traversal"), std::string::npos);
   EXPECT_NE(message({{"resolution", {2, 2, 2}}}).find("resolution"), std::string::npos);
+}
+
+// 10^6 spheres in one spot: every octant holds every sphere, so the octree stops splitting at
+// once (a single leaf) instead of multiplying references down to max_depth.
+TEST(Octree, OverlappingSpheresInOneSpotMakeOneLeafWithinTheCaps) {
+  const auto s = make_strategy("octree", nullptr, test::one_spot_spheres());
+  const auto info = s->info();
+  EXPECT_EQ(info["leaves"], 1);
+  EXPECT_EQ(info["depth"], 0);
+  Ray r;
+  r.org = Vec3(0, 0, -5);
+  Hit h;
+  EXPECT_TRUE(s->intersect(r, h));
 }
 
 }  // namespace
