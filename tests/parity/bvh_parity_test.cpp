@@ -3,7 +3,11 @@
 // finite segments) and eye rays.
 #include <gtest/gtest.h>
 
+#include "io/scene_io.hpp"
 #include "parity.hpp"
+#include "registry.hpp"
+#include "scene/primitive_set.hpp"
+#include "test_support.hpp"
 
 namespace cb::test {
 namespace {
@@ -60,6 +64,46 @@ INSTANTIATE_TEST_SUITE_P(All, BvhParity, ::testing::ValuesIn(configs()),
                              if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
                            return name;
                          });
+
+// Found by fuzz_obj (issue 9): two coincident quads (primitives 0 and 2, both in z = 1) hit at
+// the same t by an eye ray. Ties go to the lower id, so brute force answers 0; the BVH tests 2
+// first, then culls 0's flat box because the slab test's entry distance rounds one ulp above
+// best.t, and answers 2. Not fixed yet (the near side of src/core/ray_box.hpp's slab test is not
+// conservative against the best.t clamp; widening it changes counted box tests, so it needs the
+// lead's decision on the golden counts): enable this test with the fix.
+TEST(BvhFuzzRegression, DISABLED_EqualTHitsOnCoincidentQuadsGoToTheLowerId) {
+  const Scene scene = load_scene(test::source_path("tests/data/regression/fuzz_obj_tie.obj"));
+  Ray r;
+  r.org = Vec3(0x1.71d3bap+0f, 0x1.2137dp+1f, 0x1.d30b8ap+1f);
+  r.dir = Vec3(-0x1.6c28dap-2f, -0x1.2d2d92p-1f, -0x1.73dd28p-1f);
+  r.tmin = 0x1.125a6ep-10f;
+  CB_EXPECT_PARITY(scene, std::vector<Ray>{r}, "bvh",
+                   (nlohmann::json{{"builder", "sah-sweep"}, {"leaf_size", 1}}));
+}
+
+// Found by fuzz_nff (issue 9): an icosphere with two vertices mutated far out (y = 805, 2097).
+// On this ray brute force reports triangle 16 at t = 0.25, at a point about 0.2 outside the
+// triangle's bounding box (the ray starts beyond the box in x and moves away from it): the
+// ray/triangle kernel accepts a false hit on a long sliver, and every BVH builder but median,
+// which culls the box, then "misses" it. Not fixed yet (src/scene/ray_triangle.hpp, shared
+// code): enable this test with the fix.
+TEST(BvhFuzzRegression, DISABLED_NoHitOutsideTheTriangleOnAFarVertexSliver) {
+  const Scene scene = load_scene(test::source_path("tests/data/regression/fuzz_nff_bvh_miss.nff"));
+  Ray r;
+  r.org = Vec3(-0x1.f3521ep-2f, 0x1.0638ap+11f, -0x1.4da03p-4f);
+  r.dir = Vec3(0x1.50a462p-1f, 0x1.51f4fep-1f, -0x1.740712p-2f);
+  r.tmax = 0x1.2e11ecp+6f;
+  const PrimitiveSet prims(scene);
+  Hit h;
+  if (make_strategy("brute", nullptr, prims)->intersect(r, h)) {
+    const Vec3 p = r.org + h.t * r.dir;
+    const Box3 b = prims.bounds(h.prim);
+    for (int a = 0; a < 3; ++a)
+      EXPECT_TRUE(p[a] >= b.lo[a] - 1e-3f && p[a] <= b.hi[a] + 1e-3f)
+          << "hit point outside primitive " << h.prim << "'s box on axis " << a;
+  }
+  CB_EXPECT_PARITY(scene, std::vector<Ray>{r}, "bvh", (nlohmann::json{{"builder", "sah-binned"}}));
+}
 
 }  // namespace
 }  // namespace cb::test
