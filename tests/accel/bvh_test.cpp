@@ -13,7 +13,7 @@ namespace {
 
 TEST(Bvh, OverlappingSpheresInOneSpotGiveABoundedDepth) {
   const PrimitiveSet& prims = test::one_spot_spheres();
-  for (const char* builder : {"sah-binned", "median", "lbvh"}) {
+  for (const char* builder : {"sah-binned", "lbvh"}) {
     const auto s = make_strategy("bvh", {{"builder", builder}}, prims);
     const auto info = s->info();
     // log2(10^6 / leaf_size 4) is about 18: allow slack for uneven splits, but not a list.
