@@ -1,8 +1,8 @@
 // `cullbench render SCENE [--accel NAME] [--param k=v ...] [--res W H] [--spd] [--max-depth N]
 // [--cutoff X] [--threads N] [-o image.png] [--stats stats.json] [--depth F] [--prim-id F]
 // [--heat F] [--no-count] [--integrator whitted|distributed|path] [--spp N] [--light-samples N]
-// [--uniform] [--disable EFFECT ...] [--reference IMAGE]`: one render, its counts printed and
-// optionally saved; with a reference image, its error against it too.
+// [--uniform] [--disable EFFECT ...] [--reference IMAGE] [--max-prims N] [--max-file-mb N]`:
+// one render, its counts printed and optionally saved; with a reference image, its error too.
 #include <chrono>
 #include <iostream>
 #include <memory>
@@ -12,6 +12,7 @@
 #include <tbb/info.h>
 
 #include "commands.hpp"
+#include "limit_options.hpp"
 #include "core/error.hpp"
 #include "io/atomic_write.hpp"
 #include "io/scene_io.hpp"
@@ -33,9 +34,11 @@ CommandRunner setup_render(CLI::App& sub) {
     bool spd = false, no_count = false;
     int max_depth = 5, threads = 0;
     float cutoff = 0.0f;
+    SceneLimits limits;
   };
   auto o = std::make_shared<Options>();
   sub.add_option("scene", o->scene, "scene file (.nff, .json, .obj)")->required();
+  add_limit_options(sub, o->limits);
   sub.add_option("--accel", o->accel, "strategy (see `cullbench accels`)");
   sub.add_option("--param", o->params, "strategy parameter name=value (repeatable)");
   sub.add_option("--res", o->res, "image size W H (default: the scene's; SPD mode 512 512)")
@@ -67,7 +70,7 @@ CommandRunner setup_render(CLI::App& sub) {
     for (const std::string& p : o->params) parse_param_assignment(p, params);
     find_strategy(o->accel);  // a bad name fails before the scene is read
     const auto t0 = Clock::now();
-    const Scene scene = load_scene(o->scene);
+    const Scene scene = load_scene(o->scene, o->limits);
     const PrimitiveSet prims(scene);
     const auto t1 = Clock::now();
     const auto strategy = make_strategy(o->accel, params, prims);
