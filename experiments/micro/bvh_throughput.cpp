@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "io/scene_io.hpp"
+#include "harness/experiment.hpp"
 #include "registry.hpp"
 #include "scene/primitive_set.hpp"
 
@@ -24,16 +25,12 @@ struct Loaded {
   std::vector<Ray> eye;
 };
 
-std::filesystem::path spd_dir() {
-  return std::filesystem::path(CB_SOURCE_DIR).parent_path() / "shared" / "scenes" / "spd";
-}
-
 Loaded& scene(const std::string& file) {
   static std::map<std::string, std::unique_ptr<Loaded>> cache;
   auto& slot = cache[file];
   if (!slot) {
     slot = std::make_unique<Loaded>();
-    slot->scene = load_scene(spd_dir() / file);
+    slot->scene = load_scene(cb::spd_dir(CB_SOURCE_DIR) / file);
     slot->prims = std::make_unique<PrimitiveSet>(slot->scene);
     const Camera& c = slot->scene.camera;
     const CameraFrame frame(c, c.width, c.height);
@@ -59,7 +56,7 @@ const char* kScenes[] = {"balls-s4.nff", "gears-s4.nff", "mount-s6.nff",
                          "rings-s7.nff", "teapot-s12.nff", "tetra-s6.nff"};
 
 int register_all() {
-  if (!std::filesystem::is_directory(spd_dir())) return 0;
+  if (!std::filesystem::is_directory(cb::spd_dir(CB_SOURCE_DIR))) return 0;
   for (const char* f : kScenes) {
     const std::string file = f;
     auto add = [&](const std::string& label, const std::string& strategy, nlohmann::json p) {

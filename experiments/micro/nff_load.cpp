@@ -10,13 +10,9 @@
 
 #include "io/nff.hpp"
 #include "io/scene_io.hpp"
+#include "harness/experiment.hpp"
 
 namespace {
-
-std::filesystem::path spd_dir() {
-  if (const char* env = std::getenv("CB_SHARED_DIR")) return std::filesystem::path(env) / "scenes/spd";
-  return std::filesystem::path(CB_SOURCE_DIR).parent_path() / "shared/scenes/spd";
-}
 
 void parse(benchmark::State& state, const std::string& text, const std::string& name) {
   std::size_t prims = 0;
@@ -32,7 +28,7 @@ void parse(benchmark::State& state, const std::string& text, const std::string& 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::filesystem::path dir = spd_dir();
+  const std::filesystem::path dir = cb::spd_dir(CB_SOURCE_DIR);
   if (!std::filesystem::is_directory(dir)) {
     std::cout << "nff_load: " << dir << " not found, nothing to measure\n";
     return 0;

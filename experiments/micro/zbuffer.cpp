@@ -18,17 +18,13 @@
 #include <vector>
 
 #include "io/scene_io.hpp"
+#include "harness/experiment.hpp"
 #include "registry.hpp"
 #include "render/render.hpp"
 #include "scene/primitive_set.hpp"
 
 namespace cb {
 namespace {
-
-std::filesystem::path spd_dir() {
-  if (const char* env = std::getenv("CB_SHARED_DIR")) return std::filesystem::path(env) / "scenes/spd";
-  return std::filesystem::path(CB_SOURCE_DIR).parent_path() / "shared/scenes/spd";
-}
 
 constexpr int kSpdSize = 512;
 
@@ -100,7 +96,7 @@ void register_case(const std::string& name, Case& c) {
 
 int main(int argc, char** argv) {
   using namespace cb;
-  const std::filesystem::path dir = spd_dir();
+  const std::filesystem::path dir = cb::spd_dir(CB_SOURCE_DIR);
   if (!std::filesystem::is_directory(dir)) {
     std::cout << "zbuffer: " << dir << " not found, nothing to measure\n";
     return 0;

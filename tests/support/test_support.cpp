@@ -2,14 +2,12 @@
 
 #include <cstdlib>
 
+#include "harness/experiment.hpp"
+
 namespace cb::test {
 
 std::optional<std::filesystem::path> spd_dir() {
-  if (const char* env = std::getenv("CB_SHARED_DIR")) {
-    const auto p = std::filesystem::path(env) / "scenes" / "spd";
-    if (std::filesystem::is_directory(p)) return p;
-  }
-  const auto p = std::filesystem::path(CB_SOURCE_DIR).parent_path() / "shared" / "scenes" / "spd";
+  const auto p = cb::spd_dir(CB_SOURCE_DIR);  // the harness's rule: CB_SHARED_DIR or ../shared
   if (std::filesystem::is_directory(p)) return p;
   return std::nullopt;
 }
