@@ -99,20 +99,8 @@ Vec3 DistributedIntegrator::shade(const Ray& ray, const Hit& hit, Node node,
   color += m.emission;
   if (!m.raytrace) return color;
 
-  // Which children, as in Whitted (TIR folds the transmitted part into the mirror ray).
-  float reflect_k = m.ks;
-  bool reflect = plan_.reflection && m.ks > 0.0f;
-  Vec3 refracted;
-  bool refract = false;
-  if (plan_.refraction && m.kt > 0.0f) {
-    const bool entering = glm::dot(d, s.ng) < 0.0f;
-    const float ior = m.ior > 0.0f ? m.ior : 1.0f;
-    refract = refract_dir(d, n, entering ? 1.0f / ior : ior, refracted);
-    if (!refract) {
-      reflect_k = m.ks + m.kt;
-      reflect = plan_.reflection;
-    }
-  }
+  const auto [reflect, refract, reflect_k, refracted] =
+      specular_children(m, plan_, d, n, s.ng, false);
   if (reflect && spawn_allowed(node, reflect_k)) {
     const Vec3 mirror = reflect_dir(d, n);
     if (const EnvironmentMap* map = lighting_.reflection_map(s.material))

@@ -97,21 +97,8 @@ Vec3 WhittedIntegrator::shade(const Ray& ray, const Hit& hit, Path path,
 
   if (!m.raytrace) return color;  // selective ray tracing: local illumination only
 
-  float reflect_k = m.ks;
-  bool reflect = plan_.reflection && (m.ks > 0.0f || (spd_ && m.kt > 0.0f));
-  Vec3 refracted;
-  bool refract = false;
-  if (plan_.refraction && m.kt > 0.0f) {
-    // Entering when the ray arrives from the front of the geometric normal.
-    const bool entering = glm::dot(d, s.ng) < 0.0f;
-    const float ior = m.ior > 0.0f ? m.ior : 1.0f;
-    refract = refract_dir(d, n, entering ? 1.0f / ior : ior, refracted);
-    if (!refract) {
-      // Total internal reflection: the transmitted part joins the mirror ray (one ray).
-      reflect_k = m.ks + m.kt;
-      reflect = plan_.reflection;
-    }
-  }
+  const auto [reflect, refract, reflect_k, refracted] =
+      specular_children(m, plan_, d, n, s.ng, spd_);
   if (reflect && spawn_allowed(path, reflect_k)) {
     const Ray r = spawn_ray(s, reflect_dir(d, n));
     color += reflect_k * trace(r, Counter::reflection, Path{path.depth + 1, path.weight * reflect_k},
@@ -123,6 +110,23 @@ Vec3 WhittedIntegrator::shade(const Ray& ray, const Hit& hit, Path path,
                           counters);
   }
   return color;
+}
+
+SpecularChildren specular_children(const Material& m, const EffectsPlan& plan, Vec3 d, Vec3 n,
+                                   Vec3 ng, bool reflect_transmissive) {
+  SpecularChildren c;
+  c.reflect_k = m.ks;
+  c.reflect = plan.reflection && (m.ks > 0.0f || (reflect_transmissive && m.kt > 0.0f));
+  if (plan.refraction && m.kt > 0.0f) {
+    const bool entering = glm::dot(d, ng) < 0.0f;  // arriving from the front of ng
+    const float ior = m.ior > 0.0f ? m.ior : 1.0f;
+    c.refract = refract_dir(d, n, entering ? 1.0f / ior : ior, c.refracted);
+    if (!c.refract) {
+      c.reflect_k = m.ks + m.kt;
+      c.reflect = plan.reflection;
+    }
+  }
+  return c;
 }
 
 }  // namespace cb

@@ -70,4 +70,17 @@ inline Vec3 reflect_dir(Vec3 d, Vec3 n) { return d - 2.0f * glm::dot(d, n) * n; 
 // with relative index eta = n_from / n_to; false on total internal reflection.
 bool refract_dir(Vec3 d, Vec3 n, float eta, Vec3& out);
 
+// The specular children of a hit, shared by the Whitted and distributed tracers: a mirror ray
+// of weight ks when the plan allows reflection and ks > 0 (or always on transmissive surfaces
+// when `reflect_transmissive`, SPD's rule), a refraction ray of weight kt when the plan allows
+// refraction, entering or leaving by the side of `ng`; total internal reflection folds the
+// transmitted part into the mirror ray (weight ks + kt, one ray).
+struct SpecularChildren {
+  bool reflect = false, refract = false;
+  float reflect_k = 0.0f;
+  Vec3 refracted{0.0f};
+};
+SpecularChildren specular_children(const Material& m, const EffectsPlan& plan, Vec3 d, Vec3 n,
+                                   Vec3 ng, bool reflect_transmissive);
+
 }  // namespace cb
