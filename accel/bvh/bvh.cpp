@@ -71,21 +71,56 @@ void layout_info(nlohmann::json& info, std::size_t nodes, std::size_t prims) {
   info["bytes"] = nodes * sizeof(Node) + prims * sizeof(uint32_t);
 }
 
+// The lane sets a W-wide node test can use in this build, by the names of the `lanes`
+// parameter; "best" is DefaultLanes<W>. Unavailable ones are an error, never a silent fallback.
+template <int W, class F>
+std::unique_ptr<Strategy> with_lanes(const std::string& lanes, F&& make) {
+  if (lanes == "best") return make.template operator()<DefaultLanes<W>>();
+  if (lanes == "scalar") return make.template operator()<ScalarLanes<W>>();
+  if constexpr (W == 4) {
+#if defined(__SSE4_1__)
+    if (lanes == "sse") return make.template operator()<SseLanes>();
+#endif
+  } else {
+#if defined(__AVX2__)
+    if (lanes == "avx2") return make.template operator()<Avx2Lanes>();
+#endif
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+    if (lanes == "avx512") return make.template operator()<Avx512Lanes>();
+#endif
+  }
+  throw UsageError("bvh: lanes '" + lanes + "' is not available for width " +
+                   std::to_string(W) + " in this build");
+}
+
 std::unique_ptr<Strategy> make_box_bvh(const PrimitiveSet& prims, const Params& p) {
   const auto t0 = Clock::now();
   Built b = build("bvh", prims, p);
   const int width = p.get<int>("width");
+  const std::string lanes = p.get<std::string>("lanes");
+  const std::string leaf_tris = p.get<std::string>("leaf_triangles");
   if (width == 4 || width == 8) {
     auto make = [&](auto wide) -> std::unique_ptr<Strategy> {
       using Node = typename decltype(wide.nodes)::value_type;
       layout_info<Node>(b.info, wide.nodes.size(), wide.prims.size());
       b.info["wide_depth"] = wide.depth;
-      b.info["build_ms"] = ms_since(t0);
       constexpr int W = sizeof(Node::child) / sizeof(uint32_t);
-      return std::make_unique<WideBvhStrategy<W>>(prims, std::move(wide), std::move(b.info));
+      return with_lanes<W>(lanes, [&]<class L>() -> std::unique_ptr<Strategy> {
+        b.info["node_test"] = L::name;
+        if (leaf_tris == "inline") {
+          b.info["bytes_per_primitive"] = sizeof(uint32_t) + sizeof(LeafTriangle);
+          b.info["bytes"] = b.info["bytes"].get<std::size_t>() +
+                            wide.prims.size() * sizeof(LeafTriangle);
+        }
+        b.info["build_ms"] = ms_since(t0);
+        return std::make_unique<WideBvhStrategy<W, L>>(
+            prims, std::move(wide), leaf_tris == "inline", std::move(b.info));
+      });
     };
     return width == 4 ? make(collapse_to_wide<4>(b.flat)) : make(collapse_to_wide<8>(b.flat));
   }
+  if (lanes != "best") throw UsageError("bvh: lanes applies to width 4 and 8 only");
+  if (leaf_tris == "inline") throw UsageError("bvh: leaf_triangles applies to width 4 and 8 only");
   layout_info<BvhNode>(b.info, b.flat.nodes.size(), b.flat.prims.size());
   b.info["build_ms"] = ms_since(t0);
   return std::make_unique<BinaryBvh<BoxBounds>>(prims, std::move(b.flat), BoxBounds{},
@@ -111,6 +146,13 @@ std::unique_ptr<Strategy> make_sphere_bvh(const PrimitiveSet& prims, const Param
 StrategyEntry bvh_entry() {
   std::vector<ParamSpec> params = builder_params();
   params.push_back({"width", 2, "children per node; 4 and 8 use SIMD node tests", {2, 4, 8}});
+  params.push_back({"lanes", "best",
+                    "width 4/8 node test: best of this build, or a named one (all count alike)",
+                    {"best", "scalar", "sse", "avx2", "avx512"}});
+  params.push_back({"leaf_triangles", "by-id",
+                    "width 4/8: triangles tested by id through the scene, or from a leaf-ordered "
+                    "copy (inline: 40 more bytes per leaf reference, same tests)",
+                    {"by-id", "inline"}});
   return {"bvh", "bounding-volume hierarchy of axis-aligned boxes (binary, or 4/8-wide)",
           params, make_box_bvh};
 }

@@ -2,17 +2,28 @@
 // nearest first (sorted by entry distance, ties by slot), the interval shrinking with each hit.
 #pragma once
 
+#include <bit>
+#include <cstdint>
+
 #include "bvh/wide_bvh.hpp"
+#include "bvh/wide_leaf_triangles.hpp"
 #include "bvh/wide_node_test.hpp"
 #include "strategy.hpp"
 
 namespace cb {
 
-template <int W>
-class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W>> {
+// L: the lane set of the node test (bvh/wide_lanes.hpp); the default is the best this build
+// has, the others exist so that tests can check that every ISA counts the same.
+template <int W, class L = DefaultLanes<W>>
+class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
  public:
-  WideBvhStrategy(const PrimitiveSet& prims, WideBvh<W> bvh, nlohmann::json info)
-      : prims_(prims), bvh_(std::move(bvh)), info_(std::move(info)) {}
+  // inline_triangles: test triangles from a leaf-ordered copy (bvh/wide_leaf_triangles.hpp)
+  // rather than through the PrimitiveSet; the same tests either way.
+  WideBvhStrategy(const PrimitiveSet& prims, WideBvh<W> bvh, bool inline_triangles,
+                  nlohmann::json info)
+      : prims_(prims), bvh_(std::move(bvh)), info_(std::move(info)) {
+    if (inline_triangles) leaf_tris_ = leaf_triangles(prims, bvh_.prims);
+  }
 
   template <class Stats>
   bool closest(const PreparedRay& r, Hit& hit, Stats& stats) const {
@@ -38,8 +49,17 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W>> {
   bool leaf(uint32_t first, uint32_t count, const PreparedRay& r, Hit& best, Stats& stats,
             bool& found) const {
     if constexpr (Stats::counting) stats.add(Counter::leaf);
+    const LeafTriangle* tris = leaf_tris_.empty() ? nullptr : leaf_tris_.data() + first;
     for (uint32_t i = 0; i < count; ++i) {
       const uint32_t id = bvh_.prims[first + i];
+      if (tris && tris[i].is_triangle) {
+        if constexpr (Any) {
+          if (occludes_leaf_triangle(tris[i], r, stats)) return true;
+        } else {
+          found |= intersect_leaf_triangle(tris[i], id, r, best, stats);
+        }
+        continue;
+      }
       if constexpr (Any) {
         if (prims_.occludes(id, r, stats)) return true;
       } else {
@@ -69,22 +89,45 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W>> {
         stats.add(Counter::bound_box, n.child_count());
       }
       alignas(32) float tnear[W];
-      uint32_t mask = intersect_children<W>(n, r, best.t, tnear);
-      // Push hit children so that the nearest ends on top: sort the few hits by distance.
-      Entry hits[W];
-      int k = 0;
-      while (mask) {
-        const int i = __builtin_ctz(mask);
+      uint32_t mask = intersect_children<W, L>(n, r, best.t, tnear);
+      if (mask != 0) {
+        // The nearest hit child is visited now, the others pushed so that the next nearest
+        // ends on top: the visiting order of a full sort by distance, ties by slot. It needs
+        // no distance check: its entry distance is <= best.t, which has not changed yet.
+        int nearest = __builtin_ctz(mask);
         mask &= mask - 1;
-        Entry e{n.child[i], n.count[i], tnear[i]};
-        int j = k++;
-        while (j > 0 && hits[j - 1].tnear > e.tnear) {  // insertion sort, stable on ties
-          hits[j] = hits[j - 1];
-          --j;
+        if (mask != 0) {
+          // Sort keys: the entry distance's bits (non-negative floats order as integers; +0.0f
+          // turns a -0 from tmin = -0 into +0) above the slot, so ties go to the lower slot.
+          uint64_t keys[W];
+          int k = 0;
+          auto key = [&](int i) {
+            return uint64_t(std::bit_cast<uint32_t>(tnear[i] + 0.0f)) << 32 | uint32_t(i);
+          };
+          keys[k++] = key(nearest);
+          while (mask) {
+            const int i = __builtin_ctz(mask);
+            mask &= mask - 1;
+            const uint64_t e = key(i);
+            int j = k++;
+            while (j > 0 && keys[j - 1] > e) {
+              keys[j] = keys[j - 1];
+              --j;
+            }
+            keys[j] = e;
+          }
+          for (int j = k - 1; j > 0; --j) {
+            const int i = int(keys[j] & 0xff);
+            stack[sp++] = {n.child[i], n.count[i], tnear[i]};
+          }
+          nearest = int(keys[0] & 0xff);
         }
-        hits[j] = e;
+        if (n.count[nearest] == 0) {
+          index = n.child[nearest];
+          continue;
+        }
+        if (leaf<Any>(n.child[nearest], n.count[nearest], r, best, stats, found)) return true;
       }
-      for (int j = k - 1; j >= 0; --j) stack[sp++] = hits[j];
       // Pop until an interior node is found, testing leaves on the way.
       for (;;) {
         if (sp == 0) return found;
@@ -101,6 +144,7 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W>> {
 
   const PrimitiveSet& prims_;
   WideBvh<W> bvh_;
+  std::vector<LeafTriangle> leaf_tris_;  // parallel to bvh_.prims; empty: test by id
   nlohmann::json info_;
 };
 

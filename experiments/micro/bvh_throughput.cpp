@@ -1,17 +1,25 @@
-// Mrays/s of the BVH configurations against Embree (and brute force on small scenes), side by
-// side in one process, on the shared SPD scenes at the size factor closest to 10,000 primitives:
-// eye rays through the pixel centres at the scene's resolution. Run with
-//   build/release/experiments/micro_bvh_throughput --benchmark_repetitions=5
-//       --benchmark_report_aggregates_only=true
-// Scenes come from ../shared/scenes/spd (skipped when absent).
+// Mrays/s of the BVH configurations against Embree, side by side in one process, on the shared
+// SPD scenes at their standard size (the size factor closest to 10,000 primitives), with the
+// harness's own rays (harness/ray_sets.hpp) at 512x512: eye rays through the pixel centres,
+// shadow rays from the eye hits to each light (any hit), and cosine-distributed diffuse rays
+// from the eye hits (closest hit). Names are WORKLOAD/SCENE/CONFIG, e.g.
+//   build/release/experiments/micro_bvh_throughput --benchmark_filter='shadow/.*/(bvh-w8|embree)'
+//       --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// Configurations: bvh width 2/4/8 (sah-binned), width 8 with each node-test lane set this
+// build has (avx512, avx2, scalar: the ISA's share of the speed), widths 4 and 8 with
+// leaf-ordered triangles (leaf_triangles=inline), and embree. Times and Mrays/s are per CPU
+// second (single-threaded tracing; the machines are shared): compare ratios within one run.
+// Scenes come from ../shared/scenes/spd (nothing is registered when absent).
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
 #include <map>
 #include <memory>
 
-#include "io/scene_io.hpp"
 #include "harness/experiment.hpp"
+#include "harness/ray_sets.hpp"
+#include "harness/trace.hpp"
+#include "io/scene_io.hpp"
 #include "registry.hpp"
 #include "scene/primitive_set.hpp"
 
@@ -22,8 +30,10 @@ using namespace cb;
 struct Loaded {
   Scene scene;
   std::unique_ptr<PrimitiveSet> prims;
-  std::vector<Ray> eye;
+  std::vector<RaySet> sets;  // eye, shadow, diffuse
 };
+
+const char* kWorkloads[] = {"eye", "shadow", "diffuse"};
 
 Loaded& scene(const std::string& file) {
   static std::map<std::string, std::unique_ptr<Loaded>> cache;
@@ -32,24 +42,29 @@ Loaded& scene(const std::string& file) {
     slot = std::make_unique<Loaded>();
     slot->scene = load_scene(cb::spd_dir(CB_SOURCE_DIR) / file);
     slot->prims = std::make_unique<PrimitiveSet>(slot->scene);
-    const Camera& c = slot->scene.camera;
-    const CameraFrame frame(c, c.width, c.height);
-    for (int y = 0; y < c.height; ++y)
-      for (int x = 0; x < c.width; ++x) slot->eye.push_back(frame.eye_ray(float(x), float(y)));
+    std::vector<WorkloadSpec> w(3);
+    w[0].type = WorkloadType::eye, w[1].type = WorkloadType::shadow;
+    w[2].type = WorkloadType::diffuse;
+    for (WorkloadSpec& s : w) s.width = s.height = 512;
+    const auto reference = make_strategy("bvh", {{"width", 8}}, *slot->prims);
+    slot->sets = make_ray_sets(w, slot->scene, *reference);
   }
   return *slot;
 }
 
-void run(benchmark::State& state, std::string file, std::string strategy, nlohmann::json params) {
+void run(benchmark::State& state, std::string file, int workload, std::string strategy,
+         nlohmann::json params) {
   Loaded& s = scene(file);
+  const RaySet& set = s.sets[workload];
   const auto st = make_strategy(strategy, params, *s.prims);
-  std::vector<Hit> hits(s.eye.size());
+  TraceBuffers out;
   for (auto _ : state) {
-    st->intersect(std::span<const Ray>(s.eye), std::span<Hit>(hits));
-    benchmark::DoNotOptimize(hits.data());
+    trace_timed(*st, set, 1, out);
+    benchmark::DoNotOptimize(out.hits.data());
+    benchmark::DoNotOptimize(out.blocked.data());
   }
-  state.counters["Mrays/s"] = benchmark::Counter(double(s.eye.size()) * state.iterations() / 1e6,
-                                                 benchmark::Counter::kIsRate);
+  state.counters["Mrays/s"] = benchmark::Counter(
+      double(set.rays.size()) * double(state.iterations()) / 1e6, benchmark::Counter::kIsRate);
 }
 
 const char* kScenes[] = {"balls-s4.nff", "gears-s4.nff", "mount-s6.nff",
@@ -57,22 +72,27 @@ const char* kScenes[] = {"balls-s4.nff", "gears-s4.nff", "mount-s6.nff",
 
 int register_all() {
   if (!std::filesystem::is_directory(cb::spd_dir(CB_SOURCE_DIR))) return 0;
-  for (const char* f : kScenes) {
-    const std::string file = f;
-    auto add = [&](const std::string& label, const std::string& strategy, nlohmann::json p) {
-      benchmark::RegisterBenchmark(("eye/" + file + "/" + label).c_str(), run, file, strategy, p)
-          ->Unit(benchmark::kMillisecond)
-          ->UseRealTime();
-    };
-    add("bvh-binned-w2", "bvh", {{"width", 2}});
-    add("bvh-binned-w4", "bvh", {{"width", 4}});
-    add("bvh-binned-w8", "bvh", {{"width", 8}});
-    add("bvh-sweep-w8", "bvh", {{"builder", "sah-sweep"}, {"width", 8}});
-    add("bvh-sphere-binned", "bvh-sphere", nlohmann::json::object());
-#ifdef CB_HAVE_EMBREE
-    add("embree", "embree", nlohmann::json::object());
+  for (int w = 0; w < 3; ++w)
+    for (const char* f : kScenes) {
+      const std::string file = f;
+      auto add = [&](const std::string& label, const std::string& strategy, nlohmann::json p) {
+        const std::string name = std::string(kWorkloads[w]) + "/" + file + "/" + label;
+        benchmark::RegisterBenchmark(name.c_str(), run, file, w, strategy, p)
+            ->Unit(benchmark::kMillisecond);
+      };
+      add("bvh-w2", "bvh", {{"width", 2}});
+      add("bvh-w4", "bvh", {{"width", 4}});
+      add("bvh-w8", "bvh", {{"width", 8}});
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+      add("bvh-w8-avx2", "bvh", {{"width", 8}, {"lanes", "avx2"}});
 #endif
-  }
+      add("bvh-w8-scalar", "bvh", {{"width", 8}, {"lanes", "scalar"}});
+      add("bvh-w8-inline", "bvh", {{"width", 8}, {"leaf_triangles", "inline"}});
+      add("bvh-w4-inline", "bvh", {{"width", 4}, {"leaf_triangles", "inline"}});
+#ifdef CB_HAVE_EMBREE
+      add("embree", "embree", nlohmann::json::object());
+#endif
+    }
   return 0;
 }
 

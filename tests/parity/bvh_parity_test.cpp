@@ -30,6 +30,9 @@ std::vector<Config> configs() {
   out.push_back({"bvh", {{"builder", "goldsmith-salmon"}, {"insertion_order", "shuffled"},
                          {"seed", 7}}});
   out.push_back({"bvh", {{"builder", "sah-binned"}, {"bins", 4}, {"width", 8}}});
+  for (int width : {4, 8})
+    for (int leaf : {1, 8})
+      out.push_back({"bvh", {{"leaf_size", leaf}, {"width", width}, {"leaf_triangles", "inline"}}});
   return out;
 }
 
