@@ -3,7 +3,7 @@
 // harness's own rays (harness/ray_sets.hpp) at 512x512: eye rays through the pixel centres,
 // shadow rays from the eye hits to each light (any hit), and cosine-distributed diffuse rays
 // from the eye hits (closest hit). Names are WORKLOAD/SCENE/CONFIG, e.g.
-//   build/release/experiments/micro_bvh_throughput --benchmark_filter='shadow/.*/(bvh-w8|embree)'
+//   build/release/experiments/micro_bvh_throughput --benchmark_filter='shadow/.*/(bvh-w8|embree)$'
 //       --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // Configurations: bvh width 2/4/8 (sah-binned), width 8 with each node-test lane set this
 // build has (avx512, avx2, scalar: the ISA's share of the speed), widths 4 and 8 with
