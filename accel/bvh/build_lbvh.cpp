@@ -36,11 +36,11 @@ BuildTree build_lbvh(std::vector<BuildPrim> prims, const BuildSettings& s) {
     sorted[i] = prims[keyed[i].second];
     codes[i] = keyed[i].first;
   }
-  const BuildPrim* base = sorted.data();
-  // The split rule reads the codes of the range: where the top differing bit flips.
-  auto split = [&](std::span<BuildPrim> range, const Box3&) -> uint32_t {
+  // The split rule reads the codes of the range: where the top differing bit flips. It never
+  // reorders, so a range's position `begin` indexes `codes` directly.
+  auto split = [&](std::span<uint32_t> range, uint32_t begin, const RangeBounds&) -> uint32_t {
     if (range.size() <= s.leaf_size) return 0;
-    const std::size_t begin = std::size_t(range.data() - base), end = begin + range.size();
+    const std::size_t end = begin + range.size();
     const uint32_t first = codes[begin], last = codes[end - 1];
     if (first == last) return uint32_t(range.size() / 2);
     const int top = 31 - __builtin_clz(first ^ last);
@@ -48,7 +48,7 @@ BuildTree build_lbvh(std::vector<BuildPrim> prims, const BuildSettings& s) {
                                          [top](uint32_t c) { return !((c >> top) & 1u); });
     return uint32_t(it - (codes.begin() + begin));
   };
-  return build_top_down(sorted, s, split);
+  return build_top_down(PrimArrays(sorted), s, split);
 }
 
 }  // namespace cb

@@ -4,10 +4,14 @@
 
 namespace cb {
 
-BuildTree build_median(std::vector<BuildPrim> prims, const BuildSettings& s) {
-  return build_top_down(prims, s, [&s](std::span<BuildPrim> range, const Box3&) -> uint32_t {
-    return range.size() <= s.leaf_size ? 0 : split_at_median(range);
-  });
+BuildTree build_median(std::vector<BuildPrim> input, const BuildSettings& s) {
+  const PrimArrays prims(input);
+  return build_top_down(prims, s,
+                        [&](std::span<uint32_t> range, uint32_t, const RangeBounds& b) -> uint32_t {
+                          return range.size() <= s.leaf_size
+                                     ? 0
+                                     : split_at_median(prims, range, b.centroids);
+                        });
 }
 
 }  // namespace cb

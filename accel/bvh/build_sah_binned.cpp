@@ -1,7 +1,9 @@
 // Binned SAH builder (Wald 2007): centroids are binned on each axis and the best of the
-// bins-1 planes per axis is chosen by the surface area heuristic.
+// bins-1 planes per axis is chosen by the surface area heuristic. All three axes are binned in
+// one pass over the range (in parallel chunks for large ranges: bins merge exactly, so the
+// choice is the same for any thread count), and the range is partitioned in place.
 #include <algorithm>
-#include <vector>
+#include <array>
 
 #include "bvh/top_down.hpp"
 
@@ -13,43 +15,78 @@ struct Bin {
   uint32_t count = 0;
 };
 
+// Bins for the three axes with room for `Cap` per axis: sized at compile time so that no node
+// allocates, and small for the default bin count (every one is initialised per node).
+template <uint32_t Cap>
+struct AxisBins {
+  std::array<std::array<Bin, Cap>, 3> bin;
+};
+
 class BinnedSplit {
  public:
-  explicit BinnedSplit(const BuildSettings& s) : s_(s) {}
+  BinnedSplit(const PrimArrays& prims, const BuildSettings& s) : p_(prims), s_(s) {}
 
-  uint32_t operator()(std::span<BuildPrim> range, const Box3& box) const {
-    const Box3 cb = centroid_bounds_of(range);
+  uint32_t operator()(std::span<uint32_t> range, uint32_t, const RangeBounds& rb) const {
+    if (s_.bins <= 16) return split<16>(range, rb);
+    if (s_.bins <= 32) return split<32>(range, rb);
+    if (s_.bins <= 64) return split<64>(range, rb);
+    return split<256>(range, rb);  // the registry's upper bound on `bins`
+  }
+
+ private:
+  template <uint32_t Cap>
+  uint32_t split(std::span<uint32_t> range, const RangeBounds& rb) const {
+    const Box3& cb = rb.centroids;
     const uint32_t n = uint32_t(range.size());
     const uint32_t nb = s_.bins;
+    Vec3 lo = cb.lo, ext = cb.hi - cb.lo;
+    bool live[3];
+    for (int a = 0; a < 3; ++a) live[a] = ext[a] > 0.0f;
+    if (!live[0] && !live[1] && !live[2]) return 0;  // no axis separates the centroids
+
+    const auto scan = [&](std::span<const uint32_t> r, AxisBins<Cap>& acc) {
+      for (int a = 0; a < 3; ++a) {
+        if (!live[a]) continue;
+        const float* c = p_.centroid[a].data();
+        for (uint32_t i : r) {
+          Bin& b = acc.bin[a][bin_of(c[i], lo[a], ext[a])];
+          b.box.extend(p_.box[i]);
+          b.count++;
+        }
+      }
+    };
+    const auto merge = [nb](AxisBins<Cap> x, const AxisBins<Cap>& y) {
+      for (int a = 0; a < 3; ++a)
+        for (uint32_t i = 0; i < nb; ++i) {
+          x.bin[a][i].box.extend(y.bin[a][i].box);
+          x.bin[a][i].count += y.bin[a][i].count;
+        }
+      return x;
+    };
+    const AxisBins<Cap> bins = reduce_range<AxisBins<Cap>>(range, scan, merge);
+
     double best_cost = kInf;
     int best_axis = -1;
     uint32_t best_plane = 0;
-    const double inv_area = 1.0 / std::max(box.surface_area(), 1e-30f);
-    std::vector<Bin> bins(nb);
-    std::vector<float> right_area(nb);
-    std::vector<uint32_t> right_count(nb);
+    const double inv_area = 1.0 / std::max(rb.box.surface_area(), 1e-30f);
+    std::array<float, Cap> right_area;
+    std::array<uint32_t, Cap> right_count;
     for (int axis = 0; axis < 3; ++axis) {
-      const float lo = cb.lo[axis], ext = cb.hi[axis] - cb.lo[axis];
-      if (!(ext > 0.0f)) continue;
-      std::fill(bins.begin(), bins.end(), Bin{});
-      for (const BuildPrim& p : range) {
-        const uint32_t b = bin_of(p.centroid[axis], lo, ext);
-        bins[b].box.extend(p.box);
-        bins[b].count++;
-      }
+      if (!live[axis]) continue;
+      const auto& bin = bins.bin[axis];
       Box3 acc;
       uint32_t count = 0;
       for (uint32_t i = nb - 1; i > 0; --i) {
-        acc.extend(bins[i].box);
-        count += bins[i].count;
+        acc.extend(bin[i].box);
+        count += bin[i].count;
         right_area[i] = acc.surface_area();
         right_count[i] = count;
       }
       acc = Box3{};
       count = 0;
       for (uint32_t i = 0; i + 1 < nb; ++i) {  // plane between bins i and i+1
-        acc.extend(bins[i].box);
-        count += bins[i].count;
+        acc.extend(bin[i].box);
+        count += bin[i].count;
         if (count == 0 || count == n) continue;
         const double cost = s_.traversal_cost + s_.intersection_cost * inv_area *
                                                     (double(acc.surface_area()) * count +
@@ -61,27 +98,31 @@ class BinnedSplit {
         }
       }
     }
-    if (best_axis < 0) return 0;  // no axis separates the centroids: the builder decides
+    if (best_axis < 0) return 0;  // every centroid in one bin: the builder decides
     if (n <= s_.leaf_size && best_cost >= double(s_.intersection_cost) * n) return 0;
-    const float lo = cb.lo[best_axis], ext = cb.hi[best_axis] - cb.lo[best_axis];
-    auto mid = std::partition(range.begin(), range.end(), [&](const BuildPrim& p) {
-      return bin_of(p.centroid[best_axis], lo, ext) <= best_plane;
+    const float* c = p_.centroid[best_axis].data();
+    const float blo = lo[best_axis], bext = ext[best_axis];
+    auto mid = std::partition(range.begin(), range.end(), [&](uint32_t i) {
+      return bin_of(c[i], blo, bext) <= best_plane;
     });
     return uint32_t(mid - range.begin());
   }
 
- private:
+  // The bin of a centroid; the arithmetic must stay exactly this (division, then scale), since
+  // the tree and with it the golden counts depend on it.
   uint32_t bin_of(float c, float lo, float ext) const {
     const float f = (c - lo) / ext * float(s_.bins);
     return std::min(uint32_t(std::max(f, 0.0f)), s_.bins - 1);
   }
+  const PrimArrays& p_;
   const BuildSettings& s_;
 };
 
 }  // namespace
 
-BuildTree build_sah_binned(std::vector<BuildPrim> prims, const BuildSettings& s) {
-  return build_top_down(prims, s, BinnedSplit(s));
+BuildTree build_sah_binned(std::vector<BuildPrim> input, const BuildSettings& s) {
+  const PrimArrays prims(input);
+  return build_top_down(prims, s, BinnedSplit(prims, s));
 }
 
 }  // namespace cb

@@ -1,24 +1,41 @@
-// The top-down recursion shared by the median and SAH builders: a node's primitive range is
-// split by a pluggable rule and both halves recurse — in parallel for large ranges (oneTBB).
-// Node slots come from an atomic counter, so their numbering varies between runs, but the
-// tree's shape does not: each range is partitioned by the same deterministic rule.
+// The top-down recursion shared by the median, binned-SAH and LBVH builders: one array of
+// primitive positions is partitioned in place by a pluggable split rule and both halves
+// recurse — in parallel for large ranges (oneTBB). Boxes and centroids are read from SoA
+// arrays; no node allocates. Node slots come from an atomic counter, so their numbering varies
+// between runs, but the tree's shape does not: each range is partitioned by the same
+// deterministic rule, and the bounds of large ranges are reduced over a fixed chunking
+// (exact min/max), so the tree is the same for any thread count.
 #pragma once
 
 #include <algorithm>
 #include <atomic>
 #include <span>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
 #include <tbb/task_group.h>
 
 #include "bvh/build_tree.hpp"
 
 namespace cb {
 
-inline Box3 bounds_of(std::span<const BuildPrim> prims) {
-  Box3 b;
-  for (const BuildPrim& p : prims) b.extend(p.box);
-  return b;
-}
+// The builders' input by position (the order of the BuildPrim vector they were given).
+struct PrimArrays {
+  std::vector<Box3> box;
+  std::vector<float> centroid[3];
+  std::vector<uint32_t> id;
+
+  explicit PrimArrays(std::span<const BuildPrim> prims) : box(prims.size()), id(prims.size()) {
+    for (auto& c : centroid) c.resize(prims.size());
+    for (std::size_t i = 0; i < prims.size(); ++i) {
+      box[i] = prims[i].box;
+      for (int a = 0; a < 3; ++a) centroid[a][i] = prims[i].centroid[a];
+      id[i] = prims[i].id;
+    }
+  }
+  uint32_t size() const { return uint32_t(id.size()); }
+  Vec3 centroid_of(uint32_t i) const { return Vec3(centroid[0][i], centroid[1][i], centroid[2][i]); }
+};
 
 inline Box3 centroid_bounds_of(std::span<const BuildPrim> prims) {
   Box3 b;
@@ -26,62 +43,116 @@ inline Box3 centroid_bounds_of(std::span<const BuildPrim> prims) {
   return b;
 }
 
+// Ranges of at least this many primitives reduce their bounds and bins over chunks of this
+// size in parallel; the chunking depends only on the range, never on the thread count.
+inline constexpr std::size_t kParallelScanThreshold = 1u << 15;
+inline constexpr std::size_t kParallelScanGrain = 1u << 13;
+
+// `scan(lo, hi, acc)` folds positions range[lo, hi) into `acc`; `merge(a, b)` joins two
+// results exactly (min/max/sum). Serial below the threshold, a fixed chunk tree above it.
+template <class T, class Scan, class Merge>
+T reduce_range(std::span<const uint32_t> range, Scan scan, Merge merge) {
+  if (range.size() < kParallelScanThreshold) {
+    T acc{};
+    scan(range, acc);
+    return acc;
+  }
+  return tbb::parallel_deterministic_reduce(
+      tbb::blocked_range<std::size_t>(0, range.size(), kParallelScanGrain), T{},
+      [&](const tbb::blocked_range<std::size_t>& r, T acc) {
+        scan(range.subspan(r.begin(), r.size()), acc);
+        return acc;
+      },
+      merge, tbb::simple_partitioner());
+}
+
+// A node's box and the bounds of its primitives' centroids.
+struct RangeBounds {
+  Box3 box, centroids;
+};
+
+inline RangeBounds bounds_of(const PrimArrays& p, std::span<const uint32_t> range) {
+  return reduce_range<RangeBounds>(
+      range,
+      [&p](std::span<const uint32_t> r, RangeBounds& acc) {
+        for (uint32_t i : r) {
+          acc.box.extend(p.box[i]);
+          acc.centroids.extend(p.centroid_of(i));
+        }
+      },
+      [](RangeBounds a, const RangeBounds& b) {
+        a.box.extend(b.box);
+        a.centroids.extend(b.centroids);
+        return a;
+      });
+}
+
 // Strict total order along an axis: centroid, then id, so that sorting is deterministic.
+inline bool centroid_less(const PrimArrays& p, uint32_t a, uint32_t b, int axis) {
+  const float ca = p.centroid[axis][a], cb = p.centroid[axis][b];
+  return ca < cb || (ca == cb && p.id[a] < p.id[b]);
+}
+
 inline bool centroid_less(const BuildPrim& a, const BuildPrim& b, int axis) {
   return a.centroid[axis] < b.centroid[axis] ||
          (a.centroid[axis] == b.centroid[axis] && a.id < b.id);
 }
 
 // Object median on the longest centroid axis: always splits a range of two or more.
-inline uint32_t split_at_median(std::span<BuildPrim> prims) {
-  const int axis = max_dimension(centroid_bounds_of(prims).extent());
-  const uint32_t mid = uint32_t(prims.size() / 2);
-  std::nth_element(prims.begin(), prims.begin() + mid, prims.end(),
-                   [axis](const BuildPrim& a, const BuildPrim& b) { return centroid_less(a, b, axis); });
+inline uint32_t split_at_median(const PrimArrays& p, std::span<uint32_t> range,
+                                const Box3& centroids) {
+  const int axis = max_dimension(centroids.extent());
+  const uint32_t mid = uint32_t(range.size() / 2);
+  std::nth_element(range.begin(), range.begin() + mid, range.end(),
+                   [&p, axis](uint32_t a, uint32_t b) { return centroid_less(p, a, b, axis); });
   return mid;
 }
 
-// `split(range, box)` partitions the range in place and returns the size of the left part, or
-// 0 to make a leaf. A split that is not a real one (0 or the whole range) on a range that must
-// be split, or a range deeper than kMaxBuildDepth, falls back to the object median so the tree
-// depth stays bounded (the traversal stack relies on it).
+// `split(range, begin, bounds)` partitions the positions `range` (which starts at `begin` in
+// the builder's array) in place and returns the size of the left part, or 0 to make a leaf. A
+// split that is not a real one (0 or the whole range) on a range that must be split, or a range
+// deeper than kMaxBuildDepth, falls back to the object median so the tree depth stays bounded
+// (the traversal stack relies on it).
 inline constexpr uint32_t kMaxBuildDepth = 96;
 inline constexpr std::size_t kParallelBuildThreshold = 4096;
 
 template <class SplitRule>
 class TopDownBuilder {
  public:
-  TopDownBuilder(std::vector<BuildPrim>& prims, const BuildSettings& s, SplitRule& split)
-      : prims_(prims), settings_(s), split_(split) {
-    tree_.nodes.resize(2 * prims.size());
+  TopDownBuilder(const PrimArrays& prims, const BuildSettings& s, SplitRule& split)
+      : prims_(prims), settings_(s), split_(split), order_(prims.size()) {
+    for (uint32_t i = 0; i < prims.size(); ++i) order_[i] = i;
+    tree_.nodes.resize(2 * std::size_t(prims.size()));
   }
 
   BuildTree run() {
     tree_.root = next_.fetch_add(1);
     tbb::task_group group;
-    build(tree_.root, 0, uint32_t(prims_.size()), 0, group);
+    build(tree_.root, 0, prims_.size(), 0, group);
     group.wait();
     tree_.nodes.resize(next_.load());
-    tree_.prim_order.resize(prims_.size());
-    for (std::size_t i = 0; i < prims_.size(); ++i) tree_.prim_order[i] = prims_[i].id;
+    tree_.prim_order.resize(order_.size());
+    for (std::size_t i = 0; i < order_.size(); ++i) tree_.prim_order[i] = prims_.id[order_[i]];
     return std::move(tree_);
   }
 
  private:
   void build(uint32_t index, uint32_t begin, uint32_t end, uint32_t depth, tbb::task_group& group) {
-    std::span<BuildPrim> range(prims_.data() + begin, end - begin);
+    std::span<uint32_t> range(order_.data() + begin, end - begin);
+    const RangeBounds b = bounds_of(prims_, range);
     BuildNode& node = tree_.nodes[index];
-    node.box = bounds_of(range);
+    node.box = b.box;
     const uint32_t n = end - begin;
     uint32_t left = 0;
-    if (n > 1) left = depth < kMaxBuildDepth ? split_(range, node.box) : split_at_median(range);
+    if (n > 1)
+      left = depth < kMaxBuildDepth ? split_(range, begin, b) : split_at_median(prims_, range, b.centroids);
     if (left == 0 || left >= n) {
       if (n <= settings_.leaf_size) {
         node.first = begin;
         node.count = n;
         return;
       }
-      left = split_at_median(range);
+      left = split_at_median(prims_, range, b.centroids);
     }
     node.child[0] = next_.fetch_add(1);
     node.child[1] = next_.fetch_add(1);
@@ -95,15 +166,16 @@ class TopDownBuilder {
     }
   }
 
-  std::vector<BuildPrim>& prims_;
+  const PrimArrays& prims_;
   const BuildSettings& settings_;
   SplitRule& split_;
+  std::vector<uint32_t> order_;  // positions into prims_, partitioned in place
   BuildTree tree_;
   std::atomic<uint32_t> next_{0};
 };
 
 template <class SplitRule>
-BuildTree build_top_down(std::vector<BuildPrim>& prims, const BuildSettings& s, SplitRule split) {
+BuildTree build_top_down(const PrimArrays& prims, const BuildSettings& s, SplitRule split) {
   return TopDownBuilder<SplitRule>(prims, s, split).run();
 }
 
