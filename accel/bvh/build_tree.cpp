@@ -24,6 +24,7 @@ BuildTree build_tree(const PrimitiveSet& prims, const BuildSettings& s) {
   else if (s.builder == "sah-sweep") t = build_sah_sweep(input, s);
   else if (s.builder == "goldsmith-salmon") t = build_goldsmith_salmon(input, s);
   else if (s.builder == "lbvh") t = build_lbvh(input, s);
+  else if (s.builder == "sbvh") t = build_sbvh(prims, input, s);
   else throw UsageError("unknown BVH builder '" + s.builder + "'");
   bound_depth(t, input, s);
   return t;

@@ -34,6 +34,8 @@ struct BuildSettings {
   float intersection_cost = 1.0f;
   std::string insertion_order = "file";  // goldsmith-salmon: file | shuffled
   uint64_t seed = 1;                     // goldsmith-salmon shuffled order
+  float split_alpha = 1e-5f;       // sbvh: try spatial splits above this overlap / root area
+  float max_duplication = 2.0f;    // sbvh: at most this many references per primitive in all
 };
 
 // Per-primitive input of the builders.
@@ -49,6 +51,9 @@ BuildTree build_sah_binned(std::vector<BuildPrim> prims, const BuildSettings& s)
 BuildTree build_sah_sweep(std::vector<BuildPrim> prims, const BuildSettings& s);
 BuildTree build_goldsmith_salmon(std::vector<BuildPrim> prims, const BuildSettings& s);
 BuildTree build_lbvh(std::vector<BuildPrim> prims, const BuildSettings& s);
+// The spatial-split builder clips primitives, so it needs their geometry; its leaves may refer
+// to one primitive more than once across leaves.
+BuildTree build_sbvh(const PrimitiveSet& set, std::vector<BuildPrim> prims, const BuildSettings& s);
 
 // Dispatch on s.builder; throws UsageError for an unknown builder.
 BuildTree build_tree(const PrimitiveSet& prims, const BuildSettings& s);

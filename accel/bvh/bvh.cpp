@@ -12,13 +12,19 @@ namespace {
 std::vector<ParamSpec> builder_params() {
   return {
       {"builder", "sah-binned", "hierarchy construction",
-       {"median", "sah-binned", "sah-sweep", "goldsmith-salmon", "lbvh"}},
+       {"median", "sah-binned", "sah-sweep", "goldsmith-salmon", "lbvh", "sbvh"}},
       {"leaf_size", 4, "maximum primitives per leaf (1..64)"},
       {"bins", 32, "sah-binned: bins per axis (2..256)"},
       {"traversal_cost", 1.0, "SAH cost of visiting a node"},
       {"intersection_cost", 1.0, "SAH cost of one primitive test"},
       {"insertion_order", "file", "goldsmith-salmon: primitive order", {"file", "shuffled"}},
       {"seed", 1, "goldsmith-salmon: seed of the shuffled order"},
+      {"split_alpha", 1e-5,
+       "sbvh: spatial splits are tried where the object split's children overlap by more than "
+       "this fraction of the root's surface area (0: everywhere). Triangles and polygons are "
+       "clipped exactly, spheres and cones by their boxes; a primitive may sit in several "
+       "leaves, and the counts include those repeated tests"},
+      {"max_duplication", 2.0, "sbvh: cap on references per primitive over the tree (1..8)"},
   };
 }
 
@@ -36,6 +42,12 @@ BuildSettings settings_from(const std::string& name, const Params& p) {
     throw UsageError(name + ": traversal_cost must be >= 0 and intersection_cost > 0");
   s.insertion_order = p.get<std::string>("insertion_order");
   s.seed = p.get<uint64_t>("seed");
+  s.split_alpha = p.get<float>("split_alpha");
+  s.max_duplication = p.get<float>("max_duplication");
+  if (!(s.split_alpha >= 0.0f))
+    throw UsageError(name + ": split_alpha must be >= 0");
+  if (!(s.max_duplication >= 1.0f && s.max_duplication <= 8.0f))
+    throw UsageError(name + ": max_duplication must be in [1, 8]");
   return s;
 }
 

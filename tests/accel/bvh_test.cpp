@@ -4,6 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+
+#include <tbb/task_arena.h>
+
+#include "bvh/build_tree.hpp"
+#include "bvh/flat_bvh.hpp"
+#include "gen/generators.hpp"
 
 #include "one_spot.hpp"
 #include "registry.hpp"
@@ -23,6 +30,70 @@ TEST(Bvh, OverlappingSpheresInOneSpotGiveABoundedDepth) {
     Hit h;
     EXPECT_TRUE(s->intersect(r, h)) << builder;
   }
+}
+
+}  // namespace
+}  // namespace cb
+
+namespace cb {
+namespace {
+
+// The flattened tree of a builder run inside an arena of `threads` worker threads.
+FlatBvh built_with(int threads, const PrimitiveSet& prims, const BuildSettings& s) {
+  tbb::task_arena arena(threads);
+  FlatBvh out;
+  arena.execute([&] { out = flatten(build_tree(prims, s)); });
+  return out;
+}
+
+bool same_tree(const FlatBvh& a, const FlatBvh& b) {
+  if (a.nodes.size() != b.nodes.size() || a.prims != b.prims) return false;
+  for (std::size_t i = 0; i < a.nodes.size(); ++i)
+    if (std::memcmp(&a.nodes[i], &b.nodes[i], sizeof(BvhNode)) != 0) return false;
+  return true;
+}
+
+// Large enough that the parallel bound and bin reductions (2^15 primitives) and the parallel
+// subtrees are used; the tree must not depend on how many threads built it.
+TEST(Bvh, TopDownBuildersGiveTheSameTreeForAnyThreadCount) {
+  GeneratorOptions o;
+  o.size = 80000;
+  const Scene scene = generate("terrain", o);
+  const PrimitiveSet prims(scene);
+  for (const char* builder : {"sah-binned", "median", "lbvh"}) {
+    BuildSettings s;
+    s.builder = builder;
+    const FlatBvh one = built_with(1, prims, s);
+    EXPECT_TRUE(same_tree(one, built_with(3, prims, s))) << builder;
+    EXPECT_TRUE(same_tree(one, built_with(3, prims, s))) << builder << " (repeated)";
+  }
+}
+
+// The spatial-split builder refers to some primitives more than once, within its cap, and
+// every primitive at least once, on a scene of long diagonal slivers (the case spatial splits
+// are for).
+TEST(Bvh, SpatialSplitsDuplicateWithinTheCapAndCoverEveryPrimitive) {
+  Scene scene;
+  scene.add_material(Material{});
+  for (int i = 0; i < 400; ++i) {
+    const float x = float(i % 20) * 0.5f, y = float(i / 20) * 0.5f;
+    Triangle t;
+    t.v[0] = Vec3(x, y, 0);
+    t.v[1] = Vec3(x + 6, y + 6, 1);
+    t.v[2] = Vec3(x + 6.1f, y + 6, 1);
+    scene.add(t);
+  }
+  const PrimitiveSet prims(scene);
+  BuildSettings s;
+  s.builder = "sbvh";
+  s.max_duplication = 1.5f;
+  const BuildTree t = build_tree(prims, s);
+  const FlatBvh f = flatten(t);
+  std::vector<int> seen(prims.size(), 0);
+  for (uint32_t id : f.prims) seen[id]++;
+  EXPECT_GT(f.prims.size(), prims.size());
+  EXPECT_LE(f.prims.size(), std::size_t(1.5 * prims.size()));
+  for (int c : seen) EXPECT_GE(c, 1);
 }
 
 }  // namespace

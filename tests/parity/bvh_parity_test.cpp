@@ -12,7 +12,7 @@
 namespace cb::test {
 namespace {
 
-const char* kBuilders[] = {"median", "sah-binned", "sah-sweep", "goldsmith-salmon", "lbvh"};
+const char* kBuilders[] = {"median", "sah-binned", "sah-sweep", "goldsmith-salmon", "lbvh", "sbvh"};
 
 struct Config {
   std::string strategy;
@@ -30,6 +30,8 @@ std::vector<Config> configs() {
   out.push_back({"bvh", {{"builder", "goldsmith-salmon"}, {"insertion_order", "shuffled"},
                          {"seed", 7}}});
   out.push_back({"bvh", {{"builder", "sah-binned"}, {"bins", 4}, {"width", 8}}});
+  // Spatial splits everywhere (alpha 0) and the largest duplication: the most clipped boxes.
+  out.push_back({"bvh", {{"builder", "sbvh"}, {"split_alpha", 0.0}, {"max_duplication", 8.0}}});
   return out;
 }
 
