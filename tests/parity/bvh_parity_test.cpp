@@ -12,7 +12,7 @@
 namespace cb::test {
 namespace {
 
-const char* kBuilders[] = {"median", "sah-binned", "sah-sweep", "goldsmith-salmon", "lbvh"};
+const char* kBuilders[] = {"median", "sah-binned", "sah-sweep", "goldsmith-salmon", "lbvh", "sbvh"};
 
 struct Config {
   std::string strategy;
@@ -33,6 +33,8 @@ std::vector<Config> configs() {
   for (int width : {4, 8})
     for (int leaf : {1, 8})
       out.push_back({"bvh", {{"leaf_size", leaf}, {"width", width}, {"leaf_triangles", "inline"}}});
+  // Spatial splits everywhere (alpha 0) and the largest duplication: the most clipped boxes.
+  out.push_back({"bvh", {{"builder", "sbvh"}, {"split_alpha", 0.0}, {"max_duplication", 8.0}}});
   return out;
 }
 
