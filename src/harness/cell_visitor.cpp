@@ -2,6 +2,8 @@
 
 #include <map>
 
+#include "core/error.hpp"
+
 namespace cb {
 
 void visit_cells(const Experiment& e, const CellPlan& plan, const std::vector<Cell>& cells,
@@ -18,20 +20,33 @@ void visit_cells(const Experiment& e, const CellPlan& plan, const std::vector<Ce
     // Cells are strategy-major within a scene, so one built strategy is live at a time.
     std::pair<std::size_t, std::size_t> built_key{~std::size_t(0), 0};
     std::unique_ptr<BuiltStrategy> built;
+    std::string build_failure;
     for (; i < end; ++i) {
       const Cell& cell = cells[i];
       nlohmann::json record = cell_identity(e, plan, cell, work.get());
-      const std::string reason = work ? budget_skip_reason(e, cell, *work) : spec.skip_reason;
+      std::string reason = work ? budget_skip_reason(e, cell, *work) : spec.skip_reason;
+      if (reason.empty()) {
+        if (built_key != std::pair{cell.strategy, cell.variant}) {
+          built.reset();
+          build_failure.clear();
+          built_key = {cell.strategy, cell.variant};
+          // Parameters were validated before any work, so a build that throws here stopped at
+          // one of the strategy's resource caps on this scene: the sweep records it and goes on.
+          try {
+            built = std::make_unique<BuiltStrategy>(build_cell_strategy(e, cell, *work->prims));
+          } catch (const InputError& err) {
+            build_failure = std::string("build stopped: ") + err.what();
+          } catch (const UsageError& err) {
+            build_failure = std::string("build stopped: ") + err.what();
+          }
+        }
+        reason = build_failure;
+      }
       if (!reason.empty()) {
         record["status"] = "skipped";
         record["reason"] = reason;
         visit(cell, record, nullptr, nullptr);
         continue;
-      }
-      if (built_key != std::pair{cell.strategy, cell.variant}) {
-        built.reset();
-        built = std::make_unique<BuiltStrategy>(build_cell_strategy(e, cell, *work->prims));
-        built_key = {cell.strategy, cell.variant};
       }
       record["status"] = "ok";
       record["build_ms"] = built->build_ms;

@@ -45,6 +45,29 @@ std::size_t line_count(const std::filesystem::path& p) {
   return std::size_t(std::count(std::istreambuf_iterator<char>(in), {}, '\n'));
 }
 
+// A build that stops at a resource cap (here the octree's node cap, set tiny) is recorded
+// for every workload of that variant, and the rest of the sweep still runs.
+TEST(Sweep, ABuildStoppedAtACapIsRecordedAndTheSweepGoesOn) {
+  test::TempDir dir;
+  nlohmann::json doc = test::tiny_experiment({400}, 16);
+  doc["strategies"] = {{{"name", "octree"}, {"params", {{"max_nodes", {9, 16777216}}, {"leaf_size", 1}}}},
+                       {{"name", "bvh"}}};
+  doc["mode"] = "count";
+  const Experiment e = test::experiment_from(doc);
+  const SweepSummary s = run_sweep(e, {dir.path, "", false});
+  EXPECT_EQ(s.selected, 6u);
+  EXPECT_EQ(s.skipped, 2u);  // octree max_nodes=9: eye and shadow
+  EXPECT_EQ(s.ran, 4u);
+  const auto rows = read_csv(s.csv);
+  const auto& head = rows[0];
+  const auto col = [&](const std::string& n) { return std::size_t(std::find(head.begin(), head.end(), n) - head.begin()); };
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    if (rows[i][col("status")] != "skipped") continue;
+    EXPECT_EQ(rows[i][col("strategy")], "octree");
+    EXPECT_NE(rows[i][col("reason")].find("max_nodes=9"), std::string::npos) << rows[i][col("reason")];
+  }
+}
+
 TEST(Sweep, BudgetSkipsAreRecordedWithAReason) {
   test::TempDir dir;
   nlohmann::json doc = test::tiny_experiment({50, 400}, 16);
