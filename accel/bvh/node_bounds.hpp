@@ -3,6 +3,7 @@
 // Each policy tests node i and says which counter the test belongs to.
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include "bvh/flat_bvh.hpp"
@@ -34,7 +35,14 @@ struct SphereBounds {
     const Vec3 af = glm::abs(f);
     const float radius = s.radius + 16.0f * gamma_bound(1) * (af.x + af.y + af.z + s.radius);
     const float disc = radius * radius - glm::dot(l, l);
-    if (!(disc >= 0.0f)) return false;
+    if (disc < 0.0f) return false;
+    // A sphere of radius beyond ~1e19 overflows radius² and |l|² to inf, and inf − inf is NaN:
+    // undecidable in float, so the test passes from tmin on (found by fuzz_nff on a mesh with a
+    // vertex at 6.7e33, whose root sphere was culled).
+    if (std::isnan(disc)) {
+      tnear = r.tmin;
+      return true;
+    }
     const float root = std::sqrt(a * disc);
     const float t0 = (b - root) / a, t1 = (b + root) / a;
     tnear = t0 > r.tmin ? t0 : r.tmin;

@@ -66,10 +66,10 @@ INSTANTIATE_TEST_SUITE_P(All, BvhParity, ::testing::ValuesIn(configs()),
                          });
 
 // Found by fuzz_nff (issue 9): an octahedron-like mesh with one vertex at z = 6.7e33. On this
-// eye ray brute force hits triangle 8 at t = 3.113 and bvh-sphere misses it (not yet analysed:
-// the bounding-sphere test on a sphere of radius ~1e33, or a false kernel hit as in the sliver
-// case below). Enable with the fix.
-TEST(BvhFuzzRegression, DISABLED_BoundingSpheresOnAHugeSliverScene) {
+// eye ray brute force hits triangle 8 at t = 3.113 and bvh-sphere missed it: the root sphere's
+// radius (~3e33) squared overflows float, inf − inf made the test's discriminant NaN, and the
+// root was culled (fixed in SphereBounds::test, accel/bvh/node_bounds.hpp).
+TEST(BvhFuzzRegression, BoundingSpheresOnAHugeSliverScene) {
   const Scene scene =
       load_scene(test::source_path("tests/data/regression/fuzz_nff_bvh_sphere_miss.nff"));
   Ray r;
@@ -81,11 +81,10 @@ TEST(BvhFuzzRegression, DISABLED_BoundingSpheresOnAHugeSliverScene) {
 
 // Found by fuzz_obj (issue 9): two coincident quads (primitives 0 and 2, both in z = 1) hit at
 // the same t by an eye ray. Ties go to the lower id, so brute force answers 0; the BVH tests 2
-// first, then culls 0's flat box because the slab test's entry distance rounds one ulp above
-// best.t, and answers 2. Not fixed yet (the near side of src/core/ray_box.hpp's slab test is not
-// conservative against the best.t clamp; widening it changes counted box tests, so it needs the
-// lead's decision on the golden counts): enable this test with the fix.
-TEST(BvhFuzzRegression, DISABLED_EqualTHitsOnCoincidentQuadsGoToTheLowerId) {
+// first, then culled 0's flat box because the slab test's entry distance rounded one ulp above
+// best.t, and answered 2. Fixed by narrowing the near distance as the far one is widened
+// (src/core/ray_box.hpp).
+TEST(BvhFuzzRegression, EqualTHitsOnCoincidentQuadsGoToTheLowerId) {
   const Scene scene = load_scene(test::source_path("tests/data/regression/fuzz_obj_tie.obj"));
   Ray r;
   r.org = Vec3(0x1.71d3bap+0f, 0x1.2137dp+1f, 0x1.d30b8ap+1f);
@@ -98,10 +97,11 @@ TEST(BvhFuzzRegression, DISABLED_EqualTHitsOnCoincidentQuadsGoToTheLowerId) {
 // Found by fuzz_nff (issue 9): an icosphere with two vertices mutated far out (y = 805, 2097).
 // On this ray brute force reports triangle 16 at t = 0.25, at a point about 0.2 outside the
 // triangle's bounding box (the ray starts beyond the box in x and moves away from it): the
-// ray/triangle kernel accepts a false hit on a long sliver, and every BVH builder but median,
-// which culls the box, then "misses" it. Not fixed yet (src/scene/ray_triangle.hpp, shared
-// code): enable this test with the fix.
-TEST(BvhFuzzRegression, DISABLED_NoHitOutsideTheTriangleOnAFarVertexSliver) {
+// ray/triangle kernel accepted a false hit on a long sliver (float edge functions' error times
+// the far vertex's depth swamped t; the plane is at t = -0.35), and every BVH builder but
+// median, which culls the box, then "missed" it. Fixed in src/scene/ray_triangle.hpp (a
+// rounding bound decides when to recompute in double).
+TEST(BvhFuzzRegression, NoHitOutsideTheTriangleOnAFarVertexSliver) {
   const Scene scene = load_scene(test::source_path("tests/data/regression/fuzz_nff_bvh_miss.nff"));
   Ray r;
   r.org = Vec3(-0x1.f3521ep-2f, 0x1.0638ap+11f, -0x1.4da03p-4f);

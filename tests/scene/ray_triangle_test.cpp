@@ -4,6 +4,8 @@
 
 #include <random>
 
+#include "reference_intersector.hpp"
+
 namespace cb {
 namespace {
 
@@ -63,6 +65,39 @@ TEST(RayTriangle, SharedEdgeIsNeverMissedByBoth) {
     misses += !(h1 || h2);
   }
   EXPECT_EQ(misses, 0);
+}
+
+// The defect class fuzz_nff found: long slivers with a vertex thousands of units away, hit by
+// rays that start far out along the sliver. In float, the edge functions' absolute error times
+// the vertices' depth swamps t (a hit at t = +0.25 where the plane is at t = -0.35). Every hit
+// the kernel reports must be a hit of the double-precision reference at the same t (relative
+// kKernelTRelError, which the slab tests rely on), and the kernel's misses must not drop far
+// more reference hits than a few unresolvable ones.
+TEST(RayTriangle, FarVertexSliversGiveNoFalseHitsAndAccurateT) {
+  std::mt19937 rng(2013);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  int hits = 0, checked = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const float far = 500.0f + 4000.0f * (u(rng) + 1.0f);
+    const Vec3 v0(u(rng), u(rng), u(rng)), v1(u(rng), u(rng), u(rng));
+    const Vec3 v2(u(rng), far, u(rng));
+    // Origins out along the sliver, near it, going anywhere.
+    const float along = (u(rng) + 1.0f) * 0.5f * far;
+    const Vec3 org(u(rng), along, u(rng));
+    const Vec3 dir = glm::normalize(Vec3(u(rng), u(rng), u(rng)) + Vec3(0, 1e-3f, 0));
+    const PreparedRay r(Ray{org, 0.0f, dir, kInf});
+    TriangleHit h;
+    if (!intersect_triangle(v0, v1, v2, Side::both, r, 0.0f, kInf, h)) continue;
+    ++hits;
+    double t_ref;
+    const bool ref = test::ref_detail::triangle(DVec3(v0), DVec3(v1), DVec3(v2), Side::both,
+                                                DVec3(org), DVec3(dir), 0.0, INFINITY, t_ref);
+    ASSERT_TRUE(ref) << "false hit " << i << " at t " << h.t;
+    ASSERT_NEAR(h.t, t_ref, 2.0 * kKernelTRelError * t_ref + 1e-30) << "ray " << i;
+    ++checked;
+  }
+  EXPECT_GT(hits, 100);  // the case is exercised
+  EXPECT_EQ(checked, hits);
 }
 
 }  // namespace
