@@ -89,7 +89,12 @@ int triangle_in(const Vec3& v0, const Vec3& v1, const Vec3& v2, Side side, const
                                               gamma_of<T>(3) * std::abs(t)) * sum_e) *
                              std::abs(inv_det) +
                          gamma_of<T>(1) * std::abs(t));
-  if (!(delta_t <= T(kKernelTRelError) * std::abs(t))) return fallback ? -1 : 0;
+  // Relative to t, or (for a hit at the origin, t ~ 0) to the triangle's middle vertex depth,
+  // which a far vertex alone cannot inflate.
+  const T za = std::abs(az), zb = std::abs(bz), zc = std::abs(cz);
+  const T mid_z = std::max(std::min(za, zb), std::min(std::max(za, zb), zc));
+  if (!(delta_t <= T(kKernelTRelError) * std::max(std::abs(t), mid_z * T(0x1p-24))))
+    return fallback ? -1 : 0;
   const float tf = float(t);
   if (!(tf >= tmin && tf <= tmax)) return 0;
   out = {tf, float(v * inv_det), float(w * inv_det)};
