@@ -60,9 +60,76 @@ bool explicit_resolution(const std::string& strategy, const std::string& name,
   return true;
 }
 
+namespace {
+
+double area(Vec3 a, Vec3 b, Vec3 c) {
+  return 0.5 * glm::length(glm::cross(DVec3(b) - DVec3(a), DVec3(c) - DVec3(a)));
+}
+
+double box_area(const Box3& b) {
+  const DVec3 e = DVec3(b.hi) - DVec3(b.lo);
+  return 2.0 * (e.x * e.y + e.y * e.z + e.z * e.x);
+}
+
+// The surface of primitive `id` that the cells it is assigned to must cover. Cones count
+// nothing (0 is still a lower bound); their references are rarely what explodes.
+double covered_area(const PrimitiveSet& prims, uint32_t id, Assign mode) {
+  if (mode == Assign::bbox) return box_area(prims.bounds(id));
+  switch (prims.type(id)) {
+    case PrimType::sphere: {
+      const double r = prims.sphere(id).radius;
+      return 4.0 * M_PI * r * r;
+    }
+    case PrimType::triangle: {
+      const auto& t = prims.triangle(id);
+      return area(t.v0, t.v1, t.v2);
+    }
+    case PrimType::polygon: {
+      double sum = 0.0;
+      for (const auto& t : prims.polygon_triangles(id)) sum += area(t.v0, t.v1, t.v2);
+      return sum;
+    }
+    case PrimType::cone: return 0.0;
+  }
+  return 0.0;
+}
+
+}  // namespace
+
+double reference_lower_bound(const GridGeom& g, const PrimitiveSet& prims,
+                             std::span<const uint32_t> ids, Assign mode, float pad) {
+  // A convex piece of surface inside a convex cell has at most the cell's surface area; every
+  // assigned primitive's surface (or box) lies in the union of the padded cells it is put in.
+  const DVec3 cell = DVec3(g.cell) + 2.0 * double(pad);
+  const double per_cell = 2.0 * (cell.x * cell.y + cell.y * cell.z + cell.z * cell.x);
+  if (!(per_cell > 0.0)) return 0.0;
+  // Only a primitive wholly inside the grid's box has all its surface to cover (a subgrid of
+  // `hybrid` holds the part of a primitive in one parent cell); any other counts one cell.
+  auto inside = [&](const Box3& b) {
+    for (int a = 0; a < 3; ++a)
+      if (b.lo[a] < g.box.lo[a] || b.hi[a] > g.box.hi[a]) return false;
+    return true;
+  };
+  double sum = 0.0;
+  for (const uint32_t id : ids)
+    sum += inside(prims.bounds(id)) ? std::max(1.0, covered_area(prims, id, mode) / per_cell) : 1.0;
+  return 0.5 * sum;
+}
+
+std::string max_refs_message(const std::string& strategy, uint64_t budget, const std::string& why) {
+  return "strategy '" + strategy + "': more than max_refs=" + std::to_string(budget) +
+         " cell references" + why + "; use fewer cells or raise max_refs";
+}
+
 CellLists assign_cells(const GridGeom& g, const PrimitiveSet& prims, std::span<const uint32_t> ids,
                        Assign mode, float pad, uint64_t refs_budget, const std::string& strategy) {
   const uint32_t cells = g.cell_count();
+  const double at_least = reference_lower_bound(g, prims, ids, mode, pad);
+  if (at_least > double(refs_budget))
+    throw UsageError(max_refs_message(
+        strategy, refs_budget,
+        " (at least " + std::to_string(uint64_t(at_least)) +
+            " by the primitives' surface area, counted before assigning)"));
   // Pass 1: (cell, id) pairs in id order; pass 2: counting sort by cell keeps ids ascending.
   std::vector<uint32_t> pair_cell, pair_id;
   for (const uint32_t id : ids) {
@@ -77,9 +144,7 @@ CellLists assign_cells(const GridGeom& g, const PrimitiveSet& prims, std::span<c
         for (int x = lo[0]; x <= hi[0]; ++x) {
           if (!prim_box_overlap(prims, id, padded(g.cell_box(x, y, z), pad), mode, pad)) continue;
           if (pair_id.size() >= refs_budget)
-            throw UsageError("strategy '" + strategy + "': more than max_refs=" +
-                             std::to_string(refs_budget) +
-                             " cell references; use fewer cells or raise max_refs");
+            throw UsageError(max_refs_message(strategy, refs_budget, ""));
           pair_cell.push_back(g.index(x, y, z));
           pair_id.push_back(id);
         }

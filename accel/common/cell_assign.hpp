@@ -34,8 +34,20 @@ struct CellLists {
   std::vector<uint32_t> ids;
 };
 
+// A lower bound on the references assign_cells would make, in O(ids) time and without touching
+// a cell: the surface that must be covered (the primitive's for exact overlap, its box's for
+// bounding-box overlap) divided by the most of a convex surface one padded cell can hold (the
+// cell's own surface area), halved against rounding. A build whose bound exceeds its budget
+// can stop at once instead of testing every cell of every primitive first.
+double reference_lower_bound(const GridGeom& g, const PrimitiveSet& prims,
+                             std::span<const uint32_t> ids, Assign mode, float pad);
+
+// The one message of the reference cap, for every strategy that has it.
+std::string max_refs_message(const std::string& strategy, uint64_t budget, const std::string& why);
+
 // Assigns the primitives `ids` to the cells of `g` (boxes padded by `pad`). Throws UsageError
-// naming `max_refs` when the references would exceed `refs_budget`.
+// naming `max_refs` when the references would exceed `refs_budget`: at once when
+// reference_lower_bound already does, else as soon as the count passes it.
 CellLists assign_cells(const GridGeom& g, const PrimitiveSet& prims, std::span<const uint32_t> ids,
                        Assign mode, float pad, uint64_t refs_budget, const std::string& strategy);
 

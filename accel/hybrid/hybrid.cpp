@@ -53,14 +53,17 @@ struct HybridBuilder {
           const uint32_t c = geom.index(x, y, z);
           const uint32_t b = lists.offsets[c], n = lists.offsets[c + 1] - b;
           const std::span<const uint32_t> list(lists.ids.data() + b, n);
-          if (n > threshold && level < max_depth) {
-            const Box3 box = geom.cell_box(x, y, z);  // exact: the planes must match
+          const Box3 box = geom.cell_box(x, y, z);  // exact: the planes must match
+          // A cell smaller than the padding of its subcells' boxes cannot be separated: the
+          // padded subcells nearly coincide (far from the origin the padding can exceed it).
+          if (n > threshold && level < max_depth && max_component(box.extent()) >= 4.0f * pad) {
             const GridGeom sub(box, sub_resolution(box, n, level + 1));
             if (sub.cell_count() > 1) {
+              check_cells(sub.cell_count());  // before assigning, not after
               CellLists sub_lists = assign_cells(sub, prims, list, mode, pad,
                                                  max_refs - std::min(max_refs, budget_used()),
                                                  "hybrid");
-              if (!every_cell_holds_all(sub_lists, n)) {
+              if (separable(sub_lists, list) > threshold) {
                 refs_in_lists += sub_lists.ids.size();
                 const uint32_t child = make_grid(sub, sub_lists, level + 1);
                 refs_in_lists -= sub_lists.ids.size();
@@ -77,11 +80,17 @@ struct HybridBuilder {
 
   uint64_t budget_used() const { return ids.size() + refs_in_lists; }
 
-  // Refining helps nothing when every subcell holds every primitive of the cell.
-  static bool every_cell_holds_all(const CellLists& l, uint32_t n) {
-    for (std::size_t c = 0; c + 1 < l.offsets.size(); ++c)
-      if (l.offsets[c + 1] - l.offsets[c] != n) return false;
-    return true;
+  // The primitives of a cell (`list`, ascending) that its refinement separates: those missing
+  // from some subcell. The ones in every subcell would be in every leaf below, so when no more
+  // than `threshold` remain, refining only multiplies references (with bounding boxes, a few
+  // large primitives over a small scene filled max_refs); the octree uses the same rule.
+  static std::size_t separable(const CellLists& l, std::span<const uint32_t> list) {
+    std::vector<uint32_t> in_cells(list.size(), 0);
+    for (const uint32_t id : l.ids)
+      ++in_cells[std::size_t(std::lower_bound(list.begin(), list.end(), id) - list.begin())];
+    const uint32_t all = uint32_t(l.offsets.size() - 1);
+    return std::size_t(std::count_if(in_cells.begin(), in_cells.end(),
+                                     [&](uint32_t k) { return k < all; }));
   }
 };
 

@@ -66,35 +66,57 @@ struct OctreeBuilder {
     return split;
   }
 
-  void make_leaf(uint32_t n, std::span<const uint32_t> list, int depth) {
-    if (ids.size() + list.size() > max_refs)
+  // References in lists not yet turned into leaves (each primitive of a node's list overlaps
+  // at least one of its children, so leaves hold at least these): with the leaves made so far,
+  // a lower bound on the final count, checked as each node splits instead of only at leaves.
+  uint64_t waiting = 0;
+
+  void check_refs() const {
+    if (ids.size() + waiting > max_refs)
       throw UsageError("strategy 'octree': more than max_refs=" + std::to_string(max_refs) +
                        " leaf references; lower max_depth or raise max_refs");
+  }
+
+  void make_leaf(uint32_t n, std::span<const uint32_t> list, int depth) {
+    check_refs();  // `list` is still counted in `waiting`: checked before it is copied
     nodes[n].child = kOctLeaf | uint32_t(leaves.size());
     leaves.push_back({uint32_t(ids.size()), uint32_t(list.size())});
-    leaf_depth.push_back(uint32_t(depth));
+    waiting -= list.size();
     ids.insert(ids.end(), list.begin(), list.end());
+    leaf_depth.push_back(uint32_t(depth));
   }
 
   void build(uint32_t n, const Box3& box, int depth, std::vector<uint32_t> list) {
-    if (list.size() <= leaf_size || depth >= max_depth) return make_leaf(n, list, depth);
+    // Children smaller than the padding of their boxes cannot separate anything: their padded
+    // boxes nearly coincide (far from the origin the padding can exceed a small scene).
+    if (list.size() <= leaf_size || depth >= max_depth || max_component(box.extent()) < 4.0f * pad)
+      return make_leaf(n, list, depth);
     const Vec3 split = choose_split(box, list);
     std::vector<uint32_t> child_lists[8];
-    bool progress = false;
+    std::vector<uint8_t> in_children(list.size(), 0);
     for (uint32_t c = 0; c < 8; ++c) {
       const Box3 cb = padded(child_box(box, split, c), pad);
-      for (const uint32_t id : list)
-        if (prim_box_overlap(prims, id, cb, mode, pad)) child_lists[c].push_back(id);
-      progress |= child_lists[c].size() < list.size();
+      for (std::size_t k = 0; k < list.size(); ++k)
+        if (prim_box_overlap(prims, list[k], cb, mode, pad))
+          child_lists[c].push_back(list[k]), ++in_children[k];
     }
-    // Every child holding every primitive: splitting further only multiplies references.
-    if (!progress) return make_leaf(n, list, depth);
+    // A split separates only the primitives that miss some child; those reaching all eight
+    // would be in every leaf below. With no more than leaf_size separable ones left, splitting
+    // further only multiplies references (with bounding boxes, a few large primitives over a
+    // small scene made 8^max_depth leaves).
+    const std::size_t separable =
+        std::size_t(std::count_if(in_children.begin(), in_children.end(),
+                                  [](uint8_t k) { return k < 8; }));
+    if (separable <= leaf_size) return make_leaf(n, list, depth);
     if (nodes.size() + 8 > max_nodes)
       throw UsageError("strategy 'octree': more than max_nodes=" + std::to_string(max_nodes) +
                        " nodes; lower max_depth, raise leaf_size or raise max_nodes");
     const uint32_t first = uint32_t(nodes.size());
     nodes[n] = {split, first};
     nodes.resize(nodes.size() + 8);
+    waiting -= list.size();
+    for (const auto& l : child_lists) waiting += l.size();
+    check_refs();
     list.clear();
     list.shrink_to_fit();
     for (uint32_t c = 0; c < 8; ++c)
@@ -128,6 +150,7 @@ Octree::Octree(const PrimitiveSet& prims, const Params& params)
     std::vector<uint32_t> all(prims.size());
     std::iota(all.begin(), all.end(), 0u);
     nodes_.resize(1);
+    b.waiting = all.size();
     b.build(0, box_, 0, std::move(all));
   }
   build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)

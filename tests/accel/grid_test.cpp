@@ -181,15 +181,23 @@ TEST(Grid, EmptyAndFlatScenes) {
   EXPECT_TRUE(g->occluded(Ray{{0.3f, 0.2f, -5}, 0, {0.01f, 0, 1}, kInf}));
 }
 
-// 10^6 spheres in one spot: every sphere lies in about half of the cells, so references
-// explode; the build must stop at max_refs with a message naming it. (A small cap keeps the
-// test fast: with the default 2^26 the same error takes minutes of exact overlap tests.)
-TEST(Grid, OverlappingSpheresInOneSpotStopAtTheReferenceCap) {
-  try {
-    make_strategy("grid", {{"max_refs", 1 << 20}}, test::one_spot_spheres());
-    FAIL() << "the build should have stopped at max_refs";
-  } catch (const UsageError& e) {
-    EXPECT_NE(std::string(e.what()).find("max_refs=1048576"), std::string::npos) << e.what();
+// 10^6 spheres in one spot: every sphere's surface crosses thousands of cells, so references
+// explode. At the default caps the build must stop at max_refs at once, from the area lower
+// bound counted before any cell is assigned (it used to take minutes of exact overlap tests),
+// with the message naming the cap; a low cap stops it the same way.
+TEST(Grid, OverlappingSpheresInOneSpotStopAtTheReferenceCapBeforeAssigning) {
+  for (const nlohmann::json& params :
+       {nlohmann::json::object(), nlohmann::json::object({{"max_refs", 1 << 20}})}) {
+    try {
+      make_strategy("grid", params, test::one_spot_spheres());
+      FAIL() << "the build should have stopped at max_refs";
+    } catch (const UsageError& e) {
+      const std::string what = e.what();
+      const std::string cap = params.empty() ? "max_refs=67108864" : "max_refs=1048576";
+      EXPECT_EQ(what.rfind("strategy 'grid': more than " + cap + " cell references", 0), 0u)
+          << what;
+      EXPECT_NE(what.find("counted before assigning"), std::string::npos) << what;
+    }
   }
 }
 

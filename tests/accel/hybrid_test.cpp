@@ -124,13 +124,23 @@ TEST(Hybrid, CapsAndBadParameters) {
   EXPECT_NE(message({{"leaf_size", 3}}).find("leaf_size"), std::string::npos);
 }
 
-// 10^6 spheres in one spot: the refinement cannot separate them; the build stops at a cap.
-TEST(Hybrid, OverlappingSpheresInOneSpotStopAtTheReferenceCap) {
-  try {
-    make_strategy("hybrid", {{"max_refs", 1 << 20}}, test::one_spot_spheres());
-    FAIL() << "the build should have stopped at max_refs";
-  } catch (const UsageError& e) {
-    EXPECT_NE(std::string(e.what()).find("max_refs=1048576"), std::string::npos) << e.what();
+// 10^6 spheres in one spot: every sphere's surface crosses thousands of cells, so references
+// explode. At the default caps the build must stop at max_refs at once, from the area lower
+// bound counted before any cell is assigned (it used to take minutes of exact overlap tests),
+// with the message naming the cap; a low cap stops it the same way.
+TEST(Hybrid, OverlappingSpheresInOneSpotStopAtTheReferenceCapBeforeAssigning) {
+  for (const nlohmann::json& params :
+       {nlohmann::json::object(), nlohmann::json::object({{"max_refs", 1 << 20}})}) {
+    try {
+      make_strategy("hybrid", params, test::one_spot_spheres());
+      FAIL() << "the build should have stopped at max_refs";
+    } catch (const UsageError& e) {
+      const std::string what = e.what();
+      const std::string cap = params.empty() ? "max_refs=67108864" : "max_refs=1048576";
+      EXPECT_EQ(what.rfind("strategy 'hybrid': more than " + cap + " cell references", 0), 0u)
+          << what;
+      EXPECT_NE(what.find("counted before assigning"), std::string::npos) << what;
+    }
   }
 }
 

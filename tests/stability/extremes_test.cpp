@@ -1,10 +1,15 @@
-// Hard case 10, extremes: coordinates up to 1e7, primitives down to 1e-5, and 10^6 coincident
-// or overlapping triangles. Answers must equal brute force (ties to the lowest id among the
-// coincident ones) and the double reference; builds on 10^6 primitives must finish with
+// Hard case 10, extremes: coordinates up to 1e7, primitives down to 1e-5, and crowds of
+// coincident or overlapping triangles (10^5 in the test, 10^6 in the committed report, set by
+// CB_STABILITY_CROWD). Answers must equal brute force (ties to the lowest id among the
+// coincident ones) and the double reference; crowd builds must finish with
 // bounded depth and stay within the stated memory bound (kBytesPerPrimitive per primitive plus
-// kBytesFixed), and a strategy whose info() reports a clamp says so in the report.
+// kBytesFixed), and a strategy whose info() reports a clamp says so in the report. A build may
+// refuse a crowd scene only with its documented resource-cap error ("declined at cap").
 #include <gtest/gtest.h>
 
+#include <cctype>
+
+#include "core/error.hpp"
 #include "stability_kit.hpp"
 
 namespace cb::test {
@@ -125,6 +130,17 @@ Scene crowd(uint32_t n, bool coincident) {
   return s;
 }
 
+// The cap named by a build's refusal when it is the documented one — "strategy 'NAME': more
+// than CAP=N ..." for CAP one of the registry's cap parameters — else empty.
+std::string documented_cap(const StrategyVariant& v, const std::string& what) {
+  for (const char* cap : {"max_refs", "max_cells", "max_nodes"}) {
+    const std::string head = "strategy '" + v.name + "': more than " + cap + "=";
+    if (what.rfind(head, 0) == 0 && what.size() > head.size() && std::isdigit(what[head.size()]))
+      return cap;
+  }
+  return "";
+}
+
 void crowd_case(const std::string& case_name, uint32_t n, bool coincident,
                 const std::vector<StrategyVariant>& variants) {
   const Scene scene = crowd(n, coincident);
@@ -139,11 +155,19 @@ void crowd_case(const std::string& case_name, uint32_t n, bool coincident,
   const auto brute = make_strategy("brute", nlohmann::json::object(), prims);
   for_each_variant(case_name, variants, [&](const StrategyVariant& v, Tally& tally,
                                             std::string& note) {
-    const auto s = make_strategy(v.name, v.params, prims);
-    const nlohmann::json info = s->info();
     note = std::to_string(n) + (coincident ? " coincident" : " overlapping") +
            " triangles: build depth <= 120, bytes <= 256 per primitive + 64 MiB, closest hit = "
-           "brute (ties to the lowest id)";
+           "brute (ties to the lowest id); a build may instead refuse with its documented "
+           "resource-cap error (\"declined at cap\"), any other error fails";
+    std::unique_ptr<Strategy> s;
+    try {
+      s = make_strategy(v.name, v.params, prims);
+    } catch (const UsageError& e) {
+      tally.declined = documented_cap(v, e.what());
+      if (tally.declined.empty()) tally.fail(std::string("build failed: ") + e.what());
+      return;
+    }
+    const nlohmann::json info = s->info();
     if (info.contains("depth") && info["depth"].is_number() &&
         info["depth"].get<uint64_t>() > kMaxDepth)
       tally.fail("build depth " + info["depth"].dump() + " above " + std::to_string(kMaxDepth));
@@ -166,13 +190,16 @@ void crowd_case(const std::string& case_name, uint32_t n, bool coincident,
   });
 }
 
-TEST(Extremes, MillionCoincidentTriangles) {
-  crowd_case("10 extremes (1e6 coincident)", 1000000, true, strategy_defaults());
-  crowd_case("10 extremes (1e5 coincident)", 100000, true, strategy_variants());
+// Sizes: CB_STABILITY_CROWD primitives (default 10^5, a few seconds over every strategy; the
+// committed report uses 10^6) for the default parameters, a tenth of it for every variant.
+TEST(Extremes, CoincidentTriangles) {
+  const uint32_t n = crowd_size(100000);
+  crowd_case("10 extremes (coincident)", n, true, strategy_defaults());
+  crowd_case("10 extremes (coincident, variants)", std::max(n / 10, 1u), true, strategy_variants());
 }
 
-TEST(Extremes, MillionOverlappingTriangles) {
-  crowd_case("10 extremes (1e6 overlapping)", 1000000, false, strategy_defaults());
+TEST(Extremes, OverlappingTriangles) {
+  crowd_case("10 extremes (overlapping)", crowd_size(100000), false, strategy_defaults());
 }
 
 }  // namespace

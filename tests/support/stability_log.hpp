@@ -17,6 +17,9 @@ struct Tally {
   uint64_t rays = 0, failures = 0;
   double worst_error = 0.0;
   std::string first_failure;
+  // The resource cap (e.g. "max_refs") at which the strategy refused the scene with its
+  // documented error: neither a pass nor a failure, and the report says so.
+  std::string declined;
   void fail(const std::string& what) {
     if (failures++ == 0) first_failure = what;
   }
@@ -24,6 +27,7 @@ struct Tally {
   void merge(const Tally& o) {
     if (failures == 0 && o.failures > 0) first_failure = o.first_failure;
     rays += o.rays, failures += o.failures, worst_error = std::max(worst_error, o.worst_error);
+    if (!o.declined.empty()) declined = o.declined;
   }
 };
 
@@ -50,6 +54,14 @@ class StabilityLog {
  private:
   std::map<std::pair<std::string, std::string>, StabilityCell> cells_;
 };
+
+// Primitives in the extreme crowd scenes: CB_STABILITY_CROWD (default `n`; the report uses
+// 10^6, which takes minutes over every strategy variant).
+inline uint32_t crowd_size(uint32_t n) {
+  const char* s = std::getenv("CB_STABILITY_CROWD");
+  const long k = s ? std::atol(s) : 0;
+  return k > 0 ? uint32_t(k) : n;
+}
 
 inline StabilityLog& stability_log() {
   static StabilityLog log;

@@ -22,19 +22,9 @@ struct StrategyVariant {
   bool exact() const { return name != "embree"; }
 };
 
-// The strategies the hard cases have been made to pass on so far. grid, octree, hybrid and
-// zbuffer landed after the suite: run on them, several cases stop at their resource caps
-// (octree with assign=bbox exceeds max_refs on small scenes; grid on 10^6 overlapping
-// triangles builds for minutes before max_refs stops it), which the cases must learn to
-// report instead of failing. Until then they are left out here, and the report says so.
-inline bool stability_tested(const std::string& name) {
-  return name == "brute" || name == "bvh" || name == "bvh-sphere" || name == "embree";
-}
-
 inline std::vector<StrategyVariant> strategy_variants() {
   std::vector<StrategyVariant> out;
   for (const StrategyEntry& e : strategy_registry()) {
-    if (!stability_tested(e.name)) continue;
     out.push_back({e.name, nlohmann::json::object()});
     for (const ParamSpec& p : e.params)
       for (const nlohmann::json& c : p.choices)
@@ -47,7 +37,7 @@ inline std::vector<StrategyVariant> strategy_variants() {
 inline std::vector<StrategyVariant> strategy_defaults() {
   std::vector<StrategyVariant> out;
   for (const StrategyEntry& e : strategy_registry())
-    if (stability_tested(e.name)) out.push_back({e.name, nlohmann::json::object()});
+    out.push_back({e.name, nlohmann::json::object()});
   return out;
 }
 
