@@ -190,8 +190,10 @@ void crowd_case(const std::string& case_name, uint32_t n, bool coincident,
   });
 }
 
-// Sizes: CB_STABILITY_CROWD primitives (default 10^5, a few seconds over every strategy; the
-// committed report uses 10^6) for the default parameters, a tenth of it for every variant.
+// Sizes: CB_STABILITY_CROWD primitives for the default parameters (the committed report uses
+// 10^6), a tenth of it for every variant. Without it the test stays a few seconds: 10^5
+// coincident triangles, but only 2000 overlapping ones, since a grid's exact assignment tests
+// every cell of each triangle's box (all of the grid here) until 10^6 make it decline at once.
 TEST(Extremes, CoincidentTriangles) {
   const uint32_t n = crowd_size(100000);
   crowd_case("10 extremes (coincident)", n, true, strategy_defaults());
@@ -199,7 +201,7 @@ TEST(Extremes, CoincidentTriangles) {
 }
 
 TEST(Extremes, OverlappingTriangles) {
-  crowd_case("10 extremes (overlapping)", crowd_size(100000), false, strategy_defaults());
+  crowd_case("10 extremes (overlapping)", crowd_size(2000), false, strategy_defaults());
 }
 
 }  // namespace
