@@ -11,6 +11,9 @@
 namespace cb {
 namespace {
 
+// Most references a refinement may make per reference of the cell it refines.
+constexpr uint64_t kMaxRefGrowth = 32;
+
 struct HybridBuilder {
   const PrimitiveSet& prims;
   Assign mode;
@@ -63,7 +66,10 @@ struct HybridBuilder {
               CellLists sub_lists = assign_cells(sub, prims, list, mode, pad,
                                                  max_refs - std::min(max_refs, budget_used()),
                                                  "hybrid");
-              if (separable(sub_lists, list) > threshold) {
+              // Nor when it multiplies the cell's references by more than kMaxRefGrowth
+              // (primitives crossing in one spot: 2000 made a structure of 389 MB).
+              if (separable(sub_lists, list) > threshold &&
+                  sub_lists.ids.size() <= kMaxRefGrowth * uint64_t(n)) {
                 refs_in_lists += sub_lists.ids.size();
                 const uint32_t child = make_grid(sub, sub_lists, level + 1);
                 refs_in_lists -= sub_lists.ids.size();
