@@ -1,6 +1,6 @@
 // Hard case 10, extremes: coordinates up to 1e7, primitives down to 1e-5, and crowds of
-// coincident or overlapping triangles (10^5 in the test, 10^6 in the committed report, set by
-// CB_STABILITY_CROWD). Answers must equal brute force (ties to the lowest id among the
+// coincident or overlapping triangles (10^5 and 2000 by default, CB_STABILITY_CROWD for larger
+// reports). Answers must equal brute force (ties to the lowest id among the
 // coincident ones) and the double reference; crowd builds must finish with
 // bounded depth and stay within the stated memory bound (kBytesPerPrimitive per primitive plus
 // kBytesFixed), and a strategy whose info() reports a clamp says so in the report. A build may
@@ -190,8 +190,8 @@ void crowd_case(const std::string& case_name, uint32_t n, bool coincident,
   });
 }
 
-// Sizes: CB_STABILITY_CROWD primitives for the default parameters (the committed report uses
-// 10^6), a tenth of it for every variant. Without it the test stays a few seconds: 10^5
+// Sizes: CB_STABILITY_CROWD primitives for the default parameters (e.g. 10^6 for a report),
+// a tenth of it for every variant. Without it the test stays a few seconds: 10^5
 // coincident triangles, but only 2000 overlapping ones, since a grid's exact assignment tests
 // every cell of each triangle's box (all of the grid here) until 10^6 make it decline at once.
 TEST(Extremes, CoincidentTriangles) {

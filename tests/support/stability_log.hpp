@@ -55,8 +55,8 @@ class StabilityLog {
   std::map<std::pair<std::string, std::string>, StabilityCell> cells_;
 };
 
-// Primitives in the extreme crowd scenes: CB_STABILITY_CROWD (default `n`; the report uses
-// 10^6, which takes minutes over every strategy variant).
+// Primitives in the extreme crowd scenes: CB_STABILITY_CROWD (default `n`; 10^6 makes a
+// report that takes minutes over every strategy variant).
 inline uint32_t crowd_size(uint32_t n) {
   const char* s = std::getenv("CB_STABILITY_CROWD");
   const long k = s ? std::atol(s) : 0;
