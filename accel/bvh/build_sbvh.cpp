@@ -1,136 +1,255 @@
 // Spatial-split BVH builder (Stich, Friedrich & Dietrich 2009): at every node the best binned
 // object split competes with the best binned spatial split, which cuts primitives at a plane
-// and refers to each side from its own child with the exactly clipped box of that side. The
-// spatial split is only tried where the object split's children overlap by more than
-// `split_alpha` times the root's surface area, and references grow to at most
-// `max_duplication` times the primitive count. Straddling references may be "unsplit" (put
-// whole into one child) when that is cheaper. Leaves may refer to one primitive more than once
-// across leaves; traversal stays exact since every reference tests the whole primitive.
+// and refers to each side from its own child with the clipped box of that side. The spatial
+// split is only tried where the object split's children overlap by more than `split_alpha`
+// times the root's surface area, and references grow to at most `max_duplication` times the
+// primitive count. Straddling references may be "unsplit" (put whole into one child) when that
+// is cheaper (section 4.3). Leaves may refer to one primitive more than once across leaves;
+// traversal stays exact since every reference tests the whole primitive.
 //
-// Triangles and polygons are clipped exactly (the box of the part on one side of the plane,
-// rounded outwards by one float ulp); spheres and cones clip their boxes.
+// Quality guard. The SAH estimate of a split prices its children as leaves, which is myopic
+// against large straddlers: an object split that leaves a big polygon or sphere whole in one
+// child is charged that child's area times all its primitives, although one level further down
+// the big primitive is isolated; cutting it instead looks cheaper and drags its pieces down
+// every subtree. On the SPD gear faces and sphereflake this made trees worse than plain binned
+// SAH (gears-s4 17.42 vs 16.70, balls-s4 3.13 vs 2.16). So every node that takes a spatial
+// split compares its finished subtree's SAH cost with the cost of the object-split-only
+// subtree of the same references (the binned-SAH tree) and keeps the cheaper. By induction
+// (an object-split node is the binned node, a leaf the binned leaf) the tree's SAH cost is
+// never above binned SAH's, and spatial splits survive exactly where they pay.
+//
+// Layout: one reference array. A node owns [begin, begin + cap) of it and its n references
+// sit at the front; the spare room (the duplication budget) is shared between the children in
+// proportion to their sizes, so nothing is allocated per node except the copy of a spatial
+// node's references that the guard needs. Subtrees of large nodes are built in parallel and
+// the bins of large nodes are reduced over a fixed chunking, so the tree is the same for any
+// thread count.
 #include <algorithm>
-#include <cmath>
+#include <cstring>
 #include <vector>
 
+#include <tbb/concurrent_vector.h>
+#include <tbb/parallel_invoke.h>
+
+#include "bvh/sbvh_chop.hpp"
 #include "bvh/top_down.hpp"
 
 namespace cb {
 namespace {
 
+using sbvh::intersect;
+
 struct Ref {
   Box3 box;      // the primitive's part inside this reference, bounded conservatively
-  uint32_t pos;  // position in the builder's input
+  Vec3 centre;   // binning key: the primitive's centroid while whole, else the box centre
+  uint32_t pos;  // position in the builder's input; the top bits mark unsplitting decisions
 };
 
-float down(double x) { return std::nextafter(float(x), -kInf); }
-float up(double x) { return std::nextafter(float(x), kInf); }
-
-// Box of the part of triangle (a, b, c) with coordinate `axis` on side `left` (<=) or right
-// (>=) of `plane`, rounded outwards; empty when no part is there.
-Box3 clip_triangle(const Vec3& a, const Vec3& b, const Vec3& c, int axis, float plane, bool left) {
-  const Vec3 v[3] = {a, b, c};
-  Box3 out;
-  auto inside = [&](const Vec3& p) { return left ? p[axis] <= plane : p[axis] >= plane; };
-  for (int i = 0; i < 3; ++i) {
-    const Vec3& p = v[i];
-    const Vec3& q = v[(i + 1) % 3];
-    if (inside(p)) out.extend(p);
-    if ((p[axis] < plane && q[axis] > plane) || (p[axis] > plane && q[axis] < plane)) {
-      const double t = (double(plane) - p[axis]) / (double(q[axis]) - p[axis]);
-      Box3 x;
-      for (int k = 0; k < 3; ++k) {
-        const double xk = double(p[k]) + (double(q[k]) - p[k]) * t;
-        x.lo[k] = down(xk);
-        x.hi[k] = up(xk);
-      }
-      x.lo[axis] = x.hi[axis] = plane;  // exactly on the plane
-      out.extend(x);
-    }
-  }
-  return out;
-}
-
-Box3 intersect(const Box3& a, const Box3& b) {
-  Box3 r;
-  r.lo = glm::max(a.lo, b.lo);
-  r.hi = glm::min(a.hi, b.hi);
-  return r;
-}
-
-bool is_empty(const Box3& b) {
-  return !(b.lo.x <= b.hi.x && b.lo.y <= b.hi.y && b.lo.z <= b.hi.z);
-}
+constexpr uint32_t kPosMask = 0x3fffffffu;
+constexpr uint32_t kToLeft = 1u << 30, kToRight = 2u << 30;
 
 float overlap_area(const Box3& a, const Box3& b) {
   const Box3 r = intersect(a, b);
-  return is_empty(r) ? 0.0f : r.surface_area();
+  return r.empty() ? 0.0f : r.surface_area();
 }
 
+struct Split {
+  double cost = kInf;
+  int axis = -1;
+  bool spatial = false;
+  float plane = 0.0f;                   // spatial: the cut
+  uint32_t bin = 0;                     // object: last bin on the left ...
+  float bin_lo = 0.0f, bin_ext = 0.0f;  // ... of the centroid binning with this frame
+  Box3 left, right;                     // children's boxes
+  uint32_t nl = 0, nr = 0;              // and reference counts
+};
+
+struct Bounds {
+  Box3 box, centres;
+};
+
+// `scan(part, acc)` over the references, serial below the threshold, else over a fixed chunk
+// tree whose results `merge` joins exactly (min/max/sum): independent of the thread count.
+template <class T, class Scan, class Merge>
+T reduce_refs(std::span<const Ref> refs, Scan scan, Merge merge) {
+  if (refs.size() < kParallelScanThreshold) {
+    T acc{};
+    scan(refs, acc);
+    return acc;
+  }
+  return tbb::parallel_deterministic_reduce(
+      tbb::blocked_range<std::size_t>(0, refs.size(), kParallelScanGrain), T{},
+      [&](const tbb::blocked_range<std::size_t>& r, T acc) {
+        scan(refs.subspan(r.begin(), r.size()), acc);
+        return acc;
+      },
+      merge, tbb::simple_partitioner());
+}
+
+// Per-axis bins with room for Cap (sized at compile time: nodes allocate nothing, and small
+// for the default bin count since every one is initialised per node).
+template <uint32_t Cap>
+struct ObjectBins {
+  std::array<Box3, Cap> box;
+  std::array<uint32_t, Cap> count{};
+};
+template <uint32_t Cap>
+struct SpatialBins {
+  std::array<Box3, Cap> box;
+  std::array<uint32_t, Cap> enter{}, exit{};
+};
+
+template <uint32_t Cap>
 class SpatialSplitBuilder {
  public:
-  SpatialSplitBuilder(const PrimitiveSet& set, const std::vector<BuildPrim>& prims,
-                      const BuildSettings& s)
-      : set_(set), prims_(prims), s_(s) {}
+  SpatialSplitBuilder(const PrimitiveSet& set, std::vector<BuildPrim> prims, const BuildSettings& s)
+      : set_(set), prims_(std::move(prims)), s_(s), nb_(s.bins) {}
 
   BuildTree run() {
-    std::vector<Ref> refs(prims_.size());
+    const uint32_t n = uint32_t(prims_.size());
+    const double cap = std::max(double(n), std::floor(s_.max_duplication * double(n)));
+    refs_.resize(std::size_t(std::min(cap, double(kPosMask))));
     Box3 root;
-    for (uint32_t i = 0; i < prims_.size(); ++i) {
-      refs[i] = {prims_[i].box, i};
+    for (uint32_t i = 0; i < n; ++i) {
+      refs_[i] = {prims_[i].box, prims_[i].centroid, i};
       root.extend(prims_[i].box);
     }
+    order_.assign(refs_.size(), 0);
     min_overlap_ = s_.split_alpha * root.surface_area();
-    const double cap = s_.max_duplication * double(prims_.size());
-    const uint32_t budget = uint32_t(std::max(0.0, cap - double(prims_.size())));
-    tree_.nodes.reserve(2 * prims_.size());
-    tree_.root = build(std::move(refs), budget, 0);
-    return std::move(tree_);
+    nodes_.reserve(2 * refs_.size());
+    nodes_.grow_by(1);
+    build(refs_.data(), 0, n, uint32_t(refs_.size()), 0, 0);
+    BuildTree tree;
+    tree.nodes.assign(nodes_.begin(), nodes_.end());
+    tree.prim_order = std::move(order_);
+    tree.root = 0;
+    return tree;
   }
 
  private:
-  struct Split {
-    double cost = kInf;
-    int axis = -1;
-    bool spatial = false;
-    float plane = 0.0f;           // spatial: the cut
-    uint32_t bin = 0;             // object: last bin on the left ...
-    float bin_lo = 0.0f, bin_ext = 0.0f;  // ... of the centroid binning with this frame
-    Box3 left, right;             // children's boxes
-    uint32_t nl = 0, nr = 0;      // and reference counts
-  };
+  static constexpr uint32_t kNoNode = 0xffffffffu;
 
-  // Whole references bin by the primitive's centroid, as the binned builder does; cut ones by
-  // the centre of their part's box.
-  Vec3 centre(const Ref& r) const {
-    const BuildPrim& p = prims_[r.pos];
-    return r.box.lo == p.box.lo && r.box.hi == p.box.hi ? p.centroid : r.box.center();
+  // Builds the subtree of base[begin, begin + n), which may grow to base[begin, begin + cap),
+  // into node `index` (or only prices it when index is kNoNode). Returns its SAH cost times the
+  // node's area (the numerator of sah_cost).
+  double build(Ref* base, uint32_t begin, uint32_t n, uint32_t cap, uint32_t depth, uint32_t index) {
+    const std::span<Ref> refs(base + begin, n);
+    const Bounds b = bounds_of(refs);
+    const double area = b.box.surface_area();
+    if (index != kNoNode) nodes_[index].box = b.box;
+    if (n <= 1) return leaf(refs, begin, index, area);
+
+    const Split object = depth < kMaxBuildDepth ? object_split(refs, b) : Split{};
+    Split best = object;
+    if (object.axis >= 0 && cap > n && overlap_area(object.left, object.right) > min_overlap_) {
+      const Split spatial = spatial_split(refs, b.box);
+      if (spatial.cost < best.cost) best = spatial;
+    }
+    if (best.axis >= 0 && n <= s_.leaf_size && best.cost >= double(s_.intersection_cost) * n)
+      return leaf(refs, begin, index, area);
+    if (best.spatial) {
+      std::vector<Ref> saved(refs.begin(), refs.end());
+      uint32_t nl = 0, nr = 0, spare = 0;
+      if (plan_spatial(refs, best, cap, nl, nr, spare)) {
+        // The guard: the object-split-only subtree of the same references, priced in the copy
+        // (its shape does not depend on their order), replaces this one where it is cheaper.
+        double spatial = 0.0, binned = 0.0;
+        auto build_spatial = [&] {
+          spatial = area * s_.traversal_cost +
+                    children(base, begin, nl, nr, spare, best.axis, best.plane, cap, depth, index);
+        };
+        auto price_binned = [&] { binned = build(saved.data(), 0, n, n, depth, kNoNode); };
+        if (n >= kParallelBuildThreshold) {
+          tbb::parallel_invoke(build_spatial, price_binned);
+        } else {
+          build_spatial();
+          price_binned();
+        }
+        if (spatial < binned) return spatial;
+        std::copy(saved.begin(), saved.end(), refs.begin());
+        return build(base, begin, n, n, depth, index);
+      }
+      std::copy(saved.begin(), saved.end(), refs.begin());  // no room or no real split
+      best = object;
+    }
+    uint32_t nl = 0;
+    if (best.axis >= 0) {
+      const int axis = best.axis;
+      const auto mid = std::partition(refs.begin(), refs.end(), [&](const Ref& r) {
+        return bin_of(r.centre[axis], best.bin_lo, best.bin_ext) <= best.bin;
+      });
+      nl = uint32_t(mid - refs.begin());
+    } else {  // no split found: a leaf if it fits, else the object median
+      if (n <= s_.leaf_size) return leaf(refs, begin, index, area);
+      const int axis = max_dimension(b.centres.extent());
+      nl = n / 2;
+      std::nth_element(refs.begin(), refs.begin() + nl, refs.end(), [axis](const Ref& x, const Ref& y) {
+        return x.centre[axis] < y.centre[axis] || (x.centre[axis] == y.centre[axis] && x.pos < y.pos);
+      });
+    }
+    return area * s_.traversal_cost + children(base, begin, nl, n - nl, 0, 0, 0.0f, cap, depth, index);
   }
 
-  // Clipped box of reference `r` on one side of `plane`.
-  Box3 clip(const Ref& r, int axis, float plane, bool left) const {
-    const uint32_t id = prims_[r.pos].id;
-    Box3 part;
-    switch (set_.type(id)) {
-      case PrimType::triangle: {
-        const auto& t = set_.triangle(id);
-        part = clip_triangle(t.v0, t.v1, t.v2, axis, plane, left);
-        break;
-      }
-      case PrimType::polygon:
-        for (const auto& t : set_.polygon_triangles(id))
-          part.extend(clip_triangle(t.v0, t.v1, t.v2, axis, plane, left));
-        break;
-      default:  // spheres and cones: their box is clipped
-        part = r.box;
-        if (left) part.hi[axis] = std::min(part.hi[axis], plane);
-        else part.lo[axis] = std::max(part.lo[axis], plane);
-        break;
+  double leaf(std::span<const Ref> refs, uint32_t begin, uint32_t index, double area) {
+    if (index != kNoNode) {
+      nodes_[index].first = begin;
+      nodes_[index].count = uint32_t(refs.size());
+      for (std::size_t i = 0; i < refs.size(); ++i) order_[begin + i] = prims_[refs[i].pos].id;
     }
-    Box3 out = intersect(part, r.box);
-    if (left) out.hi[axis] = std::min(out.hi[axis], plane);
-    else out.lo[axis] = std::max(out.lo[axis], plane);
-    return out;
+    return area * s_.intersection_cost * double(refs.size());
+  }
+
+  // The children of a node whose references are partitioned as base[begin, +nl) left, then
+  // `spare` spatial-split references whose right parts are still to be cut, then the rest of
+  // the right ones, cut at `plane` on `axis`. The right child's references move to the start of its share of the room.
+  double children(Ref* base, uint32_t begin, uint32_t nl, uint32_t nr, uint32_t spare, int axis,
+                  float plane, uint32_t cap, uint32_t depth, uint32_t index) {
+    const uint64_t slack = cap - nl - nr;
+    const uint32_t left_cap = nl + uint32_t(slack * nl / (nl + nr));
+    const uint32_t right = begin + left_cap;
+    const uint32_t rest = nr - spare;  // right references already in place after the left ones
+    if (right + spare != begin + nl) std::memmove(static_cast<void*>(base + right + spare), base + begin + nl, rest * sizeof(Ref));
+    for (uint32_t k = 0; k < spare; ++k) {  // cut the straddlers: left part stays, right moves
+      Ref& r = base[begin + nl - spare + k];
+      const auto [l, rp] = cut(r, axis, plane);
+      base[right + k] = {rp, rp.center(), r.pos};
+      r.box = l;
+      r.centre = l.center();
+    }
+    uint32_t c0 = kNoNode, c1 = kNoNode;
+    if (index != kNoNode) {
+      const auto it = nodes_.grow_by(2);
+      c0 = uint32_t(it - nodes_.begin());
+      c1 = c0 + 1;
+      nodes_[index].child[0] = c0;
+      nodes_[index].child[1] = c1;
+    }
+    double cost0 = 0.0, cost1 = 0.0;
+    auto build_left = [&] { cost0 = build(base, begin, nl, left_cap, depth + 1, c0); };
+    auto build_right = [&] { cost1 = build(base, right, nr, cap - left_cap, depth + 1, c1); };
+    if (nl + nr >= kParallelBuildThreshold) {
+      tbb::parallel_invoke(build_left, build_right);
+    } else {
+      build_left();
+      build_right();
+    }
+    return cost0 + cost1;
+  }
+
+  Bounds bounds_of(std::span<const Ref> refs) const {
+    return reduce_refs<Bounds>(
+        refs,
+        [](std::span<const Ref> part, Bounds& acc) {
+          for (const Ref& r : part) {
+            acc.box.extend(r.box);
+            acc.centres.extend(r.centre);
+          }
+        },
+        [](Bounds x, const Bounds& y) {
+          x.box.extend(y.box);
+          x.centres.extend(y.centres);
+          return x;
+        });
   }
 
   double sah(double inv_area, float al, uint32_t nl, float ar, uint32_t nr) const {
@@ -138,225 +257,183 @@ class SpatialSplitBuilder {
            s_.intersection_cost * inv_area * (double(al) * nl + double(ar) * nr);
   }
 
-  Split object_split(const std::vector<Ref>& refs, const Box3& box) const {
-    Box3 cb;
-    for (const Ref& r : refs) cb.extend(centre(r));
-    const uint32_t nb = s_.bins, n = uint32_t(refs.size());
-    const double inv_area = 1.0 / std::max(box.surface_area(), 1e-30f);
+  // The bin of a centroid: the binned builder's arithmetic exactly, so that object splits
+  // here are its splits.
+  uint32_t bin_of(float c, float lo, float ext) const {
+    const float f = (c - lo) / ext * float(nb_);
+    return std::min(uint32_t(std::max(f, 0.0f)), nb_ - 1);
+  }
+
+  Split object_split(std::span<const Ref> refs, const Bounds& b) const {
+    const uint32_t nb = nb_, n = uint32_t(refs.size());
+    const double inv_area = 1.0 / std::max(b.box.surface_area(), 1e-30f);
     Split best;
-    std::vector<Box3>& bin_box = bin_box_;
-    std::vector<uint32_t>& bin_count = bin_count_;
-    std::vector<Box3>& right_box = right_box_;
     for (int axis = 0; axis < 3; ++axis) {
-      const float lo = cb.lo[axis], ext = cb.hi[axis] - cb.lo[axis];
+      const float lo = b.centres.lo[axis], ext = b.centres.hi[axis] - b.centres.lo[axis];
       if (!(ext > 0.0f)) continue;
-      bin_box.assign(nb, Box3{});
-      bin_count.assign(nb, 0);
-      for (const Ref& r : refs) {
-        const uint32_t b = bin_of(centre(r)[axis], lo, ext);
-        bin_box[b].extend(r.box);
-        bin_count[b]++;
-      }
-      right_box.assign(nb, Box3{});
+      const ObjectBins<Cap> bins = reduce_refs<ObjectBins<Cap>>(
+          refs,
+          [&](std::span<const Ref> part, ObjectBins<Cap>& acc) {
+            for (const Ref& r : part) {
+              const uint32_t k = bin_of(r.centre[axis], lo, ext);
+              acc.box[k].extend(r.box);
+              acc.count[k]++;
+            }
+          },
+          [nb](ObjectBins<Cap> x, const ObjectBins<Cap>& y) {
+            for (uint32_t k = 0; k < nb; ++k) {
+              x.box[k].extend(y.box[k]);
+              x.count[k] += y.count[k];
+            }
+            return x;
+          });
+      std::array<Box3, Cap> right;
       Box3 acc;
-      for (uint32_t i = nb - 1; i > 0; --i) right_box[i] = acc = merge(acc, bin_box[i]);
+      for (uint32_t i = nb - 1; i > 0; --i) right[i] = acc = merge(acc, bins.box[i]);
       acc = Box3{};
       uint32_t count = 0;
       for (uint32_t i = 0; i + 1 < nb; ++i) {
-        acc.extend(bin_box[i]);
-        count += bin_count[i];
+        acc.extend(bins.box[i]);
+        count += bins.count[i];
         if (count == 0 || count == n) continue;
-        const double cost =
-            sah(inv_area, acc.surface_area(), count, right_box[i + 1].surface_area(), n - count);
-        if (cost < best.cost) {
-          best = {cost, axis, false, 0.0f, i, lo, ext, acc, right_box[i + 1], count, n - count};
-        }
+        const double cost = sah(inv_area, acc.surface_area(), count, right[i + 1].surface_area(), n - count);
+        if (cost < best.cost) best = {cost, axis, false, 0.0f, i, lo, ext, acc, right[i + 1], count, n - count};
       }
     }
     return best;
   }
 
-  Split spatial_split(const std::vector<Ref>& refs, const Box3& box) const {
-    const uint32_t nb = s_.bins, n = uint32_t(refs.size());
+  Split spatial_split(std::span<const Ref> refs, const Box3& box) const {
+    const uint32_t nb = nb_, n = uint32_t(refs.size());
     const double inv_area = 1.0 / std::max(box.surface_area(), 1e-30f);
     Split best;
-    std::vector<Box3>& bin_box = bin_box_;
-    std::vector<uint32_t>& enter = bin_count_;
-    std::vector<uint32_t>& exit = exit_;
-    std::vector<Box3>& right_box = right_box_;
     for (int axis = 0; axis < 3; ++axis) {
-      const float lo = box.lo[axis], ext = box.hi[axis] - box.lo[axis];
-      if (!(ext > 0.0f)) continue;
-      auto plane_of = [&](uint32_t i) { return lo + ext * float(i) / float(nb); };  // bin i's lower face
-      auto bin_at = [&](float x) {
-        uint32_t b = std::min(uint32_t(std::max((x - lo) / ext * float(nb), 0.0f)), nb - 1);
-        // Keep the binning consistent with the planes: x lies in [plane_of(b), plane_of(b+1)).
-        while (b > 0 && x < plane_of(b)) --b;
-        while (b + 1 < nb && x >= plane_of(b + 1)) ++b;
-        return b;
-      };
-      bin_box.assign(nb, Box3{});
-      enter.assign(nb, 0);
-      exit.assign(nb, 0);
-      for (const Ref& r : refs) {
-        const uint32_t b0 = bin_at(r.box.lo[axis]), b1 = bin_at(r.box.hi[axis]);
-        enter[b0]++;
-        exit[b1]++;
-        Ref rest = r;
-        for (uint32_t b = b0; b < b1; ++b) {  // cut off the part left of each inner plane
-          const float cut = plane_of(b + 1);
-          bin_box[b].extend(clip(rest, axis, cut, true));
-          rest.box = clip(rest, axis, cut, false);
-        }
-        bin_box[b1].extend(rest.box);
-      }
-      right_box.assign(nb, Box3{});
-      std::vector<uint32_t>& right_count = right_count_;
-      right_count.assign(nb, 0);
+      const sbvh::BinSlabs slabs{box.lo[axis], box.hi[axis] - box.lo[axis], nb};
+      if (!(slabs.ext > 0.0f)) continue;
+      const SpatialBins<Cap> bins = reduce_refs<SpatialBins<Cap>>(
+          refs,
+          [&](std::span<const Ref> part, SpatialBins<Cap>& acc) {
+            std::array<Box3, Cap> piece;
+            for (const Ref& r : part) {
+              const uint32_t first = slabs.slab(r.box.lo[axis]), last = slabs.slab(r.box.hi[axis]);
+              acc.enter[first]++;
+              acc.exit[last]++;
+              if (first == last) {
+                acc.box[first].extend(r.box);
+                continue;
+              }
+              for (uint32_t k = first; k <= last; ++k) piece[k] = Box3{};
+              sbvh::chop(set_, prims_[r.pos & kPosMask].id, r.box, axis, slabs, first, last, piece.data());
+              for (uint32_t k = first; k <= last; ++k) acc.box[k].extend(piece[k]);
+            }
+          },
+          [nb](SpatialBins<Cap> x, const SpatialBins<Cap>& y) {
+            for (uint32_t k = 0; k < nb; ++k) {
+              x.box[k].extend(y.box[k]);
+              x.enter[k] += y.enter[k];
+              x.exit[k] += y.exit[k];
+            }
+            return x;
+          });
+      std::array<Box3, Cap> right_box;
+      std::array<uint32_t, Cap> right_count;
       Box3 acc;
       uint32_t count = 0;
       for (uint32_t i = nb - 1; i > 0; --i) {
-        acc.extend(bin_box[i]);
-        count += exit[i];
+        acc.extend(bins.box[i]);
+        count += bins.exit[i];
         right_box[i] = acc;
         right_count[i] = count;
       }
       acc = Box3{};
       count = 0;
       for (uint32_t i = 0; i + 1 < nb; ++i) {
-        acc.extend(bin_box[i]);
-        count += enter[i];
+        acc.extend(bins.box[i]);
+        count += bins.enter[i];
         const uint32_t nr = right_count[i + 1];
         if (count == 0 || nr == 0 || (count == n && nr == n)) continue;
         const Box3 l = intersect(acc, box), r = intersect(right_box[i + 1], box);
         const double cost = sah(inv_area, l.surface_area(), count, r.surface_area(), nr);
-        if (cost < best.cost) best = {cost, axis, true, plane_of(i + 1), 0, 0.0f, 0.0f, l, r, count, nr};
+        if (cost < best.cost) best = {cost, axis, true, slabs.plane(i + 1), 0, 0.0f, 0.0f, l, r, count, nr};
       }
     }
     return best;
   }
 
-  uint32_t bin_of(float c, float lo, float ext) const {
-    const float f = (c - lo) / ext * float(s_.bins);
-    return std::min(uint32_t(std::max(f, 0.0f)), s_.bins - 1);
+  // Boxes of reference r's parts either side of a plane.
+  std::pair<Box3, Box3> cut(const Ref& r, int axis, float plane) const {
+    Box3 part[2];
+    sbvh::chop(set_, prims_[r.pos].id, r.box, axis, sbvh::PlaneSlabs{plane}, 0, 1, part);
+    return {part[0], part[1]};
   }
 
-  uint32_t make_leaf(uint32_t index, const std::vector<Ref>& refs) {
-    tree_.nodes[index].first = uint32_t(tree_.prim_order.size());
-    tree_.nodes[index].count = uint32_t(refs.size());
-    for (const Ref& r : refs) tree_.prim_order.push_back(prims_[r.pos].id);
-    return index;
-  }
-
-  // Builds the subtree of `refs`, which may add at most `budget` references by splitting.
-  uint32_t build(std::vector<Ref> refs, uint32_t budget, uint32_t depth) {
-    const uint32_t index = uint32_t(tree_.nodes.size());
-    tree_.nodes.emplace_back();
-    Box3 box;
-    for (const Ref& r : refs) box.extend(r.box);
-    tree_.nodes[index].box = box;
-    const uint32_t n = uint32_t(refs.size());
-    if (n <= 1) return make_leaf(index, refs);
-
-    std::vector<Ref> left, right;
-    const Split object = depth < kMaxBuildDepth ? object_split(refs, box) : Split{};
-    Split best = object;
-    if (object.axis >= 0 && budget > 0 && overlap_area(object.left, object.right) > min_overlap_) {
-      const Split spatial = spatial_split(refs, box);
-      if (spatial.cost < best.cost) best = spatial;
-    }
-    if (best.axis >= 0 && n <= s_.leaf_size && best.cost >= double(s_.intersection_cost) * n)
-      return make_leaf(index, refs);
-    if (best.spatial) {
-      partition_spatial(refs, best, left, right);
-      if (left.size() + right.size() > n + budget || left.empty() || right.empty()) {
-        left.clear();  // over the duplication budget, or no real split: the object split
-        right.clear();
-        best = object;
-      }
-    }
-    if (best.axis >= 0 && !best.spatial)
-      for (const Ref& r : refs)
-        (bin_of(centre(r)[best.axis], best.bin_lo, best.bin_ext) <= best.bin ? left : right)
-            .push_back(r);
-    if (best.axis < 0) {  // no split found: a leaf if it fits, else the object median
-      if (n <= s_.leaf_size) return make_leaf(index, refs);
-      Box3 cb;
-      for (const Ref& r : refs) cb.extend(centre(r));
-      const int axis = max_dimension(cb.extent());
-      std::nth_element(refs.begin(), refs.begin() + n / 2, refs.end(), [&](const Ref& a, const Ref& b) {
-        const float ca = centre(a)[axis], cbb = centre(b)[axis];
-        return ca < cbb || (ca == cbb && a.pos < b.pos);  // a node holds a primitive once
-      });
-      left.assign(refs.begin(), refs.begin() + n / 2);
-      right.assign(refs.begin() + n / 2, refs.end());
-    }
-    // The budget left after this split goes to the children in proportion to their size.
-    const uint32_t added = uint32_t(left.size() + right.size() - n);
-    const uint64_t rest = budget - std::min(budget, added);
-    const uint32_t left_budget = uint32_t(rest * left.size() / (left.size() + right.size()));
-    const uint32_t right_budget = uint32_t(rest - left_budget);
-    refs.clear();
-    refs.shrink_to_fit();
-    const uint32_t c0 = build(std::move(left), left_budget, depth + 1);
-    const uint32_t c1 = build(std::move(right), right_budget, depth + 1);
-    tree_.nodes[index].child[0] = c0;
-    tree_.nodes[index].child[1] = c1;
-    return index;
-  }
-
-  // Distributes the references over the spatial split's plane: wholly left or right ones go
-  // there; a straddling one is cut in two, unless putting it whole into one child costs less
-  // against the split's children (reference unsplitting, Stich et al. section 4.3, decided in
-  // reference order with the children updated as it goes).
-  void partition_spatial(const std::vector<Ref>& refs, const Split& sp, std::vector<Ref>& left,
-                         std::vector<Ref>& right) const {
+  // Orders the references for a spatial split: wholly left ones, straddlers unsplit to the
+  // left, straddlers to cut (`spare` of them), straddlers unsplit to the right, wholly right
+  // ones. A straddler goes whole into one child when that costs less against the split's
+  // children (Stich et al. 4.3; decided in reference order, the children updated as it goes).
+  // False when the cut would exceed the node's room or leave a child empty.
+  bool plan_spatial(std::span<Ref> refs, const Split& sp, uint32_t cap, uint32_t& nl,
+                    uint32_t& nr, uint32_t& spare) {
     const int axis = sp.axis;
+    const float plane = sp.plane;
+    auto first_straddler = std::partition(refs.begin(), refs.end(),
+                                          [&](const Ref& r) { return r.box.hi[axis] <= plane; });
+    auto first_right = std::partition(first_straddler, refs.end(),
+                                      [&](const Ref& r) { return r.box.lo[axis] < plane; });
     Box3 lb = sp.left, rb = sp.right;
-    double nl = sp.nl, nr = sp.nr;
-    for (const Ref& r : refs) {
-      if (r.box.hi[axis] <= sp.plane) {
-        left.push_back(r);
-        continue;
-      }
-      if (r.box.lo[axis] >= sp.plane) {
-        right.push_back(r);
-        continue;
-      }
-      const double split_cost = double(lb.surface_area()) * nl + double(rb.surface_area()) * nr;
+    double cl = sp.nl, cr = sp.nr;
+    uint32_t cuts = 0;
+    for (auto it = first_straddler; it != first_right; ++it) {
+      Ref& r = *it;
+      const double split_cost = double(lb.surface_area()) * cl + double(rb.surface_area()) * cr;
       const Box3 l_whole = merge(lb, r.box), r_whole = merge(rb, r.box);
-      const double to_left = double(l_whole.surface_area()) * nl + double(rb.surface_area()) * (nr - 1);
-      const double to_right = double(lb.surface_area()) * (nl - 1) + double(r_whole.surface_area()) * nr;
+      const double to_left = double(l_whole.surface_area()) * cl + double(rb.surface_area()) * (cr - 1);
+      const double to_right = double(lb.surface_area()) * (cl - 1) + double(r_whole.surface_area()) * cr;
       if (to_left < split_cost && to_left <= to_right) {
-        left.push_back(r);
+        r.pos |= kToLeft;
         lb = l_whole;
-        nr -= 1;
+        cr -= 1;
       } else if (to_right < split_cost) {
-        right.push_back(r);
+        r.pos |= kToRight;
         rb = r_whole;
-        nl -= 1;
+        cl -= 1;
       } else {
-        const Box3 lpart = clip(r, axis, sp.plane, true), rpart = clip(r, axis, sp.plane, false);
-        if (!is_empty(lpart)) left.push_back({lpart, r.pos});
-        if (!is_empty(rpart)) right.push_back({rpart, r.pos});
+        const auto [lp, rp] = cut(r, axis, plane);
+        if (lp.empty() || rp.empty()) {  // the geometry in this box is on one side only
+          r.box = lp.empty() ? rp : lp;
+          r.centre = r.box.center();
+          r.pos |= lp.empty() ? kToRight : kToLeft;
+        } else {
+          ++cuts;
+        }
       }
     }
+    auto first_cut = std::partition(first_straddler, first_right, [](const Ref& r) { return (r.pos & kToLeft) != 0; });
+    auto first_unsplit_right = std::partition(first_cut, first_right, [](const Ref& r) { return (r.pos & kToRight) == 0; });
+    for (auto it = first_straddler; it != first_right; ++it) it->pos &= kPosMask;
+    nl = uint32_t(first_unsplit_right - refs.begin());
+    nr = uint32_t(refs.end() - first_cut);
+    spare = cuts;
+    return nl + nr <= cap && nl > 0 && nr > 0 && !(nl == refs.size() && nr == refs.size());
   }
 
   const PrimitiveSet& set_;
-  const std::vector<BuildPrim>& prims_;
+  const std::vector<BuildPrim> prims_;
   const BuildSettings& s_;
+  const uint32_t nb_;
   float min_overlap_ = 0.0f;
-  // Scratch reused by every node (the build is serial).
-  mutable std::vector<Box3> bin_box_, right_box_;
-  mutable std::vector<uint32_t> bin_count_, exit_, right_count_;
-  BuildTree tree_;
+  std::vector<Ref> refs_;
+  std::vector<uint32_t> order_;  // primitive ids by reference slot; leaves index into it
+  tbb::concurrent_vector<BuildNode> nodes_;
 };
 
 }  // namespace
 
 BuildTree build_sbvh(const PrimitiveSet& set, std::vector<BuildPrim> prims, const BuildSettings& s) {
-  return SpatialSplitBuilder(set, prims, s).run();
+  if (s.bins <= 16) return SpatialSplitBuilder<16>(set, std::move(prims), s).run();
+  if (s.bins <= 32) return SpatialSplitBuilder<32>(set, std::move(prims), s).run();
+  if (s.bins <= 64) return SpatialSplitBuilder<64>(set, std::move(prims), s).run();
+  return SpatialSplitBuilder<256>(set, std::move(prims), s).run();  // the registry's upper bound
 }
 
 }  // namespace cb

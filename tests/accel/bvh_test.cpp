@@ -70,19 +70,12 @@ TEST(Bvh, TopDownBuildersGiveTheSameTreeForAnyThreadCount) {
 }
 
 // The spatial-split builder refers to some primitives more than once, within its cap, and
-// every primitive at least once, on a scene of long diagonal slivers (the case spatial splits
-// are for).
+// every primitive at least once, on a terrain whose water polygon spans the scene (cutting it
+// pays, so the quality guard keeps the spatial splits).
 TEST(Bvh, SpatialSplitsDuplicateWithinTheCapAndCoverEveryPrimitive) {
-  Scene scene;
-  scene.add_material(Material{});
-  for (int i = 0; i < 400; ++i) {
-    const float x = float(i % 20) * 0.5f, y = float(i / 20) * 0.5f;
-    Triangle t;
-    t.v[0] = Vec3(x, y, 0);
-    t.v[1] = Vec3(x + 6, y + 6, 1);
-    t.v[2] = Vec3(x + 6.1f, y + 6, 1);
-    scene.add(t);
-  }
+  GeneratorOptions o;
+  o.size = 4000;
+  const Scene scene = generate("terrain", o);
   const PrimitiveSet prims(scene);
   BuildSettings s;
   s.builder = "sbvh";

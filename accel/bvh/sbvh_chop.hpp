@@ -1,0 +1,121 @@
+// Boxes of the parts of one primitive between consecutive planes along an axis, for the
+// spatial-split builder: one pass over the primitive's edges gives every part at once (a
+// vertex goes to its slab, an edge adds its crossing point to the two slabs on either side of
+// each plane it crosses), so a polygon is read once per node and axis, not once per plane.
+// The part of a convex piece of surface inside a slab is the hull of its vertices there and its
+// edges' crossings of the two planes, so these boxes are exact up to the outward rounding of
+// the crossing points; they are then cut by the reference's own box (conservative: the box of
+// a part of a part may be smaller still).
+#pragma once
+
+#include <bit>
+#include <cmath>
+#include <limits>
+#include <cstdint>
+#include <utility>
+
+#include "core/bounds.hpp"
+#include "scene/primitive_set.hpp"
+
+namespace cb::sbvh {
+
+inline Box3 intersect(const Box3& a, const Box3& b) {
+  Box3 r;
+  r.lo = glm::max(a.lo, b.lo);
+  r.hi = glm::min(a.hi, b.hi);
+  return r;
+}
+
+// One float step outwards (towards -inf / +inf) for finite x, without the libm call.
+inline float step_down(float x) {
+  if (x == 0.0f) return -std::numeric_limits<float>::denorm_min();
+  const uint32_t b = std::bit_cast<uint32_t>(x);
+  return std::bit_cast<float>(x > 0.0f ? b - 1 : b + 1);
+}
+inline float step_up(float x) { return -step_down(-x); }
+
+// Slabs of a node along an axis: slab k is [plane(k), plane(k + 1)); slab(x) is clamped to the
+// node, so vertices outside it land in the outer slabs (their parts are then cut by the
+// reference box).
+struct BinSlabs {
+  float lo, ext;
+  uint32_t count;
+  float plane(uint32_t k) const { return lo + ext * float(k) / float(count); }
+  uint32_t slab(float x) const {
+    uint32_t b = std::min(uint32_t(std::max((x - lo) / ext * float(count), 0.0f)), count - 1);
+    // Keep the binning consistent with the planes: x lies in [plane(b), plane(b + 1)).
+    while (b > 0 && x < plane(b)) --b;
+    while (b + 1 < count && x >= plane(b + 1)) ++b;
+    return b;
+  }
+};
+
+// Two slabs either side of one plane.
+struct PlaneSlabs {
+  float at;
+  float plane(uint32_t) const { return at; }
+  uint32_t slab(float x) const { return x < at ? 0u : 1u; }
+};
+
+// Extends part[k] for k in [first, last] by the part of triangle v in slab k.
+template <class Slabs>
+void chop_triangle(const Vec3* v, int axis, const Slabs& s, uint32_t first, uint32_t last,
+                   Box3* part) {
+  uint32_t k[3];
+  for (int i = 0; i < 3; ++i) {
+    k[i] = s.slab(v[i][axis]);
+    if (k[i] >= first && k[i] <= last) part[k[i]].extend(v[i]);
+  }
+  for (int i = 0; i < 3; ++i) {
+    int a = i, b = (i + 1) % 3;
+    if (k[a] == k[b]) continue;
+    if (k[a] > k[b]) std::swap(a, b);
+    const Vec3 &p = v[a], &q = v[b];
+    const uint32_t from = std::max(k[a] + 1, first + 1), to = std::min(k[b], last);
+    for (uint32_t c = from; c <= to; ++c) {
+      const float plane = s.plane(c);
+      const double t = (double(plane) - p[axis]) / (double(q[axis]) - p[axis]);
+      Box3 x;
+      for (int d = 0; d < 3; ++d) {
+        const double xd = double(p[d]) + (double(q[d]) - p[d]) * t;
+        x.lo[d] = step_down(float(xd));
+        x.hi[d] = step_up(float(xd));
+      }
+      x.lo[axis] = x.hi[axis] = plane;  // exactly on the plane
+      part[c - 1].extend(x);
+      part[c].extend(x);
+    }
+  }
+}
+
+// part[k], k in [first, last]: the box of primitive `id`'s part in slab k within `box` (the
+// reference's box). Triangles and polygons (by their triangles) are clipped; spheres and
+// cones by their box. part[first..last] must be empty on entry.
+template <class Slabs>
+void chop(const PrimitiveSet& set, uint32_t id, const Box3& box, int axis, const Slabs& s,
+          uint32_t first, uint32_t last, Box3* part) {
+  switch (set.type(id)) {
+    case PrimType::triangle: {
+      const auto& t = set.triangle(id);
+      const Vec3 v[3] = {t.v0, t.v1, t.v2};
+      chop_triangle(v, axis, s, first, last, part);
+      break;
+    }
+    case PrimType::polygon:
+      for (const auto& t : set.polygon_triangles(id)) {
+        const Vec3 v[3] = {t.v0, t.v1, t.v2};
+        chop_triangle(v, axis, s, first, last, part);
+      }
+      break;
+    default:
+      for (uint32_t k = first; k <= last; ++k) {
+        part[k] = box;
+        if (k > first) part[k].lo[axis] = s.plane(k);
+        if (k < last) part[k].hi[axis] = s.plane(k + 1);
+      }
+      break;
+  }
+  for (uint32_t k = first; k <= last; ++k) part[k] = intersect(part[k], box);
+}
+
+}  // namespace cb::sbvh
