@@ -7,7 +7,8 @@
 //       --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // Configurations: bvh width 2/4/8 (sah-binned), width 8 with each node-test lane set this
 // build has (avx512, avx2, scalar: the ISA's share of the speed), widths 4 and 8 with
-// leaf-ordered triangles (leaf_triangles=inline), and embree. Times and Mrays/s are per CPU
+// leaf-ordered triangles (leaf_triangles=inline), width 8 built with spatial splits
+// (bvh-w8-sbvh), and embree at its default (medium) and high (spatial splits) quality. Times and Mrays/s are per CPU
 // second (single-threaded tracing; the machines are shared): compare ratios within one run.
 // Scenes come from ../shared/scenes/spd (nothing is registered when absent).
 #include <benchmark/benchmark.h>
@@ -89,8 +90,10 @@ int register_all() {
       add("bvh-w8-scalar", "bvh", {{"width", 8}, {"lanes", "scalar"}});
       add("bvh-w8-inline", "bvh", {{"width", 8}, {"leaf_triangles", "inline"}});
       add("bvh-w4-inline", "bvh", {{"width", 4}, {"leaf_triangles", "inline"}});
+      add("bvh-w8-sbvh", "bvh", {{"width", 8}, {"builder", "sbvh"}});
 #ifdef CB_HAVE_EMBREE
       add("embree", "embree", nlohmann::json::object());
+      add("embree-high", "embree", {{"quality", "high"}});
 #endif
     }
   return 0;

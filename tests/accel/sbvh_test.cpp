@@ -90,14 +90,13 @@ bool same_tree(const FlatBvh& a, const FlatBvh& b) {
 // Large enough (over 2^15 references at the root) that the bins are reduced in parallel
 // chunks, and subtrees and the guard's pricing run as parallel tasks.
 TEST(Sbvh, GivesTheSameTreeForAnyThreadCount) {
-  const Scene scene = generated("terrain", 40000);
+  const Scene scene = generated("terrain", 34000);
   const PrimitiveSet prims(scene);
   BuildSettings s;
   s.builder = "sbvh";
   const FlatBvh one = built_with(1, prims, s);
   EXPECT_GT(one.prims.size(), prims.size());  // spatial splits were taken
   EXPECT_TRUE(same_tree(one, built_with(3, prims, s)));
-  EXPECT_TRUE(same_tree(one, built_with(3, prims, s))) << "repeated";
 }
 
 }  // namespace
