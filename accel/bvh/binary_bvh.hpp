@@ -3,6 +3,7 @@
 #pragma once
 
 #include "bvh/flat_bvh.hpp"
+#include "bvh/leaf_items.hpp"
 #include "bvh/node_bounds.hpp"
 #include "strategy.hpp"
 
@@ -11,8 +12,13 @@ namespace cb {
 template <class Bounds>
 class BinaryBvh final : public StrategyBase<BinaryBvh<Bounds>> {
  public:
-  BinaryBvh(const PrimitiveSet& prims, FlatBvh bvh, Bounds bounds, nlohmann::json info)
-      : prims_(prims), bvh_(std::move(bvh)), bounds_(std::move(bounds)), info_(std::move(info)) {}
+  BinaryBvh(const PrimitiveSet& prims, FlatBvh bvh, LeafItems items, Bounds bounds,
+            nlohmann::json info)
+      : prims_(prims),
+        bvh_(std::move(bvh)),
+        items_(std::move(items)),
+        bounds_(std::move(bounds)),
+        info_(std::move(info)) {}
 
   template <class Stats>
   bool closest(const PreparedRay& r, Hit& hit, Stats& stats) const {
@@ -49,11 +55,11 @@ class BinaryBvh final : public StrategyBase<BinaryBvh<Bounds>> {
       if (n.count > 0) {
         if constexpr (Stats::counting) stats.add(Counter::leaf);
         for (uint32_t i = 0; i < n.count; ++i) {
-          const uint32_t id = bvh_.prims[n.offset + i];
+          const uint32_t ref = bvh_.prims[n.offset + i];
           if constexpr (Any) {
-            if (prims_.occludes(id, r, stats)) return true;
+            if (items_.occludes(prims_, ref, r, stats)) return true;
           } else {
-            found |= prims_.intersect(id, r, best, stats);
+            found |= items_.intersect(prims_, ref, r, best, stats);
           }
         }
       } else {
@@ -90,6 +96,7 @@ class BinaryBvh final : public StrategyBase<BinaryBvh<Bounds>> {
 
   const PrimitiveSet& prims_;
   FlatBvh bvh_;
+  LeafItems items_;
   Bounds bounds_;
   nlohmann::json info_;
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "bvh/build_items.hpp"
 #include "core/error.hpp"
 
 namespace cb {
@@ -13,7 +14,11 @@ std::vector<BuildPrim> build_prims(const PrimitiveSet& prims) {
 }
 
 BuildTree build_tree(const PrimitiveSet& prims, const BuildSettings& s) {
-  std::vector<BuildPrim> input = build_prims(prims);
+  // The spatial-split builder clips primitives through the PrimitiveSet by id, so it cannot
+  // take a polygon's triangles as items: it builds over whole polygons.
+  const bool split = s.builder != "sbvh";
+  BuildInput in = build_input(prims, split ? s.split_polygons_over : kNeverSplit);
+  std::vector<BuildPrim>& input = in.prims;
   BuildTree t;
   if (input.empty()) {
     t.nodes.push_back(BuildNode{});  // an empty leaf: count 0 and an empty box
@@ -27,6 +32,7 @@ BuildTree build_tree(const PrimitiveSet& prims, const BuildSettings& s) {
   else if (s.builder == "sbvh") t = build_sbvh(prims, input, s);
   else throw UsageError("unknown BVH builder '" + s.builder + "'");
   bound_depth(t, input, s);
+  t.items = std::move(in.items);
   return t;
 }
 

@@ -20,9 +20,18 @@ struct BuildNode {
   bool leaf() const { return count > 0; }
 };
 
+// What a build item stands for: a whole primitive, or triangle `part` of polygon `prim`
+// (PrimitiveSet::polygon_triangles(prim)[part]) when polygons are split (bvh/build_items.hpp).
+struct BuildItem {
+  static constexpr uint32_t kWhole = UINT32_MAX;
+  uint32_t prim;
+  uint32_t part;
+};
+
 struct BuildTree {
   std::vector<BuildNode> nodes;
-  std::vector<uint32_t> prim_order;  // primitive ids, leaf ranges index into this
+  std::vector<uint32_t> prim_order;  // item numbers, leaf ranges index into this
+  std::vector<BuildItem> items;      // by item number; empty: item i is primitive i, whole
   uint32_t root = 0;
 };
 
@@ -36,6 +45,9 @@ struct BuildSettings {
   uint64_t seed = 1;                     // goldsmith-salmon shuffled order
   float split_alpha = 1e-5f;       // sbvh: try spatial splits above this overlap / root area
   float max_duplication = 2.0f;    // sbvh: at most this many references per primitive in all
+  // Polygons of more triangles than this are built as their triangles (0: all; UINT32_MAX:
+  // none). sbvh clips whole primitives by id and always sees polygons whole.
+  uint32_t split_polygons_over = UINT32_MAX;
 };
 
 // Per-primitive input of the builders.
@@ -55,7 +67,8 @@ BuildTree build_lbvh(std::vector<BuildPrim> prims, const BuildSettings& s);
 // to one primitive more than once across leaves.
 BuildTree build_sbvh(const PrimitiveSet& set, std::vector<BuildPrim> prims, const BuildSettings& s);
 
-// Dispatch on s.builder; throws UsageError for an unknown builder.
+// Dispatch on s.builder over the items of build_input(prims, s.split_polygons_over); throws
+// UsageError for an unknown builder.
 BuildTree build_tree(const PrimitiveSet& prims, const BuildSettings& s);
 
 // SAH cost of a tree with the given constants, normalised by the root's surface area.

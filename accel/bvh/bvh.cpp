@@ -25,6 +25,13 @@ std::vector<ParamSpec> builder_params() {
        "clipped exactly, spheres and cones by their boxes; a primitive may sit in several "
        "leaves, and the counts include those repeated tests"},
       {"max_duplication", 2.0, "sbvh: cap on references per primitive over the tree (1..8)"},
+      {"polygons", "whole",
+       "what the builder indexes of a polygon: the whole polygon as one item (its test walks "
+       "its triangles), or each triangle of its triangulation as an item of its own (triangles; "
+       "large: only polygons of more than 8 triangles). The hit is the same; a split polygon's "
+       "tests count as prim_triangle/hit_triangle, one per triangle tested. sbvh always sees "
+       "polygons whole",
+       {"whole", "triangles", "large"}},
   };
 }
 
@@ -48,6 +55,10 @@ BuildSettings settings_from(const std::string& name, const Params& p) {
     throw UsageError(name + ": split_alpha must be >= 0");
   if (!(s.max_duplication >= 1.0f && s.max_duplication <= 8.0f))
     throw UsageError(name + ": max_duplication must be in [1, 8]");
+  const std::string polygons = p.get<std::string>("polygons");
+  s.split_polygons_over = polygons == "triangles" ? 0
+                          : polygons == "large"   ? kPolygonBvhMinTriangles
+                                                  : UINT32_MAX;
   return s;
 }
 
@@ -59,6 +70,7 @@ double ms_since(Clock::time_point t0) {
 struct Built {
   BuildTree tree;
   FlatBvh flat;
+  LeafItems items;
   nlohmann::json info;
 };
 
@@ -67,8 +79,11 @@ Built build(const std::string& name, const PrimitiveSet& prims, const Params& p)
   Built b;
   b.tree = build_tree(prims, s);
   b.flat = flatten(b.tree);
+  b.items = LeafItems(prims, b.tree.items, b.flat.prims);
   b.info = {{"name", name},
             {"params", p.json()},
+            {"build_items", b.tree.items.empty() ? prims.size() : b.tree.items.size()},
+            {"split_triangles", b.items.triangles()},
             {"leaves", b.flat.leaves},
             {"depth", b.flat.depth},
             {"sah_cost", sah_cost(b.tree, s.traversal_cost, s.intersection_cost)},
@@ -76,11 +91,13 @@ Built build(const std::string& name, const PrimitiveSet& prims, const Params& p)
   return b;
 }
 
+// Bytes of the nodes, the leaf references and the split polygons' triangle copies.
 template <class Node>
-void layout_info(nlohmann::json& info, std::size_t nodes, std::size_t prims) {
+void layout_info(nlohmann::json& info, std::size_t nodes, std::size_t refs,
+                 const LeafItems& items) {
   info["nodes"] = nodes;
   info["bytes_per_node"] = sizeof(Node);
-  info["bytes"] = nodes * sizeof(Node) + prims * sizeof(uint32_t);
+  info["bytes"] = nodes * sizeof(Node) + refs * sizeof(uint32_t) + items.bytes();
 }
 
 // The lane sets a W-wide node test can use in this build, by the names of the `lanes`
@@ -114,7 +131,7 @@ std::unique_ptr<Strategy> make_box_bvh(const PrimitiveSet& prims, const Params& 
   if (width == 4 || width == 8) {
     auto make = [&](auto wide) -> std::unique_ptr<Strategy> {
       using Node = typename decltype(wide.nodes)::value_type;
-      layout_info<Node>(b.info, wide.nodes.size(), wide.prims.size());
+      layout_info<Node>(b.info, wide.nodes.size(), wide.prims.size(), b.items);
       b.info["wide_depth"] = wide.depth;
       constexpr int W = sizeof(Node::child) / sizeof(uint32_t);
       return with_lanes<W>(lanes, [&]<class L>() -> std::unique_ptr<Strategy> {
@@ -126,31 +143,31 @@ std::unique_ptr<Strategy> make_box_bvh(const PrimitiveSet& prims, const Params& 
         }
         b.info["build_ms"] = ms_since(t0);
         return std::make_unique<WideBvhStrategy<W, L>>(
-            prims, std::move(wide), leaf_tris == "inline", std::move(b.info));
+            prims, std::move(wide), std::move(b.items), leaf_tris == "inline", std::move(b.info));
       });
     };
     return width == 4 ? make(collapse_to_wide<4>(b.flat)) : make(collapse_to_wide<8>(b.flat));
   }
   if (lanes != "best") throw UsageError("bvh: lanes applies to width 4 and 8 only");
   if (leaf_tris == "inline") throw UsageError("bvh: leaf_triangles applies to width 4 and 8 only");
-  layout_info<BvhNode>(b.info, b.flat.nodes.size(), b.flat.prims.size());
+  layout_info<BvhNode>(b.info, b.flat.nodes.size(), b.flat.prims.size(), b.items);
   b.info["build_ms"] = ms_since(t0);
-  return std::make_unique<BinaryBvh<BoxBounds>>(prims, std::move(b.flat), BoxBounds{},
-                                                std::move(b.info));
+  return std::make_unique<BinaryBvh<BoxBounds>>(prims, std::move(b.flat), std::move(b.items),
+                                                BoxBounds{}, std::move(b.info));
 }
 
 std::unique_ptr<Strategy> make_sphere_bvh(const PrimitiveSet& prims, const Params& p) {
   const auto t0 = Clock::now();
   Built b = build("bvh-sphere", prims, p);
-  SphereBounds bounds{node_spheres(b.flat, prims)};
+  SphereBounds bounds{node_spheres(b.flat, prims, b.items)};
   // A sphere node stores centre + radius + the same offset/count as a box node: 24 bytes.
   b.info["nodes"] = b.flat.nodes.size();
   b.info["bytes_per_node"] = sizeof(BSphere) + 2 * sizeof(uint32_t);
   b.info["bytes"] = b.flat.nodes.size() * (sizeof(BSphere) + 2 * sizeof(uint32_t)) +
-                    b.flat.prims.size() * sizeof(uint32_t);
+                    b.flat.prims.size() * sizeof(uint32_t) + b.items.bytes();
   b.info["build_ms"] = ms_since(t0);
-  return std::make_unique<BinaryBvh<SphereBounds>>(prims, std::move(b.flat), std::move(bounds),
-                                                   std::move(b.info));
+  return std::make_unique<BinaryBvh<SphereBounds>>(prims, std::move(b.flat), std::move(b.items),
+                                                   std::move(bounds), std::move(b.info));
 }
 
 }  // namespace

@@ -57,16 +57,23 @@ DSphere prim_sphere(const PrimitiveSet& prims, uint32_t id) {
   return {DVec3(0.0), -1.0};
 }
 
+DSphere item_sphere(const PrimitiveSet& prims, const LeafItems& items, uint32_t ref) {
+  if (!LeafItems::is_triangle_of(ref)) return prim_sphere(prims, ref);
+  const PolygonTriangle& t = items.triangle_of(ref);
+  return points_sphere({t.v0, t.v1, t.v2});
+}
+
 }  // namespace
 
-std::vector<BSphere> node_spheres(const FlatBvh& bvh, const PrimitiveSet& prims) {
+std::vector<BSphere> node_spheres(const FlatBvh& bvh, const PrimitiveSet& prims,
+                                  const LeafItems& items) {
   std::vector<DSphere> s(bvh.nodes.size(), DSphere{DVec3(0.0), -1.0});
   // Children follow their parent in depth-first order: a reverse sweep sees children first.
   for (std::size_t k = bvh.nodes.size(); k-- > 0;) {
     const BvhNode& n = bvh.nodes[k];
     if (n.count > 0) {
       for (uint32_t i = 0; i < n.count; ++i)
-        s[k] = enclose(s[k], prim_sphere(prims, bvh.prims[n.offset + i]));
+        s[k] = enclose(s[k], item_sphere(prims, items, bvh.prims[n.offset + i]));
     } else if (bvh.nodes.size() > 1) {
       s[k] = enclose(s[k + 1], s[n.offset]);
     }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "bvh/flat_bvh.hpp"
+#include "bvh/leaf_items.hpp"
 #include "core/ray_box.hpp"
 
 namespace cb {
@@ -42,8 +43,9 @@ struct SphereBounds {
   }
 };
 
-// Spheres for every node of `bvh`: a leaf's sphere encloses its primitives' spheres, an
-// interior node's sphere encloses its two children's spheres.
-std::vector<BSphere> node_spheres(const FlatBvh& bvh, const PrimitiveSet& prims);
+// Spheres for every node of `bvh`: a leaf's sphere encloses its items' spheres (primitives, or
+// triangles of split polygons), an interior node's sphere encloses its two children's spheres.
+std::vector<BSphere> node_spheres(const FlatBvh& bvh, const PrimitiveSet& prims,
+                                  const LeafItems& items);
 
 }  // namespace cb

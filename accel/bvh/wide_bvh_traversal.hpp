@@ -5,6 +5,7 @@
 #include <bit>
 #include <cstdint>
 
+#include "bvh/leaf_items.hpp"
 #include "bvh/wide_bvh.hpp"
 #include "bvh/wide_leaf_triangles.hpp"
 #include "bvh/wide_node_test.hpp"
@@ -19,9 +20,9 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
  public:
   // inline_triangles: test triangles from a leaf-ordered copy (bvh/wide_leaf_triangles.hpp)
   // rather than through the PrimitiveSet; the same tests either way.
-  WideBvhStrategy(const PrimitiveSet& prims, WideBvh<W> bvh, bool inline_triangles,
-                  nlohmann::json info)
-      : prims_(prims), bvh_(std::move(bvh)), info_(std::move(info)) {
+  WideBvhStrategy(const PrimitiveSet& prims, WideBvh<W> bvh, LeafItems items,
+                  bool inline_triangles, nlohmann::json info)
+      : prims_(prims), bvh_(std::move(bvh)), items_(std::move(items)), info_(std::move(info)) {
     if (inline_triangles) leaf_tris_ = leaf_triangles(prims, bvh_.prims);
   }
 
@@ -51,19 +52,19 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
     if constexpr (Stats::counting) stats.add(Counter::leaf);
     const LeafTriangle* tris = leaf_tris_.empty() ? nullptr : leaf_tris_.data() + first;
     for (uint32_t i = 0; i < count; ++i) {
-      const uint32_t id = bvh_.prims[first + i];
+      const uint32_t ref = bvh_.prims[first + i];
       if (tris && tris[i].is_triangle) {
         if constexpr (Any) {
           if (occludes_leaf_triangle(tris[i], r, stats)) return true;
         } else {
-          found |= intersect_leaf_triangle(tris[i], id, r, best, stats);
+          found |= intersect_leaf_triangle(tris[i], ref, r, best, stats);
         }
         continue;
       }
       if constexpr (Any) {
-        if (prims_.occludes(id, r, stats)) return true;
+        if (items_.occludes(prims_, ref, r, stats)) return true;
       } else {
-        found |= prims_.intersect(id, r, best, stats);
+        found |= items_.intersect(prims_, ref, r, best, stats);
       }
     }
     return false;
@@ -144,6 +145,7 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
 
   const PrimitiveSet& prims_;
   WideBvh<W> bvh_;
+  LeafItems items_;
   std::vector<LeafTriangle> leaf_tris_;  // parallel to bvh_.prims; empty: test by id
   nlohmann::json info_;
 };

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "bvh/leaf_items.hpp"
 #include "core/stats.hpp"
 #include "scene/primitive_set.hpp"
 
@@ -17,7 +18,7 @@ namespace cb {
 struct LeafTriangle {
   Vec3 v0, v1, v2;
   Side side;
-  bool is_triangle;  // false: another primitive type, tested through the PrimitiveSet
+  bool is_triangle;  // false: another primitive type, or a split polygon's triangle (LeafItems)
 };
 static_assert(sizeof(LeafTriangle) == 40);
 
@@ -26,7 +27,7 @@ inline std::vector<LeafTriangle> leaf_triangles(const PrimitiveSet& prims,
   std::vector<LeafTriangle> out(leaf_order.size());
   for (std::size_t i = 0; i < leaf_order.size(); ++i) {
     const uint32_t id = leaf_order[i];
-    if (prims.type(id) != PrimType::triangle) continue;
+    if (LeafItems::is_triangle_of(id) || prims.type(id) != PrimType::triangle) continue;
     const PrimitiveSet::TriangleData& t = prims.triangle(id);
     out[i] = {t.v0, t.v1, t.v2, t.side, true};
   }

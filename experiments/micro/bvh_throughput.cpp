@@ -7,7 +7,8 @@
 //       --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // Configurations: bvh width 2/4/8 (sah-binned), width 8 with each node-test lane set this
 // build has (avx512, avx2, scalar: the ISA's share of the speed), widths 4 and 8 with
-// leaf-ordered triangles (leaf_triangles=inline), and embree. Times and Mrays/s are per CPU
+// leaf-ordered triangles (leaf_triangles=inline), polygons built whole, split when large or
+// split into triangles at every width (polygons=whole|large|triangles), and embree. Times and Mrays/s are per CPU
 // second (single-threaded tracing; the machines are shared): compare ratios within one run.
 // Scenes come from ../shared/scenes/spd (nothing is registered when absent).
 #include <benchmark/benchmark.h>
@@ -89,6 +90,12 @@ int register_all() {
       add("bvh-w8-scalar", "bvh", {{"width", 8}, {"lanes", "scalar"}});
       add("bvh-w8-inline", "bvh", {{"width", 8}, {"leaf_triangles", "inline"}});
       add("bvh-w4-inline", "bvh", {{"width", 4}, {"leaf_triangles", "inline"}});
+      // What the builder indexes of a polygon (the `polygons` parameter).
+      add("bvh-w8-whole", "bvh", {{"width", 8}, {"polygons", "whole"}});
+      add("bvh-w8-large", "bvh", {{"width", 8}, {"polygons", "large"}});
+      for (int width : {2, 4, 8})
+        add("bvh-w" + std::to_string(width) + "-tris", "bvh",
+            {{"width", width}, {"polygons", "triangles"}});
 #ifdef CB_HAVE_EMBREE
       add("embree", "embree", nlohmann::json::object());
 #endif

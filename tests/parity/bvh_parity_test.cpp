@@ -33,6 +33,17 @@ std::vector<Config> configs() {
   for (int width : {4, 8})
     for (int leaf : {1, 8})
       out.push_back({"bvh", {{"leaf_size", leaf}, {"width", width}, {"leaf_triangles", "inline"}}});
+  // Polygons split into their triangles as build items (sbvh falls back to whole polygons).
+  for (const char* polygons : {"triangles", "large"})
+    for (const char* b : kBuilders)
+      for (int leaf : {1, 4}) {
+        for (int width : {2, 4, 8})
+          out.push_back({"bvh", {{"builder", b}, {"leaf_size", leaf}, {"width", width},
+                                 {"polygons", polygons}}});
+        out.push_back({"bvh-sphere", {{"builder", b}, {"leaf_size", leaf}, {"polygons", polygons}}});
+      }
+  for (int width : {4, 8})
+    out.push_back({"bvh", {{"width", width}, {"leaf_triangles", "inline"}, {"polygons", "triangles"}}});
   // Spatial splits everywhere (alpha 0) and the largest duplication: the most clipped boxes.
   out.push_back({"bvh", {{"builder", "sbvh"}, {"split_alpha", 0.0}, {"max_duplication", 8.0}}});
   return out;

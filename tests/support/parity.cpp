@@ -1,5 +1,6 @@
 #include "parity.hpp"
 
+#include <bit>
 #include <cmath>
 #include <random>
 #include <sstream>
@@ -153,14 +154,23 @@ ParityReport check_parity(const Scene& scene, const std::vector<Ray>& rays,
     rep.hits += w;
     const bool g = tested->intersect(r, got);
     const bool gc = tested->intersect(r, got_counted, c1);
-    if (w != g || (w && (want.prim != got.prim || want.t != got.t))) {
+    // The whole hit, bit for bit: which triangle of a polygon (sub) and where on it (u, v)
+    // follow from the primitive test alone, so every exact strategy must agree on them too.
+    const auto same_hit = [](const Hit& a, const Hit& b) {
+      return a.prim == b.prim && a.t == b.t && a.sub == b.sub &&
+             std::bit_cast<uint32_t>(a.u) == std::bit_cast<uint32_t>(b.u) &&
+             std::bit_cast<uint32_t>(a.v) == std::bit_cast<uint32_t>(b.v);
+    };
+    if (w != g || (w && !same_hit(want, got))) {
       std::ostringstream s;
       s.precision(9);
       s << describe(r) << ": brute " << (w ? std::to_string(want.prim) : "miss") << " t=" << want.t
-        << ", " << strategy << " " << (g ? std::to_string(got.prim) : "miss") << " t=" << got.t;
+        << " sub=" << want.sub << " u=" << want.u << " v=" << want.v << ", " << strategy << " "
+        << (g ? std::to_string(got.prim) : "miss") << " t=" << got.t << " sub=" << got.sub
+        << " u=" << got.u << " v=" << got.v;
       fail(rep.closest_mismatch, s.str());
     }
-    if (g != gc || got.prim != got_counted.prim || got.t != got_counted.t)
+    if (g != gc || (g && !same_hit(got, got_counted)))
       fail(rep.count_mismatch, describe(r) + ": counting and timing variants disagree");
     // Counting is deterministic: the same ray counted twice gives the same counts.
     tested->intersect(r, got_counted, c2);
