@@ -17,7 +17,11 @@ enum class Counter : uint8_t {
   eye, eye_hit, shadow, reflection, refraction, light_sample, glossy, diffuse,
   // tests: bounding volumes and traversal work
   bound_box, bound_sphere, node, leaf, empty_leaf, cell_step,
-  // tests: exact ray/primitive tests and their hits
+  // tests: exact ray/primitive tests and their hits. A test is counted by the kernel it runs:
+  // prim_polygon is one whole-polygon test (all its triangles, through its own BVH when large),
+  // prim_triangle one ray/triangle kernel call — a scene triangle's, or one triangle of a
+  // polygon that a strategy indexes by triangle (bvh polygons=triangles; its rare hits on a
+  // shared edge are then settled by one whole-polygon test, counted as prim_polygon).
   prim_sphere, prim_polygon, prim_triangle, prim_cone,
   hit_sphere, hit_polygon, hit_triangle, hit_cone,
   // tests: strategy-specific
