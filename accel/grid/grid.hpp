@@ -8,29 +8,21 @@
 #include "common/cell_assign.hpp"
 #include "common/dda.hpp"
 #include "common/leaf_test.hpp"
-#include "common/mailbox.hpp"
+#include "common/mailboxed_strategy.hpp"
 #include "registry.hpp"
 
 namespace cb {
 
-class UniformGrid final : public StrategyBase<UniformGrid> {
+class UniformGrid final : public MailboxedStrategy<UniformGrid> {
  public:
   UniformGrid(const PrimitiveSet& prims, const Params& params);
-
-  template <class Stats>
-  bool closest(const PreparedRay& r, Hit& hit, Stats& stats) const {
-    return mailbox_ ? closest_with<HashMailbox>(r, hit, stats)
-                    : closest_with<NoMailbox>(r, hit, stats);
-  }
-  template <class Stats>
-  bool any(const PreparedRay& r, Stats& stats) const {
-    return mailbox_ ? any_with<HashMailbox>(r, stats) : any_with<NoMailbox>(r, stats);
-  }
 
   nlohmann::json info() const override;
   const GridGeom& geometry() const { return geom_; }
 
  private:
+  friend class MailboxedStrategy<UniformGrid>;
+
   template <class Mailbox, class Stats>
   bool closest_with(const PreparedRay& r, Hit& hit, Stats& stats) const {
     float t0, t1;
@@ -59,7 +51,6 @@ class UniformGrid final : public StrategyBase<UniformGrid> {
 
   const PrimitiveSet& prims_;
   nlohmann::json params_;
-  bool mailbox_ = false;
   bool clamped_ = false;
   float pad_ = 0.0f;
   double build_ms_ = 0.0;

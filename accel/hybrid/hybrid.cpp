@@ -103,7 +103,7 @@ struct HybridBuilder {
 }  // namespace
 
 HybridGrids::HybridGrids(const PrimitiveSet& prims, const Params& params)
-    : prims_(prims), params_(params.json()), mailbox_(params.get<bool>("mailbox")) {
+    : MailboxedStrategy(params.get<bool>("mailbox")), prims_(prims), params_(params.json()) {
   const auto start = std::chrono::steady_clock::now();
   const uint64_t max_cells = int_param("hybrid", params, "max_cells", 1, int64_t(1) << 31);
   const uint64_t max_refs = int_param("hybrid", params, "max_refs", 1, (int64_t(1) << 32) - 1);

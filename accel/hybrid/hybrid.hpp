@@ -9,7 +9,7 @@
 #include "common/cell_assign.hpp"
 #include "common/dda.hpp"
 #include "common/leaf_test.hpp"
-#include "common/mailbox.hpp"
+#include "common/mailboxed_strategy.hpp"
 #include "registry.hpp"
 
 namespace cb {
@@ -26,25 +26,17 @@ struct HybridGrid {
   uint32_t level;       // 0: the top grid
 };
 
-class HybridGrids final : public StrategyBase<HybridGrids> {
+class HybridGrids final : public MailboxedStrategy<HybridGrids> {
  public:
   HybridGrids(const PrimitiveSet& prims, const Params& params);
-
-  template <class Stats>
-  bool closest(const PreparedRay& r, Hit& hit, Stats& stats) const {
-    return mailbox_ ? closest_with<HashMailbox>(r, hit, stats)
-                    : closest_with<NoMailbox>(r, hit, stats);
-  }
-  template <class Stats>
-  bool any(const PreparedRay& r, Stats& stats) const {
-    return mailbox_ ? any_with<HashMailbox>(r, stats) : any_with<NoMailbox>(r, stats);
-  }
 
   nlohmann::json info() const override;
   // Most cells one ray can enter over all levels (the loop bounds of the nested walks).
   uint64_t max_cells_on_line() const;
 
  private:
+  friend class MailboxedStrategy<HybridGrids>;
+
   template <class Mailbox, class Stats>
   bool closest_with(const PreparedRay& r, Hit& hit, Stats& stats) const {
     float t0, t1;
@@ -88,7 +80,7 @@ class HybridGrids final : public StrategyBase<HybridGrids> {
 
   const PrimitiveSet& prims_;
   nlohmann::json params_;
-  bool mailbox_ = false, clamped_ = false;
+  bool clamped_ = false;
   float pad_ = 0.0f;
   double build_ms_ = 0.0;
   std::vector<HybridGrid> grids_;

@@ -127,9 +127,9 @@ struct OctreeBuilder {
 }  // namespace
 
 Octree::Octree(const PrimitiveSet& prims, const Params& params)
-    : prims_(prims),
+    : MailboxedStrategy(params.get<bool>("mailbox")),
+      prims_(prims),
       params_(params.json()),
-      mailbox_(params.get<bool>("mailbox")),
       point_location_(params.get<std::string>("traversal") == "point") {
   const auto start = std::chrono::steady_clock::now();
   pad_ = overlap_pad(prims.scene_bounds());

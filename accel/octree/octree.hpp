@@ -9,7 +9,7 @@
 
 #include "common/dda.hpp"
 #include "common/leaf_test.hpp"
-#include "common/mailbox.hpp"
+#include "common/mailboxed_strategy.hpp"
 #include "common/overlap.hpp"
 #include "registry.hpp"
 
@@ -26,25 +26,17 @@ struct OctLeaf {
   uint32_t begin, count;  // into the primitive-id array
 };
 
-class Octree final : public StrategyBase<Octree> {
+class Octree final : public MailboxedStrategy<Octree> {
  public:
   Octree(const PrimitiveSet& prims, const Params& params);
-
-  template <class Stats>
-  bool closest(const PreparedRay& r, Hit& hit, Stats& stats) const {
-    return mailbox_ ? closest_with<HashMailbox>(r, hit, stats)
-                    : closest_with<NoMailbox>(r, hit, stats);
-  }
-  template <class Stats>
-  bool any(const PreparedRay& r, Stats& stats) const {
-    return mailbox_ ? any_with<HashMailbox>(r, stats) : any_with<NoMailbox>(r, stats);
-  }
 
   nlohmann::json info() const override;
   uint32_t leaf_count() const { return uint32_t(leaves_.size()); }
   std::span<const OctNode> nodes() const { return nodes_; }
 
  private:
+  friend class MailboxedStrategy<Octree>;
+
   template <class Stats>
   void count_leaf(const OctLeaf& l, Stats& stats) const {
     if constexpr (Stats::counting) {
@@ -149,7 +141,7 @@ class Octree final : public StrategyBase<Octree> {
 
   const PrimitiveSet& prims_;
   nlohmann::json params_;
-  bool mailbox_ = false, point_location_ = false;
+  bool point_location_ = false;
   float pad_ = 0.0f;
   double build_ms_ = 0.0;
   Box3 box_;
