@@ -92,24 +92,7 @@ TEST(Grid, EveryWalkStaysWithinItsStepBound) {
 }
 
 TEST(Grid, MailboxSavesExactlyTheRepeatedTests) {
-  const Scene s = test::spanning_scene(5);
-  const PrimitiveSet p(s);
-  const auto off = grid(p, {{"lambda", 8.0}});
-  const auto on = grid(p, {{"lambda", 8.0}, {"mailbox", true}});
-  uint64_t skips = 0;
-  for (const Ray& r : test::random_rays(s, 6, 2000)) {
-    Counters a, b;
-    Hit ha, hb;
-    off->intersect(r, ha, a);
-    on->intersect(r, hb, b);
-    ASSERT_EQ(ha.prim, hb.prim);
-    ASSERT_EQ(ha.t, hb.t);
-    EXPECT_EQ(a[Counter::cell_step], b[Counter::cell_step]);
-    EXPECT_EQ(a.prim_tests(), b.prim_tests() + b[Counter::mailbox_skip]);
-    EXPECT_EQ(a[Counter::mailbox_skip], 0u);
-    skips += b[Counter::mailbox_skip];
-  }
-  EXPECT_GT(skips, 100u);
+  test::expect_mailbox_saves_exactly_the_repeated_tests("grid", {{"lambda", 8.0}}, Counter::cell_step);
 }
 
 TEST(Grid, CountsAreTheSameOnAnyNumberOfThreads) {

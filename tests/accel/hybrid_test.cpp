@@ -83,23 +83,7 @@ TEST(Hybrid, NestedWalksStayWithinTheirBound) {
 }
 
 TEST(Hybrid, MailboxSavesExactlyTheRepeatedTests) {
-  const Scene s = test::spanning_scene(5);
-  const PrimitiveSet p(s);
-  const auto off = make_strategy("hybrid", {{"threshold", 2}}, p);
-  const auto on = make_strategy("hybrid", {{"threshold", 2}, {"mailbox", true}}, p);
-  uint64_t skips = 0;
-  for (const Ray& r : test::random_rays(s, 6, 2000)) {
-    Counters a, b;
-    Hit ha, hb;
-    off->intersect(r, ha, a);
-    on->intersect(r, hb, b);
-    ASSERT_EQ(ha.prim, hb.prim);
-    ASSERT_EQ(ha.t, hb.t);
-    EXPECT_EQ(a[Counter::cell_step], b[Counter::cell_step]);
-    EXPECT_EQ(a.prim_tests(), b.prim_tests() + b[Counter::mailbox_skip]);
-    skips += b[Counter::mailbox_skip];
-  }
-  EXPECT_GT(skips, 100u);
+  test::expect_mailbox_saves_exactly_the_repeated_tests("hybrid", {{"threshold", 2}}, Counter::cell_step);
 }
 
 TEST(Hybrid, CapsAndBadParameters) {

@@ -78,23 +78,7 @@ TEST(Octree, PointLocationVisitsTheSameLeavesAtTheCostOfMoreNodes) {
 }
 
 TEST(Octree, MailboxSavesExactlyTheRepeatedTests) {
-  const Scene s = test::spanning_scene(5);
-  const PrimitiveSet p(s);
-  const auto off = make_strategy("octree", {{"leaf_size", 2}}, p);
-  const auto on = make_strategy("octree", {{"leaf_size", 2}, {"mailbox", true}}, p);
-  uint64_t skips = 0;
-  for (const Ray& r : test::random_rays(s, 6, 2000)) {
-    Counters a, b;
-    Hit ha, hb;
-    off->intersect(r, ha, a);
-    on->intersect(r, hb, b);
-    ASSERT_EQ(ha.prim, hb.prim);
-    ASSERT_EQ(ha.t, hb.t);
-    EXPECT_EQ(a[Counter::leaf], b[Counter::leaf]);
-    EXPECT_EQ(a.prim_tests(), b.prim_tests() + b[Counter::mailbox_skip]);
-    skips += b[Counter::mailbox_skip];
-  }
-  EXPECT_GT(skips, 100u);
+  test::expect_mailbox_saves_exactly_the_repeated_tests("octree", {{"leaf_size", 2}}, Counter::leaf);
 }
 
 TEST(Octree, CostSplitMovesPlanesOffTheCentre) {

@@ -4,6 +4,8 @@
 // rays grazing them.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <array>
 #include <random>
 #include <vector>
@@ -11,6 +13,8 @@
 #include "common/grid_geom.hpp"
 #include "core/ray.hpp"
 #include "parity.hpp"
+#include "registry.hpp"
+#include "scene/primitive_set.hpp"
 #include "scene/scene.hpp"
 
 namespace cb::test {
@@ -186,6 +190,32 @@ inline std::vector<Ray> near_plane_rays(const Scene& s, std::size_t first_triang
     rays.push_back(Ray{org, 0.0f, e - org, kInf});
   }
   return rays;
+}
+
+// The mailbox changes nothing but the repeated tests it skips: on spanning_scene, the same hits
+// and the same walk (`walk`: cell steps or leaves visited) as without it, primitive tests plus
+// skips equal to the tests without it, and enough skips to show it is working.
+inline void expect_mailbox_saves_exactly_the_repeated_tests(const std::string& strategy,
+                                                           nlohmann::json params, Counter walk) {
+  const Scene s = spanning_scene(5);
+  const PrimitiveSet p(s);
+  const auto off = make_strategy(strategy, params, p);
+  params["mailbox"] = true;
+  const auto on = make_strategy(strategy, params, p);
+  uint64_t skips = 0;
+  for (const Ray& r : random_rays(s, 6, 2000)) {
+    Counters a, b;
+    Hit ha, hb;
+    off->intersect(r, ha, a);
+    on->intersect(r, hb, b);
+    ASSERT_EQ(ha.prim, hb.prim);
+    ASSERT_EQ(ha.t, hb.t);
+    EXPECT_EQ(a[walk], b[walk]);
+    EXPECT_EQ(a.prim_tests(), b.prim_tests() + b[Counter::mailbox_skip]);
+    EXPECT_EQ(a[Counter::mailbox_skip], 0u);
+    skips += b[Counter::mailbox_skip];
+  }
+  EXPECT_GT(skips, 100u);
 }
 
 }  // namespace cb::test
