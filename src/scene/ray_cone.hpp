@@ -71,7 +71,10 @@ inline bool intersect_cone(const ConeFrame& f, const PreparedRay& r, float tmin,
   }
   for (int i = 0; i < n; ++i) {
     const double t = roots[i];
-    if (!(t >= double(tmin) && t <= double(tmax))) continue;
+    // Only tmin here: tmax is the closest hit so far, and the float t is what ties are judged
+    // on. A double t just above a float tmax may round to it, and then must not be dropped, or
+    // which primitive wins a tie would depend on the order they are tested in.
+    if (!(t >= double(tmin))) continue;
     const double z = oz + t * dz;
     if (z < 0.0 || z > double(f.height)) continue;
     if (f.base_radius + k * z < 0.0) continue;  // the mirrored nappe beyond a true apex
