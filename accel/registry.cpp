@@ -53,7 +53,7 @@ nlohmann::json registry_json() {
       if (!p.choices.empty()) j["choices"] = p.choices;
       params.push_back(j);
     }
-    out.push_back({{"name", e.name}, {"description", e.description}, {"params", params}});
+    out.push_back({{"name", e.name}, {"description", e.description}, {"exact", e.exact}, {"params", params}});
   }
   return out;
 }

@@ -17,6 +17,9 @@ struct StrategyEntry {
   std::string description;
   std::vector<ParamSpec> params;
   std::function<std::unique_ptr<Strategy>(const PrimitiveSet&, const Params&)> build;
+  // Exact strategies return brute force's closest hit (id and t, bit for bit) and occlusion
+  // answer; the harness fails a sweep where one does not. Only a time reference may be inexact.
+  bool exact = true;
 };
 
 const std::vector<StrategyEntry>& strategy_registry();

@@ -255,7 +255,8 @@ StrategyEntry embree_entry() {
            {"robust", false, "Embree's robust traversal mode"}},
           [](const PrimitiveSet& prims, const Params& p) -> std::unique_ptr<Strategy> {
             return std::make_unique<EmbreeStrategy>(prims, p);
-          }};
+          },
+          /*exact=*/false};
 }
 
 }  // namespace cb

@@ -29,10 +29,16 @@ CommandRunner setup_sweep(CLI::App& sub) {
     std::cout << e.name << ": " << s.selected << " cells: " << s.ran << " run, " << s.resumed
               << " kept from the journal, " << s.skipped << " skipped\n"
               << "results: " << s.json.string() << ", " << s.csv.string() << "\n";
-    if (s.mismatching > 0)
-      std::cout << "warning: " << s.mismatching
-                << " cells returned hits that differ from the reference strategy (column mismatches)\n";
-    return 0;
+    if (s.inexact_mismatching > 0)
+      std::cout << "note: " << s.inexact_mismatching << " cells of inexact strategies returned hits that "
+                << "differ from the reference strategy '" << e.reference << "' (column mismatches)\n";
+    if (s.exact_mismatching == 0) return 0;
+    // An exact strategy disagreeing is a defect in it or in the reference: fail, after the
+    // results are written, naming the first cell (its record has "first_mismatch").
+    std::cerr << "error: " << s.exact_mismatching << " cells of exact strategies returned hits that differ "
+              << "from the reference strategy '" << e.reference << "', first "
+              << s.exact_mismatching_cells.front() << " (see first_mismatch in " << s.json.string() << ")\n";
+    return 1;
   };
 }
 

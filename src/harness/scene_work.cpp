@@ -90,6 +90,7 @@ void count_cell(const Strategy& s, const RaySet& rays, int threads, int passes, 
   const Mismatches m = count_mismatches(rays, out);
   record["mismatches"] = m.prim;
   record["t_mismatches"] = m.t;
+  if (!m.first.is_null()) record["first_mismatch"] = m.first;
 }
 
 nlohmann::json without_timings(nlohmann::json r) {

@@ -12,6 +12,7 @@
 #include "harness/journal.hpp"
 #include "harness/pass_clock.hpp"
 #include "harness/results_files.hpp"
+#include "registry.hpp"
 
 namespace cb {
 namespace {
@@ -199,13 +200,21 @@ SweepSummary run_sweep(const Experiment& e, const SweepOptions& options) {
       if (e.mode != Mode::count) time_cell(e, cell, *built->strategy, rays, record);
       else count_only_run(cell, record);
       ++summary.ran;
-      if (record.value("mismatches", 0) > 0) ++summary.mismatching;
     }
     journal.append(record);
     progress.show(cell.name, ++done);
   });
-  for (const Cell& c : selected)
-    if (journal.finished().at(c.name).value("status", "") == "skipped") ++summary.skipped;
+  for (const Cell& c : selected) {  // resumed cells too: a kept mismatch still fails the sweep
+    const nlohmann::json& r = journal.finished().at(c.name);
+    if (r.value("status", "") == "skipped") ++summary.skipped;
+    if (r.value("mismatches", 0) + r.value("t_mismatches", 0) == 0) continue;
+    if (find_strategy(e.strategies[c.strategy].name).exact) {
+      ++summary.exact_mismatching;
+      summary.exact_mismatching_cells.push_back(c.name);
+    } else {
+      ++summary.inexact_mismatching;
+    }
+  }
 
   std::vector<nlohmann::json> records;
   for (const auto& [name, r] : journal.finished()) records.push_back(r);

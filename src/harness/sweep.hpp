@@ -19,7 +19,10 @@ struct SweepOptions {
 
 struct SweepSummary {
   std::size_t selected = 0, ran = 0, resumed = 0, skipped = 0;
-  std::size_t mismatching = 0;  // cells whose hits differ from the reference strategy's
+  // Cells whose hits (id or t) differ from the reference strategy's: for an exact strategy a
+  // defect (in it or in the reference), for an inexact one (Embree) expected near edges.
+  std::size_t exact_mismatching = 0, inexact_mismatching = 0;
+  std::vector<std::string> exact_mismatching_cells;
   std::filesystem::path json, csv;
 };
 

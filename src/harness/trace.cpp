@@ -77,6 +77,22 @@ Counters trace_counted(const Strategy& s, const RaySet& rays, int threads, Trace
   return total;
 }
 
+namespace {
+
+// A float widened to double is exact, so the JSON numbers are the floats bit for bit.
+nlohmann::json hit_json(const Hit& h) {
+  if (!h.found()) return nullptr;
+  return {{"prim", h.prim}, {"t", double(h.t)}};
+}
+
+nlohmann::json mismatch_detail(const Ray& r, std::size_t index, nlohmann::json got, nlohmann::json expected) {
+  auto vec = [](const Vec3& v) { return nlohmann::json{double(v.x), double(v.y), double(v.z)}; };
+  return {{"ray", index}, {"org", vec(r.org)}, {"dir", vec(r.dir)}, {"got", std::move(got)},
+          {"expected", std::move(expected)}};
+}
+
+}  // namespace
+
 Mismatches count_mismatches(const RaySet& rays, const TraceBuffers& out) {
   Mismatches m;
   if (rays.render) {
@@ -89,11 +105,17 @@ Mismatches count_mismatches(const RaySet& rays, const TraceBuffers& out) {
     for (std::size_t i = 0; i < rays.rays.size(); ++i) {
       const Hit& h = out.hits[i];
       const Hit& e = rays.expected_hits[i];
-      if (h.prim != e.prim) ++m.prim;
-      else if (h.t != e.t) ++m.t;
+      if (h.prim == e.prim && h.t == e.t) continue;
+      ++(h.prim != e.prim ? m.prim : m.t);
+      if (m.first.is_null()) m.first = mismatch_detail(rays.rays[i], i, hit_json(h), hit_json(e));
     }
   } else {
-    for (std::size_t i = 0; i < rays.rays.size(); ++i) m.prim += out.blocked[i] != rays.expected_blocked[i];
+    for (std::size_t i = 0; i < rays.rays.size(); ++i) {
+      if (out.blocked[i] == rays.expected_blocked[i]) continue;
+      ++m.prim;
+      if (m.first.is_null())
+        m.first = mismatch_detail(rays.rays[i], i, bool(out.blocked[i]), bool(rays.expected_blocked[i]));
+    }
   }
   return m;
 }

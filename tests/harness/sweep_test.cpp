@@ -16,6 +16,8 @@
 #include <thread>
 
 #include "harness_fixtures.hpp"
+#include "run_cli.hpp"
+#include "io/atomic_write.hpp"
 #include "io/scene_io.hpp"
 
 namespace cb {
@@ -106,6 +108,40 @@ TEST(Sweep, FilterRunsOnlyMatchingCells) {
   const auto rows = read_csv(s.csv);
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[1][0], "uniform-50/bvh:leaf_size=4/eye-8x8/t1");
+}
+
+// An exact strategy whose hits differ from the reference's is a defect (in it or in the
+// reference): the sweep still writes every result, then `cullbench sweep` exits 1 naming the
+// cell. A mismatch kept in the journal fails a resumed sweep too; here one is planted there.
+TEST(Sweep, AnExactStrategyThatDisagreesWithTheReferenceFailsTheSweep) {
+  test::TempDir dir;
+  nlohmann::json doc = test::tiny_experiment({50}, 8);
+  doc["mode"] = "count";
+  const std::filesystem::path experiment = dir.path / "disagree.json";
+  write_file_atomically(experiment, doc.dump());
+  const std::filesystem::path out = dir.path / "out";
+  const test::CliResult clean = test::run_cli("sweep " + experiment.string() + " --out " + out.string());
+  ASSERT_EQ(clean.exit_code, 0) << clean.err;
+
+  const std::filesystem::path journal = out / "journal.jsonl";
+  std::istringstream lines(read_text_file(journal));
+  std::string line, planted, cell;
+  for (bool header = true; std::getline(lines, line); header = false) {
+    nlohmann::json r = nlohmann::json::parse(line);
+    if (!header && cell.empty() && r.value("strategy", "") == "brute") {
+      cell = r["cell"];
+      r["mismatches"] = 2;
+    }
+    planted += r.dump() + "\n";
+  }
+  ASSERT_FALSE(cell.empty());
+  write_file_atomically(journal, planted);
+
+  const test::CliResult resumed = test::run_cli("sweep " + experiment.string() + " --out " + out.string() + " --resume");
+  EXPECT_EQ(resumed.exit_code, 1);
+  EXPECT_NE(resumed.err.find("error: 1 cells of exact strategies"), std::string::npos) << resumed.err;
+  EXPECT_NE(resumed.err.find(cell), std::string::npos) << resumed.err;
+  EXPECT_TRUE(std::filesystem::exists(out / "disagree.csv"));  // results first, then the failure
 }
 
 // Columns that legitimately differ between two runs of the same cells.

@@ -43,6 +43,29 @@ TEST(Trace, CountsDoNotDependOnThreadsOrRuns) {
   }
 }
 
+// A differing answer is counted and the first one is described exactly, to find the defect by.
+TEST(Trace, AMismatchIsCountedAndTheFirstOneDescribed) {
+  const Experiment e = test::experiment_from(test::tiny_experiment({300}, 16));
+  const auto work = prepare_scene(e, expand_cells(e).scenes[0]);
+  const auto s = make_strategy("bvh", nlohmann::json::object(), *work->prims);
+  const RaySet& eye = work->ray_sets[0];
+  TraceBuffers out;
+  trace_counted(*s, eye, 1, out);
+  std::size_t first = 0;
+  while (first < out.hits.size() && !out.hits[first].found()) ++first;
+  ASSERT_LT(first + 1, out.hits.size());
+  out.hits[first].prim ^= 1;                                        // another primitive
+  out.hits[first + 1].t = std::nextafter(out.hits[first + 1].t, kInf);  // same primitive, t off by one ulp
+  const Mismatches m = count_mismatches(eye, out);
+  EXPECT_EQ(m.prim + m.t, out.hits[first + 1].found() ? 2u : 1u);
+  ASSERT_FALSE(m.first.is_null());
+  EXPECT_EQ(m.first["ray"], first);
+  EXPECT_EQ(m.first["got"]["prim"], out.hits[first].prim);
+  EXPECT_EQ(m.first["expected"]["prim"], eye.expected_hits[first].prim);
+  EXPECT_EQ(float(m.first["expected"]["t"].get<double>()), eye.expected_hits[first].t);
+  EXPECT_EQ(float(m.first["org"][0].get<double>()), eye.rays[first].org.x);
+}
+
 TEST(Trace, RayCountersNameTheWorkload) {
   const Experiment e = test::experiment_from(test::tiny_experiment({200}, 16));
   const auto work = prepare_scene(e, expand_cells(e).scenes[0]);

@@ -19,7 +19,7 @@ struct StrategyVariant {
   nlohmann::json params;  // only the parameters that differ from the defaults
   std::string label() const { return params.empty() ? name : name + " " + params.dump(); }
   // Embree is the one inexact reference (DESIGN.md rule 3): measured, never required exact.
-  bool exact() const { return name != "embree"; }
+  bool exact() const { return find_strategy(name).exact; }
 };
 
 inline std::vector<StrategyVariant> strategy_variants() {
