@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include "harness_fixtures.hpp"
 
 namespace cb {
@@ -32,6 +34,21 @@ TEST(ResultsFiles, CsvQuotesVariantsWithCommas) {
   const std::string csv = results_csv({r});
   EXPECT_NE(csv.find(",\"builder=median,leaf_size=2\","), std::string::npos);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 2);
+}
+
+// The structure's shape from info(): nodes, depth and (for BVHs) the SAH cost, so builders can
+// be compared from the CSV alone; absent or non-numeric fields stay empty.
+TEST(ResultsFiles, CsvCarriesTheBuiltStructuresShape) {
+  nlohmann::json bvh = rec("bvh", "a", 1), grid = rec("grid", "a", 1);
+  bvh["info"] = {{"nodes", 4095}, {"depth", 11}, {"sah_cost", 13.75}};
+  grid["info"] = {{"nodes", 12}, {"depth", "n/a"}};
+  const std::string csv = results_csv({bvh, grid});
+  std::istringstream lines(csv);
+  std::string head, a, b;
+  std::getline(lines, head), std::getline(lines, a), std::getline(lines, b);
+  EXPECT_NE(head.find(",bytes,nodes,depth,sah_cost,"), std::string::npos) << head;
+  EXPECT_NE(a.find(",4095,11,13.75,"), std::string::npos) << a;
+  EXPECT_NE(b.find(",12,,,"), std::string::npos) << b;
 }
 
 }  // namespace
