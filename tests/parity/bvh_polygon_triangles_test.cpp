@@ -157,12 +157,10 @@ TEST(BvhPolygonTriangles, RaysThroughSharedEdgesAndVertices) {
 }
 
 // Two coincident combs: equal-t hits of polygons 0 and 1 must go to 0. With polygons split, a
-// triangle's box is small and flat, so the slab test's entry distance (not conservative on its
-// near side against best.t, src/core/ray_box.hpp; the open issue of
-// BvhFuzzRegression.DISABLED_EqualTHitsOnCoincidentQuadsGoToTheLowerId) rounds above the equal
-// t and polygon 0's triangle is culled after polygon 1's was hit: about 1 ray in 60 here, where
-// whole polygons (boxes far larger than the hit's rounding) pass. Enable with that fix.
-TEST(BvhPolygonTriangles, DISABLED_CoincidentPolygonsTieToTheLowerId) {
+// triangle's box is small and flat, and before the slab test's near side was made conservative
+// against best.t (src/core/ray_box.hpp) its entry distance rounded above the equal t, so
+// polygon 0's triangle was culled after polygon 1's was hit (about 1 ray in 60 here).
+TEST(BvhPolygonTriangles, CoincidentPolygonsTieToTheLowerId) {
   const Scene scene = comb_scene(2);
   const PrimitiveSet prims(scene);
   const std::vector<Ray> rays = shared_edge_rays(prims, 5, 20);
