@@ -15,8 +15,8 @@
 namespace cb {
 
 // A margin for the relative error of the t that a primitive kernel reports (a few ulps on all
-// but pathological triangles; 2^-16 is ~500 ulps). Not yet a proven bound: the far-vertex
-// sliver case (tests/parity, DISABLED_NoHitOutsideTheTriangleOnAFarVertexSliver) exceeds it.
+// but pathological triangles; 2^-16 is ~500 ulps). The triangle kernel keeps its float t only
+// within this bound and recomputes it in double otherwise (scene/ray_triangle.hpp).
 inline constexpr float kKernelTRelError = 0x1p-16f;
 inline constexpr float kSlabFarScale = 1.0f + 2.0f * gamma_bound(3);
 inline constexpr float kSlabNearScale = 1.0f - 2.0f * gamma_bound(3) - kKernelTRelError;

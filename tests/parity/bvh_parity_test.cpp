@@ -111,15 +111,15 @@ TEST(BvhFuzzRegression, EqualTHitsOnCoincidentQuadsGoToTheLowerId) {
 }
 
 // Found by fuzz_nff (issue 9): an icosphere with two vertices mutated far out (y = 805, 2097).
-// On this ray brute force reports triangle 16 at t = 0.25, at a point about 0.2 outside the
+// On this ray brute force reported triangle 16 at t = 0.25, at a point about 0.2 outside the
 // triangle's bounding box (the ray starts beyond the box in x and moves away from it): the
 // ray/triangle kernel accepted a false hit on a long sliver (float edge functions' error times
 // the far vertex's depth swamped t; the plane is at t = -0.35), and every BVH builder but
-// median, which culls the box, then "missed" it. Still open: a fix that bounds the float
-// rounding and recomputes in double (branch `exact`, commit cd204d4) cured this but made rays
-// starting exactly on a triangle (t ~ 0) miss it, which the stability suite caught; enable this
-// test with a fix that keeps both.
-TEST(BvhFuzzRegression, DISABLED_NoHitOutsideTheTriangleOnAFarVertexSliver) {
+// median, which culls the box, then "missed" it. Fixed by bounding the float t's rounding on
+// the hit path and recomputing t from the plane in double where the bound is too wide
+// (scene/ray_triangle.hpp); rays starting on a triangle (t ~ 0) keep their hits, which an
+// earlier fix that turned unprovable hits into misses lost (the stability suite checks them).
+TEST(BvhFuzzRegression, NoHitOutsideTheTriangleOnAFarVertexSliver) {
   const Scene scene = load_scene(test::source_path("tests/data/regression/fuzz_nff_bvh_miss.nff"));
   Ray r;
   r.org = Vec3(-0x1.f3521ep-2f, 0x1.0638ap+11f, -0x1.4da03p-4f);

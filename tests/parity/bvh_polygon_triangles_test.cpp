@@ -9,6 +9,7 @@
 #include <random>
 
 #include "parity.hpp"
+#include "registry.hpp"
 #include "scene/primitive_set.hpp"
 #include "spd_parity.hpp"
 #include "test_support.hpp"
@@ -189,6 +190,26 @@ TEST(BvhPolygonTriangles, RandomScenes) {
       CB_EXPECT_PARITY(s, eye, "bvh", params);
     }
   }
+}
+
+// Found by the sweep's first_mismatch (bvh-sphere, polygons=large, gears-s1 diffuse rays): a
+// ray leaving a gear's top face (z = 1) upwards "hit" that face again at t = +9.2e-7 on one of
+// its ear-clipped slivers, where the plane is at t = -1e-6. Brute force's polygon test culled
+// the sliver's flat box, the split polygon's bounding sphere did not: a false hit of the
+// triangle kernel, not of the hierarchy (scene/ray_triangle.hpp now recomputes such a t).
+TEST(BvhPolygonTriangles, ARayLeavingAGearFaceDoesNotHitItAgain) {
+  CB_REQUIRE_SPD(spd);
+  const Scene scene = load_scene(spd / "gears-s1.nff");
+  Ray r;
+  r.org = Vec3(0.3853284418582916f, 0.39529794454574585f, 1.0000005960464478f);
+  r.dir = Vec3(0.3869597613811493f, 0.7234760522842407f, 0.5717031955718994f);
+  const PrimitiveSet prims(scene);
+  Hit h;
+  if (make_strategy("bvh-sphere", {{"polygons", "large"}}, prims)->intersect(r, h)) {
+    EXPECT_GT(h.t, 1e-3f) << "primitive " << h.prim;
+  }
+  CB_EXPECT_PARITY(scene, std::vector<Ray>{r}, "bvh-sphere", (nlohmann::json{{"polygons", "large"}}));
+  CB_EXPECT_PARITY(scene, std::vector<Ray>{r}, "bvh", (nlohmann::json{{"builder", "median"}}));
 }
 
 TEST(BvhPolygonTriangles, SpdScenes) {

@@ -115,9 +115,9 @@ std::vector<Ray> rays_along_slivers(uint32_t seed, int n, float far) {
   return out;
 }
 
-// Disabled with BvhFuzzRegression.DISABLED_NoHitOutsideTheTriangleOnAFarVertexSliver: the
-// triangle kernel's far-vertex sliver defect is still open.
-TEST(FuzzClassParity, DISABLED_FarVertexSliversAgreeInEveryStrategy) {
+// The class of BvhFuzzRegression.NoHitOutsideTheTriangleOnAFarVertexSliver: slivers with a
+// far vertex, rays along them; fails when the triangle kernel trusts its float t there.
+TEST(FuzzClassParity, FarVertexSliversAgreeInEveryStrategy) {
   const Scene s = far_vertex_slivers(5, 90, 4000.0f);
   std::vector<Ray> rays = rays_along_slivers(6, 4000, 4000.0f);
   const std::vector<Ray> eye = camera_rays(s, 24, 24);
