@@ -25,14 +25,13 @@ std::vector<ParamSpec> builder_params() {
        "clipped exactly, spheres and cones by their boxes; a primitive may sit in several "
        "leaves, and the counts include those repeated tests"},
       {"max_duplication", 2.0, "sbvh: cap on references per primitive over the tree (1..8)"},
-      {"polygons", "whole",
+      {"polygons", "large",
        "what the builder indexes of a polygon: the whole polygon as one item whose test walks "
        "its triangles (whole), or each triangle of its triangulation as an item of its own "
-       "(triangles; large: only polygons of more than 8 triangles). Same hit by construction; "
-       "a split polygon's tests count as prim_triangle/hit_triangle, one per triangle tested, "
-       "plus one prim_polygon when a hit on a shared edge is settled. Not yet exact: a few "
-       "whitted secondary rays on gears-s1 disagree with brute force (open). sbvh always sees "
-       "polygons whole",
+       "(triangles; large: only polygons of more than 8 triangles, such as the 144-gon gear "
+       "faces). Same hit by construction; a split polygon's tests count as "
+       "prim_triangle/hit_triangle, one per triangle tested, plus one prim_polygon when a hit "
+       "on a shared edge is settled. sbvh always sees polygons whole",
        {"whole", "triangles", "large"}},
   };
 }
