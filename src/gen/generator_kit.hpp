@@ -52,6 +52,7 @@ Scene make_stadium(const GeneratorOptions& o);
 Scene make_terrain(const GeneratorOptions& o);
 Scene make_icosphere(const GeneratorOptions& o);
 Scene make_cube_mesh(const GeneratorOptions& o);
+Scene make_tree(const GeneratorOptions& o);
 
 // Building blocks one generator lends another (stadium reuses both).
 // A sphereflake of `level` levels below the sphere (center, radius), in SPD's balls order.

@@ -67,6 +67,13 @@ const std::vector<Entry>& entries() {
         "quads per edge 1..1000: 12*s^2 triangles",
         {"triangle"}},
        gen::make_cube_mesh},
+      {{"tree",
+        "a recursively branching tree of open cones (branches) with spheres at the joints "
+        "and leaves, on a ground quad, after SPD's tree; the sphere- and cone-heavy scene",
+        "recursion depth 0..9: (4^(s+1)-1)/3 cones, as many spheres, + 1 polygon "
+        "(6: 10,923 primitives)",
+        {"cone"}},
+       gen::make_tree},
   };
   return table;
 }

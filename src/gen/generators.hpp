@@ -12,6 +12,8 @@
 //   terrain    about N triangles, 2..2e7: 2·round(sqrt(N/2))² triangles + 1 water polygon
 //   icosphere  subdivision level of a closed mesh, 0..9: 20·4^s triangles
 //   cube-mesh  quads per cube edge of a closed mesh, 1..1000: 12·s² triangles
+//   tree       recursion depth of the branching, 0..9: (4^(s+1)-1)/3 cones, as many spheres,
+//              + 1 ground polygon (6: 10,923 primitives)
 #pragma once
 
 #include <cstdint>
