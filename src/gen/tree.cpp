@@ -68,8 +68,8 @@ struct Grower {
     const double cos_az[3] = {0.5 * even, -1.0 * even, 0.5 * even};
     const double sin_az[3] = {s60 * even, 0.0, -s60 * even};
     for (int k = 0; k < 3; ++k)
-      grow(tip, f, c45, c45, cos_az[k], sin_az[k], length * kLateralLength, tip_radius,
-           levels_left, level);
+      grow(tip, f, c45, c45, cos_az[k], sin_az[k], length * kLateralLength, tip_radius, levels_left,
+           level);
   }
 
   void grow(DVec3 base, const Frame& f, double cos_lean, double sin_lean, double cos_az,

@@ -40,9 +40,8 @@ TEST(Generators, ListHasTheIssuesGeneratorsOnceEach) {
     EXPECT_FALSE(g.size_meaning.empty());
     EXPECT_FALSE(g.primitives.empty());
   }
-  for (const char* required :
-       {"balls", "tetra", "uniform", "clustered", "stadium", "terrain", "icosphere", "cube-mesh",
-        "tree"})
+  for (const char* required : {"balls", "tetra", "uniform", "clustered", "stadium", "terrain",
+                               "icosphere", "cube-mesh", "tree"})
     EXPECT_EQ(names.count(required), 1u) << required;
 }
 
