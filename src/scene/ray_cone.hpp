@@ -71,7 +71,12 @@ inline bool intersect_cone(const ConeFrame& f, const PreparedRay& r, float tmin,
   }
   for (int i = 0; i < n; ++i) {
     const double t = roots[i];
-    if (!(t >= double(tmin) && t <= double(tmax))) continue;
+    // The range is checked on the float the caller gets: a root that rounds to tmax is in
+    // range even when the double lies just above it. Checked in double, a cone tied in t with
+    // a primitive tested before it was refused whatever their ids, so the winner of the tie
+    // depended on the test order (rings-s7: a cylinder and the sphere at its end).
+    const float tf = float(t);
+    if (!(tf >= tmin && tf <= tmax)) continue;
     const double z = oz + t * dz;
     if (z < 0.0 || z > double(f.height)) continue;
     if (f.base_radius + k * z < 0.0) continue;  // the mirrored nappe beyond a true apex
@@ -80,8 +85,6 @@ inline bool intersect_cone(const ConeFrame& f, const PreparedRay& r, float tmin,
       const bool front = glm::dot(d, cone_normal(f, p)) < 0.0;
       if (front != (f.side == Side::front)) continue;
     }
-    const float tf = float(t);
-    if (!(tf >= tmin && tf <= tmax)) continue;
     t_out = tf;
     return true;
   }
