@@ -39,8 +39,8 @@ TEST(RayCone, TrueConeNarrowsToItsApex) {
 // with a primitive tested before by the lower id, in any order. The root is computed in double:
 // the check must be on the float it returns, or roots that round down onto tmax are refused.
 TEST(RayCone, HitAtExactlyTmaxIsInRange) {
-  const ConeFrame f = make_cone_frame(Cone{{0.3f, -0.2f, 0}, 0.7f, {0.1f, 0.4f, 3}, 0.2f, 0,
-                                           Side::front});
+  const ConeFrame f =
+      make_cone_frame(Cone{{0.3f, -0.2f, 0}, 0.7f, {0.1f, 0.4f, 3}, 0.2f, 0, Side::front});
   int hits = 0;
   for (int i = 0; i < 400; ++i) {
     const float a = 0.013f * float(i), z = 0.3f + 0.006f * float(i);
