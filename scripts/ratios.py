@@ -1,0 +1,113 @@
+#!/usr/bin/python3
+"""Throughput ratios against a reference strategy: `scripts/ratios.py RESULTS [--against embree]
+[--subset balls,rings,tree] [-o FILE]`.
+
+For every variant of every other strategy, its throughput over each variant of the reference
+strategy (reference time / time, medians of the repetitions, same scene, workload and threads:
+>1 = faster than the reference), as geometric means per workload and thread count over every
+scene and over the scenes whose family is in --subset, then per scene; and the build time over
+the reference's (build_ms, wall clock, one build per strategy variant and scene). Writes markdown."""
+
+import argparse
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import results_csv as rc  # noqa: E402
+
+
+def geomean(values):
+    return math.exp(sum(math.log(v) for v in values) / len(values)) if values else None
+
+
+def fmt(x):
+    return "" if x is None else f"{x:.2f}×"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("results", help="results/<experiment>/ or its CSV")
+    ap.add_argument("--against", default="embree", help="reference strategy (default embree)")
+    ap.add_argument("--subset", default="", help="comma-separated scene families for a separate mean")
+    ap.add_argument("-o", "--output", default="-", help="write here (default stdout)")
+    args = ap.parse_args()
+    path, rows = rc.load(args.results)
+    rows = [r for r in rc.ok(rows) if r["time_ms"]]
+    refs = [r for r in rows if r["strategy"] == args.against]
+    if not refs:
+        sys.exit(f"{path}: no timed cells of '{args.against}'")
+    ref_labels = rc.unique(rc.label(r) for r in refs)
+    ref_time = {(rc.label(r), r["scene"], r["workload"], r["threads"]): r["time_ms"] for r in refs}
+    others = [r for r in rows if r["strategy"] != args.against]
+    labels = rc.unique(rc.label(r) for r in others)
+    workloads = rc.unique(r["workload"] for r in rows)
+    threads = rc.unique(r["threads"] for r in rows)
+    subset = set(filter(None, args.subset.split(",")))
+
+    # ratio[(label, ref label, scene, workload, threads)] = ref time / time
+    ratio = {}
+    for r in others:
+        for ref in ref_labels:
+            t = ref_time.get((ref, r["scene"], r["workload"], r["threads"]))
+            if t:
+                ratio[(rc.label(r), ref, r["scene"], r["workload"], r["threads"])] = t / r["time_ms"]
+    family = {r["scene"]: r["family"] for r in rows}
+    scenes = rc.unique(r["scene"] for r in sorted(rows, key=lambda r: (r["family"], r["size"] or 0)))
+
+    def mean(label, ref, wl, th, keep):
+        return geomean([ratio[k] for s in scenes if keep(s)
+                        for k in [(label, ref, s, wl, th)] if k in ratio])
+
+    cols = [(wl, th) for th in threads for wl in workloads]
+    head = "| strategy | against | " + " | ".join(f"{wl} t{int(th)}" for wl, th in cols) + " |"
+    rule = "|---|---|" + "---|" * len(cols)
+    md = [f"# Throughput over {args.against} ({os.path.basename(path)})", "",
+          f"Cells: {args.against} variant's time / strategy's time on the same rays (medians of the "
+          "repetitions; >1 = faster). Geometric means over scenes.", ""]
+    groups = [("every scene", lambda s: True)]
+    if subset:
+        groups.append((", ".join(sorted(subset)) + " only",
+                       lambda s: family.get(s) in subset))
+    for title, keep in groups:
+        n = sum(1 for s in scenes if keep(s))
+        md += [f"## Geometric mean, {title} ({n} scenes)", "", head, rule]
+        for label in labels:
+            for ref in ref_labels:
+                md.append(f"| {label} | {ref} | " +
+                          " | ".join(fmt(mean(label, ref, wl, th, keep)) for wl, th in cols) + " |")
+        md.append("")
+    build = {}  # (label, scene) -> build ms (every cell of a variant on a scene shares one build)
+    for r in rows:
+        if r["build_ms"]:
+            build.setdefault((rc.label(r), r["scene"]), r["build_ms"])
+    md += [f"## Build time over {args.against}'s (wall clock; <1 = faster)", "",
+           "| strategy | against | geometric mean | " + " | ".join(scenes) + " |",
+           "|---|---|---|" + "---|" * len(scenes)]
+    for label in labels:
+        for ref in ref_labels:
+            per = [build[(label, s)] / build[(ref, s)] if (label, s) in build and (ref, s) in build
+                   else None for s in scenes]
+            md.append(f"| {label} | {ref} | {fmt(geomean([x for x in per if x]))} | " +
+                      " | ".join(fmt(x) for x in per) + " |")
+    md.append("")
+    for ref in ref_labels:
+        md += [f"## Per scene, against {ref}", "",
+               "| scene | strategy | " + " | ".join(f"{wl} t{int(th)}" for wl, th in cols) + " |",
+               "|---|---|" + "---|" * len(cols)]
+        for s in scenes:
+            for label in labels:
+                md.append(f"| {s} | {label} | " +
+                          " | ".join(fmt(ratio.get((label, ref, s, wl, th))) for wl, th in cols) + " |")
+        md.append("")
+    text = "\n".join(md)
+    if args.output == "-":
+        print(text)
+    else:
+        with open(args.output, "w") as f:
+            f.write(text)
+        print(f"wrote {args.output}")
+
+
+if __name__ == "__main__":
+    main()
