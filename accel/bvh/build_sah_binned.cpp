@@ -74,17 +74,27 @@ class BinnedSplit {
     for (int axis = 0; axis < 3; ++axis) {
       if (!live[axis]) continue;
       const auto& bin = bins.bin[axis];
+      // Empty bins are skipped in both sweeps (most are, in the many small nodes near the
+      // leaves, where this evaluation used to cost more than the binning): past an empty bin
+      // the right side's area and count are those of the plane after it, and the plane after
+      // an empty bin has the cost of the plane before it, which the strict `<` below already
+      // preferred. So the chosen plane, and the tree, are the same as with every plane tried.
       Box3 acc;
       uint32_t count = 0;
+      float area = 0.0f;  // the empty box's
       for (uint32_t i = nb - 1; i > 0; --i) {
-        acc.extend(bin[i].box);
-        count += bin[i].count;
-        right_area[i] = acc.surface_area();
+        if (bin[i].count != 0) {
+          acc.extend(bin[i].box);
+          count += bin[i].count;
+          area = acc.surface_area();
+        }
+        right_area[i] = area;
         right_count[i] = count;
       }
       acc = Box3{};
       count = 0;
       for (uint32_t i = 0; i + 1 < nb; ++i) {  // plane between bins i and i+1
+        if (bin[i].count == 0) continue;
         acc.extend(bin[i].box);
         count += bin[i].count;
         if (count == 0 || count == n) continue;
