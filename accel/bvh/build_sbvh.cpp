@@ -287,12 +287,15 @@ class SpatialSplitBuilder {
             }
             return x;
           });
+      // Empty bins are skipped: the plane after one costs what the plane before it does, which
+      // the strict `<` already preferred (as in build_sah_binned.cpp). Same choice, less work.
       std::array<Box3, Cap> right;
       Box3 acc;
       for (uint32_t i = nb - 1; i > 0; --i) right[i] = acc = merge(acc, bins.box[i]);
       acc = Box3{};
       uint32_t count = 0;
       for (uint32_t i = 0; i + 1 < nb; ++i) {
+        if (bins.count[i] == 0) continue;
         acc.extend(bins.box[i]);
         count += bins.count[i];
         if (count == 0 || count == n) continue;
@@ -348,6 +351,8 @@ class SpatialSplitBuilder {
       acc = Box3{};
       count = 0;
       for (uint32_t i = 0; i + 1 < nb; ++i) {
+        // A bin nothing enters, leaves or lies in changes neither side: skipped as above.
+        if (bins.enter[i] == 0 && bins.exit[i] == 0 && bins.box[i].empty()) continue;
         acc.extend(bins.box[i]);
         count += bins.enter[i];
         const uint32_t nr = right_count[i + 1];
