@@ -176,9 +176,12 @@ std::unique_ptr<Strategy> make_sphere_bvh(const PrimitiveSet& prims, const Param
 StrategyEntry bvh_entry() {
   std::vector<ParamSpec> params = builder_params();
   params.push_back({"width", 2, "children per node; 4 and 8 use SIMD node tests", {2, 4, 8}});
+  std::vector<nlohmann::json> lanes;
+  for (const std::string& name : lane_set_names()) lanes.push_back(name);
   params.push_back({"lanes", "best",
-                    "width 4/8 node test: best of this build, or a named one (all count alike)",
-                    {"best", "scalar", "sse", "avx2", "avx512"}});
+                    "width 4/8 node test: best of this build, or a named one of this build "
+                    "(sse: width 4; avx2, avx512: width 8); all count alike",
+                    lanes});
   params.push_back({"leaf_triangles", "by-id",
                     "width 4/8: triangles tested by id through the scene, or from a leaf-ordered "
                     "copy (inline: 40 more bytes per leaf reference, same tests)",

@@ -7,7 +7,9 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <type_traits>
+#include <vector>
 
 #if defined(__SSE4_1__) || defined(__AVX2__) || defined(__AVX512F__)
 #include <immintrin.h>
@@ -140,5 +142,21 @@ using DefaultLanes = std::conditional_t<W == 4, SseLanes, ScalarLanes<W>>;
 template <int W>
 using DefaultLanes = ScalarLanes<W>;
 #endif
+
+// The `lanes` parameter values this build can run on `width` lanes (0: on any width), so that
+// the registry offers, and the tests try, only what the compiler targeted (-march decides).
+inline std::vector<std::string> lane_set_names(int width = 0) {
+  std::vector<std::string> out = {"best", "scalar"};
+#if defined(__SSE4_1__)
+  if (width != 8) out.push_back("sse");
+#endif
+#if defined(__AVX2__)
+  if (width != 4) out.push_back("avx2");
+#endif
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+  if (width != 4) out.push_back("avx512");
+#endif
+  return out;
+}
 
 }  // namespace cb

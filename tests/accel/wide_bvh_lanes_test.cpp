@@ -82,23 +82,6 @@ TEST(WideNodeTest, EveryLaneSetMatchesTheScalarSlabTestBitForBit) {
 #endif
 }
 
-// The lane sets of this build for each width, as `lanes` parameter values.
-std::vector<std::string> lane_sets(int width) {
-  std::vector<std::string> out = {"scalar", "best"};
-  if (width == 4) {
-#if defined(__SSE4_1__)
-    out.push_back("sse");
-#endif
-  } else {
-#if defined(__AVX2__)
-    out.push_back("avx2");
-#endif
-#if defined(__AVX512F__) && defined(__AVX512VL__)
-    out.push_back("avx512");
-#endif
-  }
-  return out;
-}
 
 struct Answers {
   std::vector<Hit> hits;
@@ -129,7 +112,7 @@ TEST(WideBvhLanes, EveryLaneSetCountsAndHitsExactlyAsTheScalarOne) {
         p["lanes"] = "scalar";
         const Answers ref = trace(*make_strategy("bvh", p, prims), rays);
         ASSERT_GT(ref.closest[Counter::bound_box], 0u);
-        for (const std::string& lanes : lane_sets(width)) {
+        for (const std::string& lanes : lane_set_names(width)) {
           p["lanes"] = lanes;
           const Answers got = trace(*make_strategy("bvh", p, prims), rays);
           const std::string what = "seed " + std::to_string(seed) + " " + p.dump();
