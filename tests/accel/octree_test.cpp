@@ -128,5 +128,18 @@ TEST(Octree, OverlappingSpheresInOneSpotMakeOneLeafWithinTheCaps) {
   EXPECT_TRUE(s->intersect(r, h));
 }
 
+// The same scene under a reference cap below its 10^6 leaf references: the build refuses with
+// the message naming the cap (before copying the leaf list), not an allocation failure.
+TEST(Octree, OverlappingSpheresInOneSpotStopAtALowerReferenceCap) {
+  try {
+    make_strategy("octree", nlohmann::json{{"max_refs", 1 << 19}}, test::one_spot_spheres());
+    FAIL() << "the build should have stopped at max_refs";
+  } catch (const UsageError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("strategy 'octree': more than max_refs=524288 leaf references", 0), 0u)
+        << what;
+  }
+}
+
 }  // namespace
 }  // namespace cb
