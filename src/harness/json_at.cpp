@@ -1,6 +1,7 @@
 #include "harness/json_at.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/error.hpp"
 
@@ -70,8 +71,10 @@ std::string JsonAt::as_string() const {
 int64_t JsonAt::as_integer() const {
   // 1e3 is a whole number written as a float: accept it, since sizes are often written so.
   if (value_->is_number_float()) {
+    // Range first: converting a double beyond int64_t is undefined (the fuzzer found a
+    // resolution of 6.7e114 converted before its range was checked).
     const double d = value_->get<double>();
-    if (d == double(int64_t(d)) && std::abs(d) < 9e15) return int64_t(d);
+    if (std::abs(d) < 9e15 && d == std::trunc(d)) return int64_t(d);
   }
   if (!value_->is_number_integer()) fail(std::string("expected an integer, got ") + json_kind(*value_));
   return value_->get<int64_t>();

@@ -35,5 +35,19 @@ TEST(JsonAt, WholeFloatsAreIntegers) {
   EXPECT_THROW(root.at(1).as_integer(), InputError);
 }
 
+// Fuzz-found (experiment target): a whole float beyond int64_t, here a workload resolution
+// written as 6666...668 (115 digits), was converted to int64_t before its range was checked
+// (undefined behaviour, UBSan abort); it must be refused with the path named.
+TEST(JsonAt, WholeFloatsBeyondInt64AreRefusedNotConverted) {
+  const nlohmann::json doc = nlohmann::json::parse(
+      "[" + std::string(114, '6') + "8, -1e300, 9.2233720368547758e18, 1e15]");
+  const JsonAt root(doc, "f.json");
+  EXPECT_EQ(error_of([&] { root.at(0).as_integer(); }),
+            "f.json: /0: expected an integer, got a number");
+  EXPECT_THROW(root.at(1).as_integer(), InputError);
+  EXPECT_THROW(root.at(2).as_integer(), InputError);
+  EXPECT_EQ(root.at(3).as_integer(), int64_t(1e15));
+}
+
 }  // namespace
 }  // namespace cb
