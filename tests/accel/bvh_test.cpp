@@ -4,13 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
-
-#include <tbb/task_arena.h>
 
 #include "bvh/build_tree.hpp"
 #include "bvh/flat_bvh.hpp"
 #include "gen/generators.hpp"
+#include "same_tree.hpp"
 
 #include "one_spot.hpp"
 #include "registry.hpp"
@@ -38,20 +36,8 @@ TEST(Bvh, OverlappingSpheresInOneSpotGiveABoundedDepth) {
 namespace cb {
 namespace {
 
-// The flattened tree of a builder run inside an arena of `threads` worker threads.
-FlatBvh built_with(int threads, const PrimitiveSet& prims, const BuildSettings& s) {
-  tbb::task_arena arena(threads);
-  FlatBvh out;
-  arena.execute([&] { out = flatten(build_tree(prims, s)); });
-  return out;
-}
-
-bool same_tree(const FlatBvh& a, const FlatBvh& b) {
-  if (a.nodes.size() != b.nodes.size() || a.prims != b.prims) return false;
-  for (std::size_t i = 0; i < a.nodes.size(); ++i)
-    if (std::memcmp(&a.nodes[i], &b.nodes[i], sizeof(BvhNode)) != 0) return false;
-  return true;
-}
+using test::built_with;
+using test::same_tree;
 
 // Large enough that the parallel bound and bin reductions (2^15 primitives) and the parallel
 // subtrees are used; the tree must not depend on how many threads built it.

@@ -2,13 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <cstring>
-
-#include <tbb/task_arena.h>
 
 #include "bvh/build_tree.hpp"
 #include "bvh/flat_bvh.hpp"
 #include "gen/generators.hpp"
+#include "same_tree.hpp"
 #include "scene/primitive_set.hpp"
 
 namespace cb {
@@ -73,19 +71,8 @@ TEST(Sbvh, SahCostIsNeverAboveBinnedSah) {
   }
 }
 
-FlatBvh built_with(int threads, const PrimitiveSet& prims, const BuildSettings& s) {
-  tbb::task_arena arena(threads);
-  FlatBvh out;
-  arena.execute([&] { out = flatten(build_tree(prims, s)); });
-  return out;
-}
-
-bool same_tree(const FlatBvh& a, const FlatBvh& b) {
-  if (a.nodes.size() != b.nodes.size() || a.prims != b.prims) return false;
-  for (std::size_t i = 0; i < a.nodes.size(); ++i)
-    if (std::memcmp(&a.nodes[i], &b.nodes[i], sizeof(BvhNode)) != 0) return false;
-  return true;
-}
+using test::built_with;
+using test::same_tree;
 
 // Large enough (over 2^15 references at the root) that the bins are reduced in parallel
 // chunks, and subtrees and the guard's pricing run as parallel tasks.
