@@ -37,7 +37,7 @@ class LeafItems {
   template <class Stats>
   bool occludes(const PrimitiveSet& prims, uint32_t ref, const PreparedRay& r,
                 Stats& stats) const {
-    if (is_triangle_of(ref)) return occludes_polygon_triangle(triangle_of(ref), r, stats);
+    if (is_triangle_of(ref)) return occludes_counted_triangle(triangle_of(ref), r, stats);
     return prims.occludes(ref, r, stats);
   }
 

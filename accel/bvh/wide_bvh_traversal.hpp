@@ -55,7 +55,7 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
       const uint32_t ref = bvh_.prims[first + i];
       if (tris && tris[i].is_triangle) {
         if constexpr (Any) {
-          if (occludes_leaf_triangle(tris[i], r, stats)) return true;
+          if (occludes_counted_triangle(tris[i], r, stats)) return true;
         } else {
           found |= intersect_leaf_triangle(tris[i], ref, r, best, stats);
         }

@@ -1,9 +1,9 @@
 // Triangles copied into leaf order beside the wide BVH's primitive ids, so that a leaf's
 // triangles are tested from one contiguous array instead of through the PrimitiveSet's id →
 // type → per-type array indirection (two dependent loads per test). The copy is the very data
-// the PrimitiveSet tests (degenerate triangles already collapsed to a point), and the test below
-// is PrimitiveSet::intersect / occludes for a triangle, counter for counter, so hits and counts
-// do not change.
+// the PrimitiveSet tests (degenerate triangles already collapsed to a point), and the tests are
+// PrimitiveSet::intersect (below) and occludes (occludes_counted_triangle) for a triangle,
+// counter for counter, so hits and counts do not change.
 #pragma once
 
 #include <cstdint>
@@ -44,16 +44,6 @@ inline bool intersect_leaf_triangle(const LeafTriangle& t, uint32_t id, const Pr
   if constexpr (Stats::counting) stats.add(Counter::hit_triangle);
   if (!closer(th.t, id, best)) return false;
   best.t = th.t, best.prim = id, best.u = th.u, best.v = th.v, best.sub = 0;
-  return true;
-}
-
-// PrimitiveSet::occludes for a triangle (any hit on [r.tmin, r.tmax]).
-template <class Stats>
-inline bool occludes_leaf_triangle(const LeafTriangle& t, const PreparedRay& r, Stats& stats) {
-  if constexpr (Stats::counting) stats.add(Counter::prim_triangle);
-  TriangleHit th;
-  if (!intersect_triangle(t.v0, t.v1, t.v2, t.side, r, r.tmin, r.tmax, th)) return false;
-  if constexpr (Stats::counting) stats.add(Counter::hit_triangle);
   return true;
 }
 

@@ -77,10 +77,11 @@ inline bool intersect_polygon_triangle(const PrimitiveSet& prims, const PolygonT
   return true;
 }
 
-// Any hit on [r.tmin, r.tmax]: the polygon occludes exactly when one of its triangles does.
-template <class Stats>
-inline bool occludes_polygon_triangle(const PolygonTriangle& t, const PreparedRay& r,
-                                      Stats& stats) {
+// Any hit on [r.tmin, r.tmax] of one triangle (a split polygon's, or a triangle copied into a
+// leaf: anything with v0, v1, v2 and side), counted as PrimitiveSet::occludes counts a
+// triangle. A split polygon occludes exactly when one of its triangles does.
+template <class Triangle, class Stats>
+inline bool occludes_counted_triangle(const Triangle& t, const PreparedRay& r, Stats& stats) {
   if constexpr (Stats::counting) stats.add(Counter::prim_triangle);
   TriangleHit th;
   if (!intersect_triangle(t.v0, t.v1, t.v2, t.side, r, r.tmin, r.tmax, th)) return false;
