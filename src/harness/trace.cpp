@@ -87,7 +87,8 @@ nlohmann::json hit_json(const Hit& h) {
 
 nlohmann::json mismatch_detail(const Ray& r, std::size_t index, nlohmann::json got, nlohmann::json expected) {
   auto vec = [](const Vec3& v) { return nlohmann::json{double(v.x), double(v.y), double(v.z)}; };
-  return {{"ray", index}, {"org", vec(r.org)}, {"dir", vec(r.dir)}, {"got", std::move(got)},
+  return {{"ray", index},         {"org", vec(r.org)},      {"dir", vec(r.dir)},
+          {"tmin", double(r.tmin)}, {"tmax", double(r.tmax)}, {"got", std::move(got)},
           {"expected", std::move(expected)}};
 }
 

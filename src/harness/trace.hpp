@@ -55,7 +55,8 @@ Counters trace_counted(const Strategy& s, const RaySet& rays, int threads, Trace
 // Embree, not exact, has t differences in the last bits).
 struct Mismatches {
   uint64_t prim = 0, t = 0;
-  // The first ray that differs, for finding the defect: {"ray", "got", "expected"}; null if none.
+  // The first ray that differs, for finding the defect: {"ray" (index), "org", "dir", "tmin",
+  // "tmax", "got", "expected"}, floats exact; null if none.
   nlohmann::json first;
 };
 Mismatches count_mismatches(const RaySet& rays, const TraceBuffers& out);

@@ -64,6 +64,7 @@ TEST(Trace, AMismatchIsCountedAndTheFirstOneDescribed) {
   EXPECT_EQ(m.first["expected"]["prim"], eye.expected_hits[first].prim);
   EXPECT_EQ(float(m.first["expected"]["t"].get<double>()), eye.expected_hits[first].t);
   EXPECT_EQ(float(m.first["org"][0].get<double>()), eye.rays[first].org.x);
+  EXPECT_EQ(float(m.first["tmin"].get<double>()), eye.rays[first].tmin);
 }
 
 TEST(Trace, RayCountersNameTheWorkload) {
