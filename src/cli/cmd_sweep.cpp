@@ -32,10 +32,10 @@ CommandRunner setup_sweep(CLI::App& sub) {
     if (s.inexact_mismatching > 0)
       std::cout << "note: " << s.inexact_mismatching << " cells of inexact strategies returned hits that "
                 << "differ from the reference strategy '" << e.reference << "' (column mismatches)\n";
-    if (s.exact_mismatching == 0) return 0;
+    if (s.exact_mismatching_cells.empty()) return 0;
     // An exact strategy disagreeing is a defect in it or in the reference: fail, after the
     // results are written, naming the first cell (its record has "first_mismatch").
-    std::cerr << "error: " << s.exact_mismatching << " cells of exact strategies returned hits that differ "
+    std::cerr << "error: " << s.exact_mismatching_cells.size() << " cells of exact strategies returned hits that differ "
               << "from the reference strategy '" << e.reference << "', first "
               << s.exact_mismatching_cells.front() << " (see first_mismatch in " << s.json.string() << ")\n";
     return 1;

@@ -209,7 +209,6 @@ SweepSummary run_sweep(const Experiment& e, const SweepOptions& options) {
     if (r.value("status", "") == "skipped") ++summary.skipped;
     if (r.value("mismatches", 0) + r.value("t_mismatches", 0) == 0) continue;
     if (find_strategy(e.strategies[c.strategy].name).exact) {
-      ++summary.exact_mismatching;
       summary.exact_mismatching_cells.push_back(c.name);
     } else {
       ++summary.inexact_mismatching;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "harness/experiment.hpp"
 
@@ -21,8 +22,8 @@ struct SweepSummary {
   std::size_t selected = 0, ran = 0, resumed = 0, skipped = 0;
   // Cells whose hits (id or t) differ from the reference strategy's: for an exact strategy a
   // defect (in it or in the reference), for an inexact one (Embree) expected near edges.
-  std::size_t exact_mismatching = 0, inexact_mismatching = 0;
   std::vector<std::string> exact_mismatching_cells;
+  std::size_t inexact_mismatching = 0;
   std::filesystem::path json, csv;
 };
 

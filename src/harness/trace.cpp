@@ -40,6 +40,19 @@ RenderResult render_pass(const Strategy& s, const RaySet& rays, int threads, boo
   return render(*rays.scene, s, settings);
 }
 
+// A float widened to double is exact, so the JSON numbers are the floats bit for bit.
+nlohmann::json hit_json(const Hit& h) {
+  if (!h.found()) return nullptr;
+  return {{"prim", h.prim}, {"t", double(h.t)}};
+}
+
+nlohmann::json mismatch_detail(const Ray& r, std::size_t index, nlohmann::json got, nlohmann::json expected) {
+  auto vec = [](const Vec3& v) { return nlohmann::json{double(v.x), double(v.y), double(v.z)}; };
+  return {{"ray", index},         {"org", vec(r.org)},      {"dir", vec(r.dir)},
+          {"tmin", double(r.tmin)}, {"tmax", double(r.tmax)}, {"got", std::move(got)},
+          {"expected", std::move(expected)}};
+}
+
 }  // namespace
 
 void trace_timed(const Strategy& s, const RaySet& rays, int threads, TraceBuffers& out) {
@@ -76,23 +89,6 @@ Counters trace_counted(const Strategy& s, const RaySet& rays, int threads, Trace
     for (const Hit& h : out.hits) total[Counter::eye_hit] += h.found() ? 1 : 0;
   return total;
 }
-
-namespace {
-
-// A float widened to double is exact, so the JSON numbers are the floats bit for bit.
-nlohmann::json hit_json(const Hit& h) {
-  if (!h.found()) return nullptr;
-  return {{"prim", h.prim}, {"t", double(h.t)}};
-}
-
-nlohmann::json mismatch_detail(const Ray& r, std::size_t index, nlohmann::json got, nlohmann::json expected) {
-  auto vec = [](const Vec3& v) { return nlohmann::json{double(v.x), double(v.y), double(v.z)}; };
-  return {{"ray", index},         {"org", vec(r.org)},      {"dir", vec(r.dir)},
-          {"tmin", double(r.tmin)}, {"tmax", double(r.tmax)}, {"got", std::move(got)},
-          {"expected", std::move(expected)}};
-}
-
-}  // namespace
 
 Mismatches count_mismatches(const RaySet& rays, const TraceBuffers& out) {
   Mismatches m;
