@@ -160,12 +160,11 @@ class NffReader {
   void light(int line) {
     PointLight l;
     l.position = vec3({"'l' (light)", "x y z [r g b]", line}, 0, 3);
-    if (cur_.next_is_numeric()) {
-      l.color = vec3({"'l' (light)", "x y z [r g b]", line}, 3, 6);
-      if (const char* problem = point_light_problem(l)) cur_.fail(line, problem);
-    } else {
-      uncoloured_lights_.push_back(uint32_t(scene_.lights.size()));
-    }
+    const bool coloured = cur_.next_is_numeric();
+    if (coloured) l.color = vec3({"'l' (light)", "x y z [r g b]", line}, 3, 6);
+    // Checked with the default colour when uncoloured (valid; its share is set at the end).
+    if (const char* problem = point_light_problem(l)) cur_.fail(line, problem);
+    if (!coloured) uncoloured_lights_.push_back(uint32_t(scene_.lights.size()));
     scene_.lights.push_back(l);
   }
 

@@ -17,6 +17,12 @@ namespace cb {
 // beyond it a polygon is a corrupt count, not a shape anyone models.
 inline constexpr std::size_t kMaxPolygonVertices = std::size_t(1) << 24;
 
+// The largest coordinate magnitude (vertex, centre, radius, camera or light position) a scene may
+// have. The kernels work in float and square coordinate differences: the triangle test's edge
+// functions reach 32·B², the sphere test's |org − centre|² 12·B², which stay finite (float max
+// 3.4e38) with room to spare for B = 1e18; beyond it a ray could no longer be answered exactly.
+inline constexpr float kMaxCoordinate = 1e18f;
+
 const char* polygon_problem(std::span<const Vec3> vertices);
 const char* sphere_problem(Vec3 center, float radius);
 // Radii as stored (non-negative): sidedness is decided before the check.

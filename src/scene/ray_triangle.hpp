@@ -63,7 +63,10 @@ inline bool intersect_triangle(const Vec3& v0, const Vec3& v1, const Vec3& v2, S
   }
   if ((u < 0.0f || v < 0.0f || w < 0.0f) && (u > 0.0f || v > 0.0f || w > 0.0f)) return false;
   const float det = u + v + w;
-  if (det == 0.0f) return false;
+  // A NaN or infinite det means an edge function left float range (coordinates near 1e19 and
+  // beyond, which the loaders refuse): no hit can be proven, and the sign test above lets NaN
+  // through.
+  if (det == 0.0f || !(std::fabs(det) < kInf)) return false;
   // det > 0: the ray sees the front (counter-clockwise) side.
   if (side == Side::front && det < 0.0f) return false;
   if (side == Side::back && det > 0.0f) return false;
@@ -80,8 +83,11 @@ inline bool intersect_triangle(const Vec3& v0, const Vec3& v1, const Vec3& v2, S
   const float spread = std::fabs(az - t) + std::fabs(bz - t) + std::fabs(cz - t);
   const float delta_t = 2.0f * (delta_e * spread * std::fabs(inv_det) + 2.0f * gamma_bound(3) * max_z +
                                 gamma_bound(3) * std::fabs(t)) + gamma_bound(1) * std::fabs(t);
-  if (!(delta_t <= kKernelTRelError * std::fabs(t))) t = float(detail::plane_t(v0, v1, v2, r));
-  if (!(t >= tmin && t <= tmax)) return false;
+  // An overflowed t (inf, or NaN) passes no proof either: the plane gives it in double.
+  if (!(delta_t <= kKernelTRelError * std::fabs(t) && std::fabs(t) < kInf))
+    t = float(detail::plane_t(v0, v1, v2, r));
+  // t < inf: a plane beyond float range is no hit, even for a ray with tmax = inf.
+  if (!(t >= tmin && t <= tmax && t < kInf)) return false;
   out = {t, v * inv_det, w * inv_det};
   return true;
 }

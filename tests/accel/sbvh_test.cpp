@@ -67,7 +67,9 @@ TEST(Sbvh, SahCostIsNeverAboveBinnedSah) {
     EXPECT_LE(sbvh, binned * (1.0 + 1e-12)) << name;
     std::printf("%-24s sah-binned %.4f sbvh %.4f\n", name.c_str(), binned, sbvh);
     // The terrain's water polygon spans the whole scene: cutting it pays.
-    if (name == "terrain 4000") EXPECT_LT(sbvh, 0.98 * binned) << name;
+    if (name == "terrain 4000") {
+      EXPECT_LT(sbvh, 0.98 * binned) << name;
+    }
   }
 }
 

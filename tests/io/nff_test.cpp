@@ -278,6 +278,35 @@ TEST(NffBadInput, NonNumericAndNonFiniteNumbers) {
   expect_error("s 0 0 0 1\np 1e3 0 0 0\n", 2, "integer");
 }
 
+// Finite but beyond the kernels' float range (kMaxCoordinate): fuzz_nff's camera at z = 5.6e21
+// made the triangle test's edge functions overflow to NaN, which brute force took for a hit.
+TEST(NffBadInput, CoordinatesBeyondTheKernelsRange) {
+  expect_error("s 0 0 0 1\ns 0 0 2e18 1\n", 2, "beyond ±1e18");
+  expect_error("s 0 0 0 1\np 3\n0 0 0\n1 0 0\n0 -3e18 0\n", 2, "beyond ±1e18");
+  expect_error("v\nfrom 0.0268907547 -9.91815758 5.60397707e+21\nat 0 0 0\nup 0 1 0\nangle 45\n"
+               "hither 1\nresolution 4 3\n", 1, "beyond ±1e18");
+  expect_error("s 0 0 0 1\nl 0 0 -1e19\n", 2, "beyond ±1e18");
+}
+
+// Two fuzz_nff inputs of that class, refused at their polygon's line. The first (a vertex at
+// 6.7e33) once overflowed bvh-sphere's radius² and the second (1e38) the triangle kernel's edge
+// functions; FuzzClassParity.HugeVertexMeshesAgreeInEveryStrategy keeps testing the strategies
+// on such a scene built in code.
+TEST(NffBadInput, FuzzFoundScenesBeyondTheKernelsRange) {
+  for (const auto& [file, line] : {std::pair{"fuzz_nff_bvh_sphere_miss.nff", 24},
+                                   std::pair{"fuzz_nff_vertex_1e38.nff", 91}}) {
+    const std::string path = test::source_path(std::string("tests/data/regression/") + file);
+    try {
+      load_scene(path);
+      ADD_FAILURE() << file << " loaded";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(path + ":" + std::to_string(line) + ": ", 0), 0u)
+          << e.what();
+      EXPECT_NE(std::string(e.what()).find("beyond ±1e18"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(NffBadInput, DegeneratePolygons) {
   expect_error("s 0 0 0 1\np 2\n0 0 0\n1 0 0\n", 2, "at least 3 vertices, has 2");
   expect_error("s 0 0 0 1\npp 2\n0 0 0 0 0 1\n1 0 0 0 0 1\n", 2, "at least 3 vertices");

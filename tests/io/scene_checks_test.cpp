@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 namespace cb {
@@ -19,6 +20,11 @@ TEST(SceneChecks, Polygons) {
   EXPECT_STREQ(polygon_problem(std::vector<Vec3>{Vec3(0), Vec3(1), Vec3(2)}), "polygon has zero area");
   EXPECT_STREQ(polygon_problem(std::vector<Vec3>{Vec3(0), Vec3(kInf, 0, 0), Vec3(0, 1, 0)}),
                "polygon vertex is not finite");
+  // The kernels' float range: the bound itself is accepted, the next float beyond it is not.
+  EXPECT_EQ(polygon_problem(std::vector<Vec3>{Vec3(0), Vec3(kMaxCoordinate, 0, 0), Vec3(0, 1, 0)}),
+            nullptr);
+  const float beyond = std::nextafter(kMaxCoordinate, kInf);
+  EXPECT_NE(polygon_problem(std::vector<Vec3>{Vec3(0), Vec3(0, -beyond, 0), Vec3(0, 0, 1)}), nullptr);
 }
 
 TEST(SceneChecks, SpheresAndCones) {
@@ -26,6 +32,9 @@ TEST(SceneChecks, SpheresAndCones) {
   EXPECT_NE(sphere_problem(Vec3(0), 0.0f), nullptr);
   EXPECT_NE(sphere_problem(Vec3(0), -1.0f), nullptr);
   EXPECT_NE(sphere_problem(Vec3(NAN), 1.0f), nullptr);
+  EXPECT_NE(sphere_problem(Vec3(0), 1e19f), nullptr);
+  EXPECT_NE(sphere_problem(Vec3(0, 0, -1e19f), 1.0f), nullptr);
+  EXPECT_NE(cone_problem(Vec3(0), 1, Vec3(0, 0, 1e19f), 0), nullptr);
   EXPECT_EQ(cone_problem(Vec3(0), 1, Vec3(0, 0, 1), 0), nullptr);
   EXPECT_NE(cone_problem(Vec3(0), 1, Vec3(0), 0.5f), nullptr);
   EXPECT_NE(cone_problem(Vec3(0), 0, Vec3(0, 0, 1), 0), nullptr);
@@ -52,6 +61,9 @@ TEST(SceneChecks, MaterialsLightsCamera) {
   EXPECT_EQ(camera_problem(c), nullptr);
   c.up = c.at - c.from;
   EXPECT_NE(camera_problem(c), nullptr);
+  Camera far;
+  far.from = Vec3(0.0268907547f, -9.91815758f, 5.60397707e+21f);  // fuzz_nff's camera
+  EXPECT_NE(camera_problem(far), nullptr);
 }
 
 }  // namespace

@@ -81,20 +81,6 @@ INSTANTIATE_TEST_SUITE_P(All, BvhParity, ::testing::ValuesIn(configs()),
                            return name;
                          });
 
-// Found by fuzz_nff (issue 9): an octahedron-like mesh with one vertex at z = 6.7e33. On this
-// eye ray brute force hits triangle 8 at t = 3.113 and bvh-sphere missed it: the root sphere's
-// radius (~3e33) squared overflows float, inf − inf made the test's discriminant NaN, and the
-// root was culled (fixed in SphereBounds::test, accel/bvh/node_bounds.hpp).
-TEST(BvhFuzzRegression, BoundingSpheresOnAHugeSliverScene) {
-  const Scene scene =
-      load_scene(test::source_path("tests/data/regression/fuzz_nff_bvh_sphere_miss.nff"));
-  Ray r;
-  r.org = Vec3(1.02285004f, -3.17715001f, -2.17451f);
-  r.dir = Vec3(-0.140768379f, 0.739693463f, 0.65805608f);
-  r.tmin = 1.00948691f;
-  CB_EXPECT_PARITY(scene, std::vector<Ray>{r}, "bvh-sphere", nlohmann::json::object());
-}
-
 // Found by fuzz_obj (issue 9): two coincident quads (primitives 0 and 2, both in z = 1) hit at
 // the same t by an eye ray. Ties go to the lower id, so brute force answers 0; the BVH tests 2
 // first, then culled 0's flat box because the slab test's entry distance rounded one ulp above

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 namespace cb {
@@ -35,6 +36,27 @@ TEST(RayTriangle, BarycentricsWeightV1AndV2) {
   EXPECT_NEAR(h.u, 0.25f, 1e-6f);
   EXPECT_NEAR(h.v, 0.5f, 1e-6f);
   EXPECT_NEAR(h.t, 1.0f, 1e-6f);
+}
+
+// Far beyond the loaders' coordinate range the float edge functions overflow (to NaN where two
+// infinite products cancel) and so can t. The kernel must then report a miss or a hit with
+// finite t, u and v, never a NaN hit (brute force took one, fuzz_nff) or a hit at t = inf.
+TEST(RayTriangle, OverflowGivesAMissOrAFiniteHitNeverNaNOrInfinity) {
+  const PreparedRay r = ray({0.0268907547f, -9.91815758f, 5.60397707e+21f},
+                            {-0.148510754f, -0.426691681f, -0.892120302f});
+  const Vec3 c(-9.33e20f, -2.68e21f, 0);  // where the ray meets z = 0
+  int hits = 0;
+  for (float s : {1e18f, 1e19f, 1e20f, 1e21f}) {
+    TriangleHit h{};
+    if (!intersect_triangle(c + Vec3(-s, -s, 0), c + Vec3(s, -s, 0), c + Vec3(0, s, 0), Side::both,
+                            r, 0, kInf, h))
+      continue;
+    ++hits;
+    EXPECT_TRUE(std::isfinite(h.t) && std::isfinite(h.u) && std::isfinite(h.v))
+        << "s " << s << ": t " << h.t << " u " << h.u << " v " << h.v;
+    EXPECT_NEAR(h.t, 5.60397707e+21f / 0.892120302f, 1e-5f * h.t) << "s " << s;
+  }
+  EXPECT_GE(hits, 1) << "s = 1e18 overflows only t, which the plane recomputes";
 }
 
 TEST(RayTriangle, IntervalIsInclusiveAndRespected) {
