@@ -4,6 +4,8 @@
 // checked against brute force, so odd sizes, seeds and parameter grids reach the builders.
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <string_view>
 
@@ -18,11 +20,22 @@
 namespace {
 
 // The largest size per generator that stays within a few thousand primitives (sizes as in
-// gen/generators.hpp); a larger size is validated but not generated.
+// gen/generators.hpp); a larger size is validated but not generated. A generator missing here
+// would silently never be fuzzed (tree was, for a while), so that aborts at once.
 double small_size(const std::string& generator) {
   static const std::map<std::string, double> most = {
-      {"balls", 2},     {"tetra", 4},     {"uniform", 1500}, {"clustered", 1500},
-      {"stadium", 1},   {"terrain", 1500}, {"icosphere", 3},  {"cube-mesh", 8}};
+      {"balls", 2},     {"tetra", 4},      {"uniform", 1500}, {"clustered", 1500},
+      {"stadium", 1},   {"terrain", 1500}, {"icosphere", 3},  {"cube-mesh", 8},
+      {"tree", 4}};
+  static const bool complete = [] {
+    for (const cb::GeneratorInfo& g : cb::generator_list())
+      if (!most.count(g.name)) {
+        std::fprintf(stderr, "fuzz_experiment: no small size for generator '%s'\n", g.name.c_str());
+        std::abort();
+      }
+    return true;
+  }();
+  (void)complete;
   const auto it = most.find(generator);
   return it == most.end() ? 0 : it->second;
 }

@@ -14,6 +14,7 @@
 #include <iterator>
 #include <sstream>
 
+#include "io/atomic_write.hpp"
 #include "stability_log.hpp"
 
 namespace cb::test {
@@ -88,7 +89,7 @@ class ReportEnvironment : public ::testing::Environment {
     const char* path = std::getenv("CB_STABILITY_REPORT");
     if (!path || !*path) return;
     const std::string kept = kept_section(path);
-    std::ofstream(path) << report(kept);
+    write_file_atomically(path, report(kept));  // an interrupted run keeps the old report
     std::printf("stability report written to %s\n", path);
   }
 };
