@@ -1,5 +1,8 @@
 #include "scene/scene.hpp"
 
+#include <cmath>
+#include <utility>
+
 namespace cb {
 
 const char* prim_type_name(PrimType t) {
@@ -79,14 +82,36 @@ Side Scene::side_of(uint32_t prim) const {
   return Side::front;
 }
 
+namespace {
+
+// Extends `b` by the float box that surely contains the real box centre ± half (per axis),
+// computed in double: lo and hi are widened by 2^-50 of |centre| + |half|, beyond their double
+// rounding error, and then rounded outward. Rounding to nearest in float is not enough: a sphere
+// of radius 0.17 at x = -3.3e7 (float spacing 4) got a box of zero width at its centre, and rays
+// that hit the sphere missed its box (fuzz_nff). The result is the tightest float box except for
+// a coordinate within that margin of a float.
+void extend_outward(Box3& b, const DVec3& centre, const DVec3& half) {
+  Vec3 lo, hi;
+  for (int a = 0; a < 3; ++a) {
+    const double margin = (std::fabs(centre[a]) + std::fabs(half[a])) * 0x1p-50;
+    const double l = centre[a] - half[a] - margin, h = centre[a] + half[a] + margin;
+    lo[a] = float(l), hi[a] = float(h);
+    if (double(lo[a]) > l) lo[a] = std::nextafter(lo[a], -kInf);
+    if (double(hi[a]) < h) hi[a] = std::nextafter(hi[a], kInf);
+  }
+  b.extend(lo);
+  b.extend(hi);
+}
+
+}  // namespace
+
 Box3 Scene::bounds_of(uint32_t prim) const {
   const PrimRef r = prims[prim];
   Box3 b;
   switch (r.type) {
     case PrimType::sphere: {
       const Sphere& s = spheres[r.index];
-      b.extend(s.center - Vec3(s.radius));
-      b.extend(s.center + Vec3(s.radius));
+      extend_outward(b, DVec3(s.center), DVec3(double(s.radius)));
       break;
     }
     case PrimType::polygon: {
@@ -100,12 +125,10 @@ Box3 Scene::bounds_of(uint32_t prim) const {
     case PrimType::cone: {
       // A disc of radius r around axis point c with unit axis w spans c ± r·sqrt(1 - w_i²).
       const Cone& c = cones[r.index];
-      const Vec3 w = glm::normalize(c.apex - c.base);
-      const Vec3 e = glm::sqrt(glm::max(Vec3(0.0f), Vec3(1.0f) - w * w));
-      b.extend(c.base - e * c.base_radius);
-      b.extend(c.base + e * c.base_radius);
-      b.extend(c.apex - e * c.apex_radius);
-      b.extend(c.apex + e * c.apex_radius);
+      const DVec3 w = glm::normalize(DVec3(c.apex) - DVec3(c.base));
+      const DVec3 e = glm::sqrt(glm::max(DVec3(0.0), DVec3(1.0) - w * w));
+      for (const auto& [end, radius] : {std::pair{c.base, c.base_radius}, std::pair{c.apex, c.apex_radius}})
+        extend_outward(b, DVec3(end), e * double(radius));
       break;
     }
   }

@@ -112,7 +112,7 @@ TEST(Generators, GoldenFingerprints) {
       {"uniform", 0x877da379a36a2a98ull},   {"clustered", 0x7b8648035cf476e2ull},
       {"stadium", 0x3d9c1fadcdef19d7ull},   {"terrain", 0x17ac301caa2b4811ull},
       {"icosphere", 0x1b1834503bed09e6ull}, {"cube-mesh", 0xf1cebd31dfe15d05ull},
-      {"tree", 0x3deb1e3fe2195fb6ull},
+      {"tree", 0x2efb76221a8b0035ull},
   };
   for (const auto& [name, expected] : golden) {
     const uint64_t actual = test::Fingerprint(generate(name, {.size = small_size(name)})).value();

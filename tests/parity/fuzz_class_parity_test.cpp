@@ -2,7 +2,8 @@
 // (issue 9), for every exact strategy in the registry: exact ties between coincident flat
 // primitives (the lower id must win, so no flat box may be culled at its own entry t), long
 // slivers with a vertex thousands of units away (float edge functions swamp t), and meshes
-// with a vertex near the float range's end (bounding spheres whose radius² overflows).
+// with a vertex near the float range's end (bounding spheres whose radius² overflows), and
+// spheres and cones smaller than the float spacing at their position (boxes rounded inward).
 #include <gtest/gtest.h>
 
 #include <random>
@@ -132,6 +133,52 @@ TEST(FuzzClassParity, HugeVertexMeshesAgreeInEveryStrategy) {
   std::vector<Ray> rays = random_rays(far_vertex_slivers(7, 60, 1.0f), 8, 600);
   const std::vector<Ray> eye = camera_rays(s, 12, 12);
   rays.insert(rays.end(), eye.begin(), eye.end());
+  expect_parity_everywhere(s, rays);
+}
+
+// Spheres and cones of radius 0.05-3 around x = -3.3e7, where floats are 4 apart: rounded to
+// nearest, a box centre ± radius collapsed onto the centre and rays that hit the primitive
+// missed its box (fuzz_nff: one sphere of radius 0.167, bvh missed what brute force hit).
+Scene primitives_below_float_spacing(uint32_t seed, int n) {
+  std::mt19937 rng(seed);
+  Scene s;
+  s.add_material(Material{});
+  const Vec3 at(-33450926.0f, -706065.0f, 0.0f);
+  for (int i = 0; i < n; ++i) {
+    const Vec3 c = at + Vec3(rnd(rng, -40, 40), rnd(rng, -3, 3), rnd(rng, -3, 3));
+    if (i % 3 == 2) {
+      Cone k;
+      k.base = c;
+      k.apex = c + Vec3(rnd(rng, -2, 2), rnd(rng, -2, 2), rnd(rng, 0.5f, 3));
+      k.base_radius = rnd(rng, 0.05f, 1), k.apex_radius = rnd(rng, 0, 0.5f);
+      s.add(k);
+    } else {
+      Sphere sp;
+      sp.center = c;
+      sp.radius = rnd(rng, 0.05f, 3);
+      s.add(sp);
+    }
+  }
+  s.camera.from = at + Vec3(10, -60, 8);
+  s.camera.at = at;
+  s.camera.up = {0, 0, 1};
+  return s;
+}
+
+TEST(FuzzClassParity, PrimitivesBelowTheFloatSpacingAgreeInEveryStrategy) {
+  const Scene s = primitives_below_float_spacing(9, 60);
+  std::vector<Ray> rays = random_rays(s, 10, 3000);
+  const std::vector<Ray> eye = camera_rays(s, 24, 24);
+  rays.insert(rays.end(), eye.begin(), eye.end());
+  Ray found;  // the fuzz input's ray, against its one sphere
+  found.org = Vec3(-33450926.0f, -706064.75f, 0.644979179f);
+  found.dir = Vec3(-0.136773616f, -0.358013332f, -0.923644602f);
+  found.tmin = 0.00100948685f;
+  Scene one;
+  one.add_material(Material{});
+  one.add(Sphere{Vec3(-33450926.0f, -706065.0f, 0.0f), 0.166671f, 0, Side::front});
+  one.camera = s.camera;
+  expect_parity_everywhere(one, {found});
   expect_parity_everywhere(s, rays);
 }
 
