@@ -137,20 +137,19 @@ std::unique_ptr<Strategy> make_box_bvh(const PrimitiveSet& prims, const Params& 
       constexpr int W = sizeof(Node::child) / sizeof(uint32_t);
       return with_lanes<W>(lanes, [&]<class L>() -> std::unique_ptr<Strategy> {
         b.info["node_test"] = L::name;
-        if (leaf_tris == "inline") {
-          b.info["bytes_per_primitive"] = sizeof(uint32_t) + sizeof(LeafTriangle);
-          b.info["bytes"] = b.info["bytes"].get<std::size_t>() +
-                            wide.prims.size() * sizeof(LeafTriangle);
-        }
+        const LeafTriangleSource source = leaf_tris == "inline" ? LeafTriangleSource::inline_copy
+                                          : leaf_tris == "simd" ? LeafTriangleSource::simd_blocks
+                                                                : LeafTriangleSource::by_id;
+        if (source == LeafTriangleSource::simd_blocks) b.info["leaf_test"] = LeafLanes<W, L>::name;
         b.info["build_ms"] = ms_since(t0);
-        return std::make_unique<WideBvhStrategy<W, L>>(
-            prims, std::move(wide), std::move(b.items), leaf_tris == "inline", std::move(b.info));
+        return std::make_unique<WideBvhStrategy<W, L>>(prims, std::move(wide),
+                                                       std::move(b.items), source, std::move(b.info));
       });
     };
     return width == 4 ? make(collapse_to_wide<4>(b.flat)) : make(collapse_to_wide<8>(b.flat));
   }
   if (lanes != "best") throw UsageError("bvh: lanes applies to width 4 and 8 only");
-  if (leaf_tris == "inline") throw UsageError("bvh: leaf_triangles applies to width 4 and 8 only");
+  if (leaf_tris != "by-id") throw UsageError("bvh: leaf_triangles applies to width 4 and 8 only");
   layout_info<BvhNode>(b.info, b.flat.nodes.size(), b.flat.prims.size(), b.items);
   b.info["build_ms"] = ms_since(t0);
   return std::make_unique<BinaryBvh<BoxBounds>>(prims, std::move(b.flat), std::move(b.items),
@@ -183,9 +182,11 @@ StrategyEntry bvh_entry() {
                     "(sse: width 4; avx2, avx512: width 8); all count alike",
                     lanes});
   params.push_back({"leaf_triangles", "by-id",
-                    "width 4/8: triangles tested by id through the scene, or from a leaf-ordered "
-                    "copy (inline: 40 more bytes per leaf reference, same tests)",
-                    {"by-id", "inline"}});
+                    "width 4/8: triangles tested by id through the scene, from a leaf-ordered "
+                    "copy (inline: 40 more bytes per leaf reference), or from SIMD blocks of 4 "
+                    "that reject certain misses before the scalar test (simd: leaves padded to "
+                    "4, 44 bytes per slot); same tests and counts",
+                    {"by-id", "inline", "simd"}});
   return {"bvh", "bounding-volume hierarchy of axis-aligned boxes (binary, or 4/8-wide)",
           params, make_box_bvh};
 }

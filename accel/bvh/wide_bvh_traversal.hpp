@@ -7,23 +7,37 @@
 
 #include "bvh/leaf_items.hpp"
 #include "bvh/wide_bvh.hpp"
+#include "bvh/wide_leaf_blocks.hpp"
 #include "bvh/wide_leaf_triangles.hpp"
 #include "bvh/wide_node_test.hpp"
 #include "strategy.hpp"
 
 namespace cb {
 
+// Where a leaf's triangles are tested from (the `leaf_triangles` parameter): through the
+// PrimitiveSet by id, from a leaf-ordered copy (bvh/wide_leaf_triangles.hpp), or from SIMD
+// blocks of 4 that reject certain misses first (bvh/wide_leaf_blocks.hpp); the same tests and
+// counts in all three.
+enum class LeafTriangleSource { by_id, inline_copy, simd_blocks };
+
 // L: the lane set of the node test (bvh/wide_lanes.hpp); the default is the best this build
 // has, the others exist so that tests can check that every ISA counts the same.
 template <int W, class L = DefaultLanes<W>>
 class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
  public:
-  // inline_triangles: test triangles from a leaf-ordered copy (bvh/wide_leaf_triangles.hpp)
-  // rather than through the PrimitiveSet; the same tests either way.
   WideBvhStrategy(const PrimitiveSet& prims, WideBvh<W> bvh, LeafItems items,
-                  bool inline_triangles, nlohmann::json info)
+                  LeafTriangleSource source, nlohmann::json info)
       : prims_(prims), bvh_(std::move(bvh)), items_(std::move(items)), info_(std::move(info)) {
-    if (inline_triangles) leaf_tris_ = leaf_triangles(prims, bvh_.prims);
+    if (source == LeafTriangleSource::by_id) return;
+    const std::size_t refs = bvh_.prims.size();
+    if (source == LeafTriangleSource::inline_copy) leaf_tris_ = leaf_triangles(prims, bvh_.prims);
+    if (source == LeafTriangleSource::simd_blocks) blocks_ = block_leaves(prims, bvh_);
+    // The references (padded for blocks) and the triangle copy replace the plain references.
+    const std::size_t leaf_bytes = bvh_.prims.size() * sizeof(uint32_t) +
+                                   leaf_tris_.size() * sizeof(LeafTriangle) +
+                                   blocks_.size() * sizeof(TriangleBlock);
+    info_["bytes"] = info_["bytes"].template get<std::size_t>() - refs * sizeof(uint32_t) + leaf_bytes;
+    info_["bytes_per_primitive"] = sizeof(uint32_t) + sizeof(LeafTriangle);  // per slot
   }
 
   template <class Stats>
@@ -46,10 +60,62 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
     float tnear;
   };
 
+  // One leaf item that is not tested from a triangle copy: through LeafItems (by id).
+  template <bool Any, class Stats>
+  bool item(uint32_t ref, const PreparedRay& r, Hit& best, Stats& stats, bool& found) const {
+    if constexpr (Any) {
+      return items_.occludes(prims_, ref, r, stats);
+    } else {
+      found |= items_.intersect(prims_, ref, r, best, stats);
+      return false;
+    }
+  }
+
+  // The leaf from its blocks: the scalar loop below, item for item, except that the triangles
+  // the SIMD pass rejects are only counted (see bvh/wide_leaf_blocks.hpp for why that is exact).
+  template <bool Any, class Stats>
+  bool block_leaf(uint32_t first, uint32_t count, const PreparedRay& r, Hit& best, Stats& stats,
+                  bool& found) const {
+    using V4 = LeafLanes<W, L>;
+    const TriangleBlock* block = blocks_.data() + first / kLeafBlock;
+    for (uint32_t base = 0; base < count; base += kLeafBlock, ++block) {
+      const uint32_t lanes = count - base < kLeafBlock ? count - base : kLeafBlock;
+      const uint32_t valid = (1u << lanes) - 1;
+      const uint32_t tri = block->triangle_mask & valid;
+      uint32_t missed = tri ? certain_misses<V4>(*block, r) & tri : 0;
+      uint32_t todo = valid & ~missed;
+      while (todo) {
+        const uint32_t i = uint32_t(__builtin_ctz(todo));
+        todo &= todo - 1;
+        if constexpr (Stats::counting) {
+          // Rejected lanes before this one: counted now, so that an occluder stops the count
+          // exactly where the scalar loop stops.
+          const uint32_t before = missed & ((1u << i) - 1);
+          stats.add(Counter::prim_triangle, uint32_t(std::popcount(before)));
+          missed &= ~before;
+        }
+        const uint32_t ref = bvh_.prims[first + base + i];
+        if (tri >> i & 1) {
+          const LeafTriangle t = block->lane(i);
+          if constexpr (Any) {
+            if (occludes_counted_triangle(t, r, stats)) return true;
+          } else {
+            found |= intersect_leaf_triangle(t, ref, r, best, stats);
+          }
+        } else if (item<Any>(ref, r, best, stats, found)) {
+          return true;
+        }
+      }
+      if constexpr (Stats::counting) stats.add(Counter::prim_triangle, uint32_t(std::popcount(missed)));
+    }
+    return false;
+  }
+
   template <bool Any, class Stats>
   bool leaf(uint32_t first, uint32_t count, const PreparedRay& r, Hit& best, Stats& stats,
             bool& found) const {
     if constexpr (Stats::counting) stats.add(Counter::leaf);
+    if (!blocks_.empty()) return block_leaf<Any>(first, count, r, best, stats, found);
     const LeafTriangle* tris = leaf_tris_.empty() ? nullptr : leaf_tris_.data() + first;
     for (uint32_t i = 0; i < count; ++i) {
       const uint32_t ref = bvh_.prims[first + i];
@@ -61,11 +127,7 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
         }
         continue;
       }
-      if constexpr (Any) {
-        if (items_.occludes(prims_, ref, r, stats)) return true;
-      } else {
-        found |= items_.intersect(prims_, ref, r, best, stats);
-      }
+      if (item<Any>(ref, r, best, stats, found)) return true;
     }
     return false;
   }
@@ -147,6 +209,7 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
   WideBvh<W> bvh_;
   LeafItems items_;
   std::vector<LeafTriangle> leaf_tris_;  // parallel to bvh_.prims; empty: test by id
+  std::vector<TriangleBlock> blocks_;    // bvh_.prims / kLeafBlock blocks; empty: no SIMD pass
   nlohmann::json info_;
 };
 

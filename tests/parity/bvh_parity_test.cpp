@@ -30,9 +30,10 @@ std::vector<Config> configs() {
   out.push_back({"bvh", {{"builder", "goldsmith-salmon"}, {"insertion_order", "shuffled"},
                          {"seed", 7}}});
   out.push_back({"bvh", {{"builder", "sah-binned"}, {"bins", 4}, {"width", 8}}});
-  for (int width : {4, 8})
-    for (int leaf : {1, 8})
-      out.push_back({"bvh", {{"leaf_size", leaf}, {"width", width}, {"leaf_triangles", "inline"}}});
+  for (const char* leaf_tris : {"inline", "simd"})
+    for (int width : {4, 8})
+      for (int leaf : {1, 8})
+        out.push_back({"bvh", {{"leaf_size", leaf}, {"width", width}, {"leaf_triangles", leaf_tris}}});
   // Polygons split into their triangles as build items (sbvh falls back to whole polygons).
   for (const char* polygons : {"triangles", "large"})
     for (const char* b : kBuilders)
@@ -42,8 +43,9 @@ std::vector<Config> configs() {
                                  {"polygons", polygons}}});
         out.push_back({"bvh-sphere", {{"builder", b}, {"leaf_size", leaf}, {"polygons", polygons}}});
       }
-  for (int width : {4, 8})
-    out.push_back({"bvh", {{"width", width}, {"leaf_triangles", "inline"}, {"polygons", "triangles"}}});
+  for (const char* leaf_tris : {"inline", "simd"})
+    for (int width : {4, 8})
+      out.push_back({"bvh", {{"width", width}, {"leaf_triangles", leaf_tris}, {"polygons", "triangles"}}});
   // Spatial splits everywhere (alpha 0) and the largest duplication: the most clipped boxes.
   out.push_back({"bvh", {{"builder", "sbvh"}, {"split_alpha", 0.0}, {"max_duplication", 8.0}}});
   return out;

@@ -24,6 +24,7 @@ std::vector<nlohmann::json> split_settings() {
       out.push_back({{"width", width}, {"leaf_size", leaf}, {"polygons", "triangles"}});
   out.push_back({{"width", 8}, {"polygons", "large"}});
   out.push_back({{"width", 8}, {"polygons", "triangles"}, {"leaf_triangles", "inline"}});
+  out.push_back({{"width", 8}, {"polygons", "triangles"}, {"leaf_triangles", "simd"}});
   return out;
 }
 

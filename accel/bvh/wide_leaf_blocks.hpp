@@ -1,0 +1,135 @@
+// leaf_triangles=simd: a leaf's triangles in structure-of-arrays blocks of 4, so that one SIMD
+// pass computes the watertight kernel's three edge functions (scene/ray_triangle.hpp) for 4
+// triangles at once, and only the triangles it cannot reject go to the scalar kernel.
+//
+// Exact by construction: the pass performs, per lane, the very IEEE single operations of
+// intersect_triangle up to u, v, w (separate mul and sub, no FMA; the build has
+// -ffp-contract=off), so its values are bit-identical to the kernel's. A lane is rejected only
+// when the kernel's own first test rejects it: u, v, w all nonzero (no double recomputation)
+// and of mixed signs. That test does not depend on the interval, so a rejected triangle is a
+// miss whatever best.t is by then, and it is counted as the kernel counts a miss (prim_triangle
+// only). Every other lane — a possible hit, an exact zero (recomputed in double), a NaN — runs
+// the scalar kernel itself, in leaf order, with the current best.t: the ties, the shrinking
+// interval and the first occluder of the scalar leaf loop are unchanged, and so is every count.
+//
+// Leaves start on a block boundary: the strategy lays its leaf references out again with each
+// leaf padded to a multiple of 4 (bvh_.prims and the nodes' leaf offsets are renumbered), so a
+// leaf's first block is first / 4 and no index table is needed.
+#pragma once
+
+#include <bit>
+#include <cstdint>
+#include <type_traits>
+#include <vector>
+
+#include "bvh/leaf_items.hpp"
+#include "bvh/wide_bvh.hpp"
+#include "bvh/wide_lanes.hpp"
+#include "bvh/wide_leaf_triangles.hpp"
+#include "core/stats.hpp"
+#include "scene/primitive_set.hpp"
+
+namespace cb {
+
+inline constexpr uint32_t kLeafBlock = 4;
+
+struct alignas(16) TriangleBlock {
+  float v[3][3][kLeafBlock];  // [vertex][axis][lane]
+  Side side[kLeafBlock];
+  uint8_t triangle_mask;  // lanes holding a plain triangle (LeafTriangle::is_triangle)
+
+  LeafTriangle lane(uint32_t i) const {
+    LeafTriangle t;
+    t.v0 = Vec3(v[0][0][i], v[0][1][i], v[0][2][i]);
+    t.v1 = Vec3(v[1][0][i], v[1][1][i], v[1][2][i]);
+    t.v2 = Vec3(v[2][0][i], v[2][1][i], v[2][2][i]);
+    t.side = side[i];
+    t.is_triangle = true;
+    return t;
+  }
+};
+// As many bytes per slot as a LeafTriangle (the layout info reports one figure for both).
+static_assert(sizeof(TriangleBlock) == kLeafBlock * sizeof(LeafTriangle));
+
+// The 4-lane set of the leaf pass for a node-test lane set L: scalar with scalar nodes (so the
+// tests compare the SIMD pass with a plain loop), otherwise the best 4-lane set of the build.
+template <int W, class L>
+using LeafLanes =
+    std::conditional_t<std::is_same_v<L, ScalarLanes<W>>, ScalarLanes<4>, DefaultLanes<4>>;
+
+// Renumbers `bvh` so that every leaf starts at a multiple of kLeafBlock (padding slots hold
+// id 0 and are never visited: leaf counts are unchanged), and returns the leaves' blocks.
+template <int W>
+std::vector<TriangleBlock> block_leaves(const PrimitiveSet& prims, WideBvh<W>& bvh) {
+  std::vector<uint32_t> padded;
+  padded.reserve(bvh.prims.size() + bvh.prims.size() / 2);
+  auto relocate = [&](uint32_t first, uint32_t count) {
+    const uint32_t at = uint32_t(padded.size());
+    padded.insert(padded.end(), bvh.prims.begin() + first, bvh.prims.begin() + first + count);
+    padded.resize((padded.size() + kLeafBlock - 1) / kLeafBlock * kLeafBlock, 0u);
+    return at;
+  };
+  if (bvh.root_is_leaf) {
+    bvh.root_first = relocate(bvh.root_first, bvh.root_count);
+  } else {
+    for (WideNode<W>& n : bvh.nodes)
+      for (int i = 0; i < W; ++i)
+        if (n.count[i] > 0) n.child[i] = relocate(n.child[i], n.count[i]);
+  }
+  std::vector<bool> used(padded.size(), false);
+  if (bvh.root_is_leaf) {
+    for (uint32_t i = 0; i < bvh.root_count; ++i) used[bvh.root_first + i] = true;
+  } else {
+    for (const WideNode<W>& n : bvh.nodes)
+      for (int i = 0; i < W; ++i)
+        for (uint32_t k = 0; k < n.count[i]; ++k) used[n.child[i] + k] = true;
+  }
+  const std::vector<LeafTriangle> tris = leaf_triangles(prims, padded);
+  std::vector<TriangleBlock> blocks(padded.size() / kLeafBlock);
+  for (std::size_t p = 0; p < padded.size(); ++p) {
+    TriangleBlock& b = blocks[p / kLeafBlock];
+    const uint32_t lane = uint32_t(p % kLeafBlock);
+    const LeafTriangle& t = used[p] ? tris[p] : LeafTriangle{};
+    const Vec3* vs[3] = {&t.v0, &t.v1, &t.v2};
+    for (int k = 0; k < 3; ++k)
+      for (int a = 0; a < 3; ++a) b.v[k][a][lane] = (*vs[k])[a];
+    b.side[lane] = t.side;
+    if (used[p] && t.is_triangle) b.triangle_mask |= uint8_t(1u << lane);
+  }
+  bvh.prims = std::move(padded);
+  return blocks;
+}
+
+// The lanes of `b` that intersect_triangle rejects by its first test (all edge functions
+// nonzero and of mixed signs): the kernel's own operations, lane by lane.
+template <class V4>
+inline uint32_t certain_misses(const TriangleBlock& b, const PreparedRay& r) {
+  using V = typename V4::V;
+  const V ox = V4::splat(r.org[r.kx]), oy = V4::splat(r.org[r.ky]), oz = V4::splat(r.org[r.kz]);
+  const V sx = V4::splat(r.sx), sy = V4::splat(r.sy);
+  auto sheared = [&](int k, V& x, V& y) {
+    const V ax = V4::sub(V4::load(b.v[k][r.kx]), ox);
+    const V ay = V4::sub(V4::load(b.v[k][r.ky]), oy);
+    const V az = V4::sub(V4::load(b.v[k][r.kz]), oz);
+    x = V4::sub(ax, V4::mul(sx, az));  // a[kx] - sx * a[kz]: the kernel's product commuted
+    y = V4::sub(ay, V4::mul(sy, az));
+  };
+  V ax, ay, bx, by, cx, cy;
+  sheared(0, ax, ay);
+  sheared(1, bx, by);
+  sheared(2, cx, cy);
+  const V e[3] = {V4::sub(V4::mul(cx, by), V4::mul(cy, bx)),
+                  V4::sub(V4::mul(ax, cy), V4::mul(ay, cx)),
+                  V4::sub(V4::mul(bx, ay), V4::mul(by, ax))};
+  const V zero = V4::splat(0.0f);
+  uint32_t any_zero = 0, any_neg = 0, any_pos = 0;
+  for (const V& x : e) {
+    const uint32_t le = V4::le_mask(x, zero), ge = V4::le_mask(zero, x);  // NaN: neither
+    any_zero |= le & ge;
+    any_neg |= le & ~ge;
+    any_pos |= ge & ~le;
+  }
+  return any_neg & any_pos & ~any_zero;
+}
+
+}  // namespace cb

@@ -1,0 +1,174 @@
+// leaf_triangles=simd (bvh/wide_leaf_blocks.hpp): the SIMD pass rejects only what the scalar
+// watertight kernel rejects, bit for bit on every 4-lane set of the build, and whole traversals
+// hit and count exactly as the scalar leaf loop (leaf_triangles=inline) on every node lane set,
+// including rays through shared edges and vertices and axis-parallel rays.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <random>
+
+#include "bvh/wide_leaf_blocks.hpp"
+#include "gen/generators.hpp"
+#include "parity.hpp"
+#include "registry.hpp"
+#include "scene/primitive_set.hpp"
+#include "scene/ray_triangle.hpp"
+
+namespace cb::test {
+namespace {
+
+// Rays from random points aimed exactly at mesh vertices and at edge midpoints (shared by two
+// triangles), some of them axis-parallel through the vertex, plus random rays.
+std::vector<Ray> edge_and_vertex_rays(const Scene& scene, uint32_t seed, uint32_t n) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(-3.0f, 3.0f);
+  std::vector<Ray> out = random_rays(scene, seed, n / 2);
+  for (uint32_t i = 0; out.size() < n && !scene.triangles.empty(); ++i) {
+    const Triangle& t = scene.triangles[rng() % scene.triangles.size()];
+    const int k = int(rng() % 3);
+    Vec3 target = t.v[k];
+    if (rng() % 2) target = 0.5f * (t.v[k] + t.v[(k + 1) % 3]);
+    Ray r;
+    r.org = Vec3(u(rng), u(rng), u(rng));
+    if (rng() % 4 == 0) {  // axis-parallel: the origin moved off the target along one axis
+      const int a = int(rng() % 3);
+      r.org = target;
+      r.org[a] += rng() % 2 ? 4.0f : -4.0f;
+    }
+    r.dir = target - r.org;
+    if (r.dir == Vec3(0.0f)) continue;
+    out.push_back(r);
+  }
+  return out;
+}
+
+std::vector<Scene> triangle_scenes() {
+  std::vector<Scene> out;
+  out.push_back(generate("icosphere", {.size = 3}));
+  out.push_back(generate("cube-mesh", {.size = 5}));
+  out.push_back(generate("terrain", {.size = 3000, .seed = 4}));
+  out.push_back(random_scene(41, 500));  // mixed: spheres, cones, polygons between triangles
+  return out;
+}
+
+// Random triangles in blocks: some sharing edges with their neighbour lane, some degenerate
+// (a repeated vertex), some lying on the ray's axis-parallel planes.
+TriangleBlock random_block(std::mt19937& rng) {
+  std::uniform_real_distribution<float> u(-2.0f, 2.0f);
+  TriangleBlock b{};
+  Vec3 prev[3];
+  for (uint32_t lane = 0; lane < kLeafBlock; ++lane) {
+    Vec3 v[3];
+    for (Vec3& p : v) p = Vec3(u(rng), u(rng), u(rng));
+    if (lane > 0 && rng() % 3 == 0) v[0] = prev[1], v[1] = prev[0];  // shared edge
+    if (rng() % 8 == 0) v[2] = v[1];                                 // degenerate
+    if (rng() % 8 == 0) v[0].x = v[1].x = v[2].x = 0.0f;             // in the plane x = 0
+    for (int k = 0; k < 3; ++k) {
+      prev[k] = v[k];
+      for (int a = 0; a < 3; ++a) b.v[k][a][lane] = v[k][a];
+    }
+    b.side[lane] = Side(rng() % 3);
+    b.triangle_mask |= uint8_t(1u << lane);
+  }
+  return b;
+}
+
+TEST(WideBvhSimdLeaves, CertainMissesAreMissesOfTheScalarKernelOnEveryLaneSet) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-3.0f, 3.0f);
+  uint64_t rejected = 0, passed = 0, hits = 0;
+  for (int iter = 0; iter < 20000; ++iter) {
+    const TriangleBlock b = random_block(rng);
+    Ray ray;
+    ray.org = Vec3(u(rng), u(rng), u(rng));
+    if (rng() % 4 == 0) ray.org = b.lane(rng() % kLeafBlock).v1;  // starting on a vertex
+    ray.dir = Vec3(u(rng), u(rng), u(rng));
+    for (int a = 0; a < 3; ++a)
+      if (rng() % 5 == 0) ray.dir[a] = rng() % 2 ? 0.0f : -0.0f;
+    if (ray.dir == Vec3(0.0f)) ray.dir.z = 1.0f;
+    if (rng() % 3 == 0) ray.org.x = 0.0f;  // in the plane of the flat triangles
+    const PreparedRay r(ray);
+    const uint32_t scalar = certain_misses<ScalarLanes<4>>(b, r);
+#if defined(__SSE4_1__)
+    ASSERT_EQ(certain_misses<SseLanes>(b, r), scalar) << "iteration " << iter;
+#endif
+    for (uint32_t lane = 0; lane < kLeafBlock; ++lane) {
+      const LeafTriangle t = b.lane(lane);
+      TriangleHit th;
+      const bool hit = intersect_triangle(t.v0, t.v1, t.v2, t.side, r, 0.0f, kInf, th);
+      if (scalar >> lane & 1) {
+        ASSERT_FALSE(hit) << "iteration " << iter << " lane " << lane;
+        ++rejected;
+      } else {
+        ++passed;
+        hits += hit;
+      }
+    }
+  }
+  // Both outcomes occur (these large random triangles meet about half the random lines).
+  EXPECT_GT(rejected, passed / 2);
+  EXPECT_GT(hits, 0u);
+}
+
+struct Answers {
+  std::vector<Hit> hits;
+  std::vector<uint8_t> blocked;
+  Counters closest, any;
+};
+
+Answers trace(const Strategy& s, const std::vector<Ray>& rays) {
+  Answers a;
+  a.hits.resize(rays.size());
+  a.blocked.resize(rays.size());
+  s.intersect(std::span<const Ray>(rays), std::span<Hit>(a.hits), a.closest);
+  s.occluded(std::span<const Ray>(rays), std::span<uint8_t>(a.blocked), a.any);
+  return a;
+}
+
+TEST(WideBvhSimdLeaves, CountAndHitExactlyAsTheScalarLeafLoopOnEveryLaneSet) {
+  uint32_t seed = 50;
+  for (const Scene& scene : triangle_scenes()) {
+    const PrimitiveSet prims(scene);
+    const std::vector<Ray> rays = edge_and_vertex_rays(scene, ++seed, 3000);
+    for (int width : {4, 8})
+      for (int leaf : {1, 4, 7, 16})
+        for (const std::string& lanes : lane_set_names(width)) {
+          // Split polygons put their triangles (tested through LeafItems) between the plain
+          // triangles of a leaf.
+          const char* polygons = leaf == 4 ? "triangles" : "large";
+          nlohmann::json p = {{"width", width}, {"leaf_size", leaf}, {"lanes", lanes},
+                              {"polygons", polygons}, {"leaf_triangles", "inline"}};
+          const Answers ref = trace(*make_strategy("bvh", p, prims), rays);
+          ASSERT_GT(ref.closest[Counter::prim_triangle], 0u);
+          p["leaf_triangles"] = "simd";
+          const Answers got = trace(*make_strategy("bvh", p, prims), rays);
+          const std::string what = "scene " + std::to_string(seed) + " " + p.dump();
+          EXPECT_TRUE(got.closest == ref.closest) << what;
+          EXPECT_TRUE(got.any == ref.any) << what;
+          EXPECT_EQ(got.blocked, ref.blocked) << what;
+          for (std::size_t i = 0; i < rays.size(); ++i) {
+            ASSERT_EQ(got.hits[i].prim, ref.hits[i].prim) << what << " ray " << i;
+            ASSERT_EQ(std::bit_cast<uint32_t>(got.hits[i].t),
+                      std::bit_cast<uint32_t>(ref.hits[i].t)) << what << " ray " << i;
+            ASSERT_EQ(std::bit_cast<uint32_t>(got.hits[i].u),
+                      std::bit_cast<uint32_t>(ref.hits[i].u)) << what << " ray " << i;
+            ASSERT_EQ(std::bit_cast<uint32_t>(got.hits[i].v),
+                      std::bit_cast<uint32_t>(ref.hits[i].v)) << what << " ray " << i;
+            ASSERT_EQ(got.hits[i].sub, ref.hits[i].sub) << what << " ray " << i;
+          }
+        }
+  }
+}
+
+TEST(WideBvhSimdLeaves, MatchBruteForceOnTriangleMeshesThroughEdgesAndVertices) {
+  uint32_t seed = 60;
+  for (const Scene& scene : triangle_scenes()) {
+    const std::vector<Ray> rays = edge_and_vertex_rays(scene, ++seed, 1500);
+    for (int width : {4, 8})
+      CB_EXPECT_PARITY(scene, rays, "bvh",
+                       nlohmann::json({{"width", width}, {"leaf_triangles", "simd"}}));
+  }
+}
+
+}  // namespace
+}  // namespace cb::test
