@@ -2,6 +2,7 @@
 // nearest first (sorted by entry distance, ties by slot), the interval shrinking with each hit.
 #pragma once
 
+#include <algorithm>
 #include <bit>
 #include <cstdint>
 
@@ -54,6 +55,7 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
 
  private:
   static constexpr int kStackSize = 128 * W;
+  using V4 = LeafLanes<W, L>;  // the lanes of the leaf blocks' pass
 
   struct Entry {
     uint32_t child, count;  // count > 0: a leaf
@@ -74,15 +76,16 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
   // The leaf from its blocks: the scalar loop below, item for item, except that the triangles
   // the SIMD pass rejects are only counted (see bvh/wide_leaf_blocks.hpp for why that is exact).
   template <bool Any, class Stats>
-  bool block_leaf(uint32_t first, uint32_t count, const PreparedRay& r, Hit& best, Stats& stats,
-                  bool& found) const {
-    using V4 = LeafLanes<W, L>;
-    const TriangleBlock* block = blocks_.data() + first / kLeafBlock;
-    for (uint32_t base = 0; base < count; base += kLeafBlock, ++block) {
-      const uint32_t lanes = count - base < kLeafBlock ? count - base : kLeafBlock;
-      const uint32_t valid = (1u << lanes) - 1;
-      const uint32_t tri = block->triangle_mask & valid;
-      uint32_t missed = tri ? certain_misses<V4>(*block, r) & tri : 0;
+  bool block_leaf(uint32_t first, uint32_t count, const PreparedRay& r, const LeafRay<V4>& lr,
+                  Hit& best, Stats& stats, bool& found) const {
+    for (uint32_t p = first, end = first + count; p < end;) {
+      const uint32_t lo = p % kLeafBlock, hi = std::min(kLeafBlock, lo + (end - p));
+      const uint32_t base = p - lo;
+      p += hi - lo;
+      const TriangleBlock& block = blocks_[base / kLeafBlock];
+      const uint32_t valid = ((1u << hi) - 1) & ~((1u << lo) - 1);
+      const uint32_t tri = block.triangle_mask & valid;
+      uint32_t missed = tri ? certain_misses<V4>(block, lr) & tri : 0;
       uint32_t todo = valid & ~missed;
       while (todo) {
         const uint32_t i = uint32_t(__builtin_ctz(todo));
@@ -94,9 +97,9 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
           stats.add(Counter::prim_triangle, uint32_t(std::popcount(before)));
           missed &= ~before;
         }
-        const uint32_t ref = bvh_.prims[first + base + i];
+        const uint32_t ref = bvh_.prims[base + i];
         if (tri >> i & 1) {
-          const LeafTriangle t = block->lane(i);
+          const LeafTriangle t = block.lane(i);
           if constexpr (Any) {
             if (occludes_counted_triangle(t, r, stats)) return true;
           } else {
@@ -112,10 +115,10 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
   }
 
   template <bool Any, class Stats>
-  bool leaf(uint32_t first, uint32_t count, const PreparedRay& r, Hit& best, Stats& stats,
-            bool& found) const {
+  bool leaf(uint32_t first, uint32_t count, const PreparedRay& r, const LeafRay<V4>& lr,
+            Hit& best, Stats& stats, bool& found) const {
     if constexpr (Stats::counting) stats.add(Counter::leaf);
-    if (!blocks_.empty()) return block_leaf<Any>(first, count, r, best, stats, found);
+    if (!blocks_.empty()) return block_leaf<Any>(first, count, r, lr, best, stats, found);
     const LeafTriangle* tris = leaf_tris_.empty() ? nullptr : leaf_tris_.data() + first;
     for (uint32_t i = 0; i < count; ++i) {
       const uint32_t ref = bvh_.prims[first + i];
@@ -135,11 +138,12 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
   template <bool Any, class Stats>
   bool traverse(const PreparedRay& r, Hit& best, Stats& stats) const {
     bool found = false;
+    const LeafRay<V4> lr(r);
     if (bvh_.root_is_leaf) {
       float t;
       if constexpr (Stats::counting) stats.add(Counter::bound_box);
       if (bvh_.root_count == 0 || !slab_test(bvh_.root_box, r, best.t, t)) return false;
-      if (leaf<Any>(bvh_.root_first, bvh_.root_count, r, best, stats, found)) return true;
+      if (leaf<Any>(bvh_.root_first, bvh_.root_count, r, lr, best, stats, found)) return true;
       return found;
     }
     Entry stack[kStackSize];
@@ -189,7 +193,7 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
           index = n.child[nearest];
           continue;
         }
-        if (leaf<Any>(n.child[nearest], n.count[nearest], r, best, stats, found)) return true;
+        if (leaf<Any>(n.child[nearest], n.count[nearest], r, lr, best, stats, found)) return true;
       }
       // Pop until an interior node is found, testing leaves on the way.
       for (;;) {
@@ -200,7 +204,7 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
           index = e.child;
           break;
         }
-        if (leaf<Any>(e.child, e.count, r, best, stats, found)) return true;
+        if (leaf<Any>(e.child, e.count, r, lr, best, stats, found)) return true;
       }
     }
   }

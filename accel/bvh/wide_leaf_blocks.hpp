@@ -12,9 +12,11 @@
 // the scalar kernel itself, in leaf order, with the current best.t: the ties, the shrinking
 // interval and the first occluder of the scalar leaf loop are unchanged, and so is every count.
 //
-// Leaves start on a block boundary: the strategy lays its leaf references out again with each
-// leaf padded to a multiple of 4 (bvh_.prims and the nodes' leaf offsets are renumbered), so a
-// leaf's first block is first / 4 and no index table is needed.
+// Leaves are packed into the blocks in tree order: the strategy lays its leaf references out
+// again (bvh_.prims and the nodes' leaf offsets renumbered) so that a leaf of up to 4 items
+// never straddles two blocks (it moves on to the next block when the current one has too few
+// lanes left) and a larger one starts on a block; the slot index is block * 4 + lane, so no
+// index table is needed, and the padding stays small.
 #pragma once
 
 #include <bit>
@@ -57,16 +59,18 @@ template <int W, class L>
 using LeafLanes =
     std::conditional_t<std::is_same_v<L, ScalarLanes<W>>, ScalarLanes<4>, DefaultLanes<4>>;
 
-// Renumbers `bvh` so that every leaf starts at a multiple of kLeafBlock (padding slots hold
-// id 0 and are never visited: leaf counts are unchanged), and returns the leaves' blocks.
+// Renumbers `bvh` so that its leaves are packed as above (padding slots hold id 0 and are
+// never visited: leaf counts are unchanged), and returns the blocks.
 template <int W>
 std::vector<TriangleBlock> block_leaves(const PrimitiveSet& prims, WideBvh<W>& bvh) {
   std::vector<uint32_t> padded;
-  padded.reserve(bvh.prims.size() + bvh.prims.size() / 2);
+  padded.reserve(bvh.prims.size() + bvh.prims.size() / 4);
   auto relocate = [&](uint32_t first, uint32_t count) {
+    const std::size_t lane = padded.size() % kLeafBlock;
+    if (lane != 0 && (count > kLeafBlock || lane + count > kLeafBlock))
+      padded.resize(padded.size() + kLeafBlock - lane, 0u);
     const uint32_t at = uint32_t(padded.size());
     padded.insert(padded.end(), bvh.prims.begin() + first, bvh.prims.begin() + first + count);
-    padded.resize((padded.size() + kLeafBlock - 1) / kLeafBlock * kLeafBlock, 0u);
     return at;
   };
   if (bvh.root_is_leaf) {
@@ -76,6 +80,7 @@ std::vector<TriangleBlock> block_leaves(const PrimitiveSet& prims, WideBvh<W>& b
       for (int i = 0; i < W; ++i)
         if (n.count[i] > 0) n.child[i] = relocate(n.child[i], n.count[i]);
   }
+  padded.resize((padded.size() + kLeafBlock - 1) / kLeafBlock * kLeafBlock, 0u);
   std::vector<bool> used(padded.size(), false);
   if (bvh.root_is_leaf) {
     for (uint32_t i = 0; i < bvh.root_count; ++i) used[bvh.root_first + i] = true;
@@ -100,19 +105,27 @@ std::vector<TriangleBlock> block_leaves(const PrimitiveSet& prims, WideBvh<W>& b
   return blocks;
 }
 
+// The ray's constants of the pass, splatted once per ray rather than once per leaf.
+template <class V4>
+struct LeafRay {
+  typename V4::V ox, oy, oz, sx, sy;
+  int kx, ky, kz;
+  explicit LeafRay(const PreparedRay& r)
+      : ox(V4::splat(r.org[r.kx])), oy(V4::splat(r.org[r.ky])), oz(V4::splat(r.org[r.kz])),
+        sx(V4::splat(r.sx)), sy(V4::splat(r.sy)), kx(r.kx), ky(r.ky), kz(r.kz) {}
+};
+
 // The lanes of `b` that intersect_triangle rejects by its first test (all edge functions
 // nonzero and of mixed signs): the kernel's own operations, lane by lane.
 template <class V4>
-inline uint32_t certain_misses(const TriangleBlock& b, const PreparedRay& r) {
+inline uint32_t certain_misses(const TriangleBlock& b, const LeafRay<V4>& r) {
   using V = typename V4::V;
-  const V ox = V4::splat(r.org[r.kx]), oy = V4::splat(r.org[r.ky]), oz = V4::splat(r.org[r.kz]);
-  const V sx = V4::splat(r.sx), sy = V4::splat(r.sy);
   auto sheared = [&](int k, V& x, V& y) {
-    const V ax = V4::sub(V4::load(b.v[k][r.kx]), ox);
-    const V ay = V4::sub(V4::load(b.v[k][r.ky]), oy);
-    const V az = V4::sub(V4::load(b.v[k][r.kz]), oz);
-    x = V4::sub(ax, V4::mul(sx, az));  // a[kx] - sx * a[kz]: the kernel's product commuted
-    y = V4::sub(ay, V4::mul(sy, az));
+    const V ax = V4::sub(V4::load(b.v[k][r.kx]), r.ox);
+    const V ay = V4::sub(V4::load(b.v[k][r.ky]), r.oy);
+    const V az = V4::sub(V4::load(b.v[k][r.kz]), r.oz);
+    x = V4::sub(ax, V4::mul(r.sx, az));  // a[kx] - sx * a[kz]: the kernel's product commuted
+    y = V4::sub(ay, V4::mul(r.sy, az));
   };
   V ax, ay, bx, by, cx, cy;
   sheared(0, ax, ay);

@@ -88,9 +88,9 @@ TEST(WideBvhSimdLeaves, CertainMissesAreMissesOfTheScalarKernelOnEveryLaneSet) {
     if (ray.dir == Vec3(0.0f)) ray.dir.z = 1.0f;
     if (rng() % 3 == 0) ray.org.x = 0.0f;  // in the plane of the flat triangles
     const PreparedRay r(ray);
-    const uint32_t scalar = certain_misses<ScalarLanes<4>>(b, r);
+    const uint32_t scalar = certain_misses(b, LeafRay<ScalarLanes<4>>(r));
 #if defined(__SSE4_1__)
-    ASSERT_EQ(certain_misses<SseLanes>(b, r), scalar) << "iteration " << iter;
+    ASSERT_EQ(certain_misses(b, LeafRay<SseLanes>(r)), scalar) << "iteration " << iter;
 #endif
     for (uint32_t lane = 0; lane < kLeafBlock; ++lane) {
       const LeafTriangle t = b.lane(lane);
