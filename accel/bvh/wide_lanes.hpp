@@ -6,6 +6,7 @@
 // max_keep/min_keep do), so all of them give bit-identical masks and distances.
 #pragma once
 
+#include <bit>
 #include <cstdint>
 #include <string>
 #include <type_traits>
@@ -61,6 +62,18 @@ struct ScalarLanes {
   static void store(float* p, V v) {
     for (int i = 0; i < W; ++i) p[i] = v.f[i];
   }
+  // For the leaf blocks' triangle pass (bvh/wide_leaf_blocks.hpp): a != b and ordered (false
+  // when either is NaN), and the lanes' sign bits.
+  static uint32_t ne_mask(V a, V b) {
+    uint32_t m = 0;
+    for (int i = 0; i < W; ++i) m |= uint32_t(a.f[i] < b.f[i] || a.f[i] > b.f[i]) << i;
+    return m;
+  }
+  static uint32_t sign_mask(V a) {
+    uint32_t m = 0;
+    for (int i = 0; i < W; ++i) m |= (std::bit_cast<uint32_t>(a.f[i]) >> 31) << i;
+    return m;
+  }
 };
 
 // The x86 lane sets differ only in register type, intrinsic prefix and how a comparison becomes
@@ -78,6 +91,8 @@ struct X86Lanes {
   static V min_keep(V x, V acc) { return Ops::min(x, acc); }
   static uint32_t le_mask(V a, V b) { return Ops::le_mask(a, b); }
   static void store(float* p, V v) { Ops::store(p, v); }
+  static uint32_t ne_mask(V a, V b) { return Ops::ne_mask(a, b); }  // ordered: NaN gives 0
+  static uint32_t sign_mask(V a) { return Ops::sign_mask(a); }
 };
 
 #if defined(__SSE4_1__)
@@ -93,6 +108,10 @@ struct Sse4Ops {
   static V min(V a, V b) { return _mm_min_ps(a, b); }
   static uint32_t le_mask(V a, V b) { return uint32_t(_mm_movemask_ps(_mm_cmple_ps(a, b))); }
   static void store(float* p, V v) { _mm_storeu_ps(p, v); }
+  static uint32_t ne_mask(V a, V b) {  // < or >: SSE's cmpneq is unordered (true on NaN)
+    return uint32_t(_mm_movemask_ps(_mm_or_ps(_mm_cmplt_ps(a, b), _mm_cmpgt_ps(a, b))));
+  }
+  static uint32_t sign_mask(V a) { return uint32_t(_mm_movemask_ps(a)); }
 };
 using SseLanes = X86Lanes<Sse4Ops>;
 #endif
@@ -112,6 +131,10 @@ struct Avx2Ops {
     return uint32_t(_mm256_movemask_ps(_mm256_cmp_ps(a, b, _CMP_LE_OQ)));
   }
   static void store(float* p, V v) { _mm256_storeu_ps(p, v); }
+  static uint32_t ne_mask(V a, V b) {
+    return uint32_t(_mm256_movemask_ps(_mm256_cmp_ps(a, b, _CMP_NEQ_OQ)));
+  }
+  static uint32_t sign_mask(V a) { return uint32_t(_mm256_movemask_ps(a)); }
 };
 using Avx2Lanes = X86Lanes<Avx2Ops>;
 #endif

@@ -4,13 +4,18 @@
 //
 // Exact by construction: the pass performs, per lane, the very IEEE single operations of
 // intersect_triangle up to u, v, w (separate mul and sub, no FMA; the build has
-// -ffp-contract=off), so its values are bit-identical to the kernel's. A lane is rejected only
-// when the kernel's own first test rejects it: u, v, w all nonzero (no double recomputation)
-// and of mixed signs. That test does not depend on the interval, so a rejected triangle is a
-// miss whatever best.t is by then, and it is counted as the kernel counts a miss (prim_triangle
-// only). Every other lane — a possible hit, an exact zero (recomputed in double), a NaN — runs
-// the scalar kernel itself, in leaf order, with the current best.t: the ties, the shrinking
-// interval and the first occluder of the scalar leaf loop are unchanged, and so is every count.
+// -ffp-contract=off), so its values are bit-identical to the kernel's. It rejects a lane only
+// where u, v, w are all nonzero and not NaN (so the kernel does not recompute them in double)
+// and the kernel rejects it by them alone:
+//  * mixed signs: the kernel's first test;
+//  * all negative on a front-only triangle, all positive on a back-only one: det = u + v + w
+//    then has their sign or overflows (a sum of same-signed nonzero floats is never 0 or NaN),
+//    and the kernel rejects a non-finite det or, after that, the invisible side.
+// None of this depends on the interval, so a rejected triangle is a miss whatever best.t is by
+// then, and it is counted as the kernel counts a miss (prim_triangle only). Every other lane —
+// a possible hit, an exact zero, a NaN — runs the scalar kernel itself, in leaf order, with
+// the current best.t: the ties, the shrinking interval and the first occluder of the scalar
+// leaf loop are unchanged, and so is every count.
 //
 // Leaves are packed into the blocks in tree order: the strategy lays its leaf references out
 // again (bvh_.prims and the nodes' leaf offsets renumbered) so that a leaf of up to 4 items
@@ -39,6 +44,19 @@ struct alignas(16) TriangleBlock {
   float v[3][3][kLeafBlock];  // [vertex][axis][lane]
   Side side[kLeafBlock];
   uint8_t triangle_mask;  // lanes holding a plain triangle (LeafTriangle::is_triangle)
+  uint8_t front_only;     // lanes whose triangle is visible from the front only
+  uint8_t back_only;
+
+  void set_lane(uint32_t i, const LeafTriangle& t) {
+    const Vec3* vs[3] = {&t.v0, &t.v1, &t.v2};
+    for (int k = 0; k < 3; ++k)
+      for (int a = 0; a < 3; ++a) v[k][a][i] = (*vs[k])[a];
+    side[i] = t.side;
+    const uint8_t bit = uint8_t(1u << i);
+    if (t.is_triangle) triangle_mask |= bit;
+    if (t.side == Side::front) front_only |= bit;
+    if (t.side == Side::back) back_only |= bit;
+  }
 
   LeafTriangle lane(uint32_t i) const {
     LeafTriangle t;
@@ -92,14 +110,8 @@ std::vector<TriangleBlock> block_leaves(const PrimitiveSet& prims, WideBvh<W>& b
   const std::vector<LeafTriangle> tris = leaf_triangles(prims, padded);
   std::vector<TriangleBlock> blocks(padded.size() / kLeafBlock);
   for (std::size_t p = 0; p < padded.size(); ++p) {
-    TriangleBlock& b = blocks[p / kLeafBlock];
-    const uint32_t lane = uint32_t(p % kLeafBlock);
-    const LeafTriangle& t = used[p] ? tris[p] : LeafTriangle{};
-    const Vec3* vs[3] = {&t.v0, &t.v1, &t.v2};
-    for (int k = 0; k < 3; ++k)
-      for (int a = 0; a < 3; ++a) b.v[k][a][lane] = (*vs[k])[a];
-    b.side[lane] = t.side;
-    if (used[p] && t.is_triangle) b.triangle_mask |= uint8_t(1u << lane);
+    // A padding slot stays zero: never valid, it is never tested.
+    if (used[p]) blocks[p / kLeafBlock].set_lane(uint32_t(p % kLeafBlock), tris[p]);
   }
   bvh.prims = std::move(padded);
   return blocks;
@@ -115,10 +127,10 @@ struct LeafRay {
         sx(V4::splat(r.sx)), sy(V4::splat(r.sy)), kx(r.kx), ky(r.ky), kz(r.kz) {}
 };
 
-// The lanes of `b` that intersect_triangle rejects by its first test (all edge functions
-// nonzero and of mixed signs): the kernel's own operations, lane by lane.
+// The lanes of `b` that intersect_triangle rejects by its edge functions alone (above): the
+// kernel's own operations, lane by lane.
 template <class V4>
-inline uint32_t certain_misses(const TriangleBlock& b, const LeafRay<V4>& r) {
+[[gnu::always_inline]] inline uint32_t certain_misses(const TriangleBlock& b, const LeafRay<V4>& r) {
   using V = typename V4::V;
   auto sheared = [&](int k, V& x, V& y) {
     const V ax = V4::sub(V4::load(b.v[k][r.kx]), r.ox);
@@ -131,18 +143,15 @@ inline uint32_t certain_misses(const TriangleBlock& b, const LeafRay<V4>& r) {
   sheared(0, ax, ay);
   sheared(1, bx, by);
   sheared(2, cx, cy);
-  const V e[3] = {V4::sub(V4::mul(cx, by), V4::mul(cy, bx)),
-                  V4::sub(V4::mul(ax, cy), V4::mul(ay, cx)),
-                  V4::sub(V4::mul(bx, ay), V4::mul(by, ax))};
+  const V u = V4::sub(V4::mul(cx, by), V4::mul(cy, bx));
+  const V v = V4::sub(V4::mul(ax, cy), V4::mul(ay, cx));
+  const V w = V4::sub(V4::mul(bx, ay), V4::mul(by, ax));
   const V zero = V4::splat(0.0f);
-  uint32_t any_zero = 0, any_neg = 0, any_pos = 0;
-  for (const V& x : e) {
-    const uint32_t le = V4::le_mask(x, zero), ge = V4::le_mask(zero, x);  // NaN: neither
-    any_zero |= le & ge;
-    any_neg |= le & ~ge;
-    any_pos |= ge & ~le;
-  }
-  return any_neg & any_pos & ~any_zero;
+  const uint32_t ordinary = V4::ne_mask(u, zero) & V4::ne_mask(v, zero) & V4::ne_mask(w, zero);
+  const uint32_t su = V4::sign_mask(u), sv = V4::sign_mask(v), sw = V4::sign_mask(w);
+  const uint32_t all_neg = su & sv & sw, all_pos = ~(su | sv | sw);
+  const uint32_t visible = (all_neg & ~uint32_t(b.front_only)) | (all_pos & ~uint32_t(b.back_only));
+  return ordinary & ~visible & 0xfu;
 }
 
 }  // namespace cb

@@ -63,12 +63,8 @@ TriangleBlock random_block(std::mt19937& rng) {
     if (lane > 0 && rng() % 3 == 0) v[0] = prev[1], v[1] = prev[0];  // shared edge
     if (rng() % 8 == 0) v[2] = v[1];                                 // degenerate
     if (rng() % 8 == 0) v[0].x = v[1].x = v[2].x = 0.0f;             // in the plane x = 0
-    for (int k = 0; k < 3; ++k) {
-      prev[k] = v[k];
-      for (int a = 0; a < 3; ++a) b.v[k][a][lane] = v[k][a];
-    }
-    b.side[lane] = Side(rng() % 3);
-    b.triangle_mask |= uint8_t(1u << lane);
+    for (int k = 0; k < 3; ++k) prev[k] = v[k];
+    b.set_lane(lane, {v[0], v[1], v[2], Side(rng() % 3), true});
   }
   return b;
 }
