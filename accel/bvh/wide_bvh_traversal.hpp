@@ -85,7 +85,13 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
       const TriangleBlock& block = blocks_[base / kLeafBlock];
       const uint32_t valid = ((1u << hi) - 1) & ~((1u << lo) - 1);
       const uint32_t tri = block.triangle_mask & valid;
-      uint32_t missed = tri ? certain_misses<V4>(block, lr) & tri : 0;
+      uint32_t missed = 0;
+      LaneEdges edges;  // filled only when a triangle lane needs the scalar second half
+      if (tri) {
+        const BlockEdges<V4> e(block, lr);
+        missed = e.certain_misses(block) & tri;
+        if (tri & ~missed) edges.store(e);
+      }
       uint32_t todo = valid & ~missed;
       while (todo) {
         const uint32_t i = uint32_t(__builtin_ctz(todo));
@@ -99,7 +105,8 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
         }
         const uint32_t ref = bvh_.prims[base + i];
         if (tri >> i & 1) {
-          const LeafTriangle t = block.lane(i);
+          const LeafTriangle l = block.lane(i);
+          const LaneTriangle t{l.v0, l.v1, l.v2, l.side, edges.lane(i)};
           if constexpr (Any) {
             if (occludes_counted_triangle(t, r, stats)) return true;
           } else {

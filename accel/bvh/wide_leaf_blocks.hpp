@@ -35,6 +35,7 @@
 #include "bvh/wide_leaf_triangles.hpp"
 #include "core/stats.hpp"
 #include "scene/primitive_set.hpp"
+#include "scene/ray_triangle.hpp"
 
 namespace cb {
 
@@ -127,31 +128,67 @@ struct LeafRay {
         sx(V4::splat(r.sx)), sy(V4::splat(r.sy)), kx(r.kx), ky(r.ky), kz(r.kz) {}
 };
 
-// The lanes of `b` that intersect_triangle rejects by its edge functions alone (above): the
-// kernel's own operations, lane by lane.
+// The kernel's first half (triangle_edges in scene/ray_triangle.hpp) for the 4 lanes of a block.
 template <class V4>
-[[gnu::always_inline]] inline uint32_t certain_misses(const TriangleBlock& b, const LeafRay<V4>& r) {
+struct BlockEdges {
   using V = typename V4::V;
-  auto sheared = [&](int k, V& x, V& y) {
-    const V ax = V4::sub(V4::load(b.v[k][r.kx]), r.ox);
-    const V ay = V4::sub(V4::load(b.v[k][r.ky]), r.oy);
-    const V az = V4::sub(V4::load(b.v[k][r.kz]), r.oz);
-    x = V4::sub(ax, V4::mul(r.sx, az));  // a[kx] - sx * a[kz]: the kernel's product commuted
-    y = V4::sub(ay, V4::mul(r.sy, az));
-  };
-  V ax, ay, bx, by, cx, cy;
-  sheared(0, ax, ay);
-  sheared(1, bx, by);
-  sheared(2, cx, cy);
-  const V u = V4::sub(V4::mul(cx, by), V4::mul(cy, bx));
-  const V v = V4::sub(V4::mul(ax, cy), V4::mul(ay, cx));
-  const V w = V4::sub(V4::mul(bx, ay), V4::mul(by, ax));
-  const V zero = V4::splat(0.0f);
-  const uint32_t ordinary = V4::ne_mask(u, zero) & V4::ne_mask(v, zero) & V4::ne_mask(w, zero);
-  const uint32_t su = V4::sign_mask(u), sv = V4::sign_mask(v), sw = V4::sign_mask(w);
-  const uint32_t all_neg = su & sv & sw, all_pos = ~(su | sv | sw);
-  const uint32_t visible = (all_neg & ~uint32_t(b.front_only)) | (all_pos & ~uint32_t(b.back_only));
-  return ordinary & ~visible & 0xfu;
+  V ax, ay, bx, by, cx, cy, az, bz, cz, u, v, w;
+
+  [[gnu::always_inline]] BlockEdges(const TriangleBlock& b, const LeafRay<V4>& r) {
+    auto sheared = [&](int k, V& x, V& y, V& z) {
+      const V dx = V4::sub(V4::load(b.v[k][r.kx]), r.ox);
+      const V dy = V4::sub(V4::load(b.v[k][r.ky]), r.oy);
+      z = V4::sub(V4::load(b.v[k][r.kz]), r.oz);
+      x = V4::sub(dx, V4::mul(r.sx, z));  // a[kx] - sx * a[kz]: the kernel's product commuted
+      y = V4::sub(dy, V4::mul(r.sy, z));
+    };
+    sheared(0, ax, ay, az);
+    sheared(1, bx, by, bz);
+    sheared(2, cx, cy, cz);
+    u = V4::sub(V4::mul(cx, by), V4::mul(cy, bx));
+    v = V4::sub(V4::mul(ax, cy), V4::mul(ay, cx));
+    w = V4::sub(V4::mul(bx, ay), V4::mul(by, ax));
+  }
+
+  // The lanes that intersect_triangle rejects by their edge functions alone (above).
+  [[gnu::always_inline]] uint32_t certain_misses(const TriangleBlock& b) const {
+    const V zero = V4::splat(0.0f);
+    const uint32_t ordinary = V4::ne_mask(u, zero) & V4::ne_mask(v, zero) & V4::ne_mask(w, zero);
+    const uint32_t su = V4::sign_mask(u), sv = V4::sign_mask(v), sw = V4::sign_mask(w);
+    const uint32_t all_neg = su & sv & sw, all_pos = ~(su | sv | sw);
+    const uint32_t visible =
+        (all_neg & ~uint32_t(b.front_only)) | (all_pos & ~uint32_t(b.back_only));
+    return ordinary & ~visible & 0xfu;
+  }
+};
+
+// The lanes' first halves as scalars, for the second half of the kernel lane by lane.
+struct LaneEdges {
+  alignas(16) float f[12][kLeafBlock];
+
+  template <class V4>
+  void store(const BlockEdges<V4>& e) {
+    const typename V4::V* all[12] = {&e.ax, &e.ay, &e.bx, &e.by, &e.cx, &e.cy,
+                                     &e.az, &e.bz, &e.cz, &e.u,  &e.v,  &e.w};
+    for (int k = 0; k < 12; ++k) V4::store(f[k], *all[k]);
+  }
+  TriangleEdges lane(uint32_t i) const {
+    return {f[0][i], f[1][i], f[2][i], f[3][i], f[4][i],  f[5][i],
+            f[6][i], f[7][i], f[8][i], f[9][i], f[10][i], f[11][i]};
+  }
+};
+
+// A block lane's triangle with its first half done: what intersect_triangle(t, ...) finishes.
+struct LaneTriangle {
+  Vec3 v0, v1, v2;
+  Side side;
+  TriangleEdges edges;
+};
+
+// certain_misses for tests: the block's pass on its own.
+template <class V4>
+uint32_t certain_misses(const TriangleBlock& b, const LeafRay<V4>& r) {
+  return BlockEdges<V4>(b, r).certain_misses(b);
 }
 
 }  // namespace cb

@@ -34,13 +34,14 @@ inline std::vector<LeafTriangle> leaf_triangles(const PrimitiveSet& prims,
   return out;
 }
 
-// PrimitiveSet::intersect for triangle `id` (closest-hit step, ties to the lower id).
-template <class Stats>
-inline bool intersect_leaf_triangle(const LeafTriangle& t, uint32_t id, const PreparedRay& r,
+// PrimitiveSet::intersect for triangle `id` (closest-hit step, ties to the lower id); `t` is a
+// LeafTriangle or anything with its fields (and maybe the kernel's first half, `edges`).
+template <class Triangle, class Stats>
+inline bool intersect_leaf_triangle(const Triangle& t, uint32_t id, const PreparedRay& r,
                                     Hit& best, Stats& stats) {
   if constexpr (Stats::counting) stats.add(Counter::prim_triangle);
   TriangleHit th;
-  if (!intersect_triangle(t.v0, t.v1, t.v2, t.side, r, r.tmin, best.t, th)) return false;
+  if (!intersect_triangle(t, r, r.tmin, best.t, th)) return false;
   if constexpr (Stats::counting) stats.add(Counter::hit_triangle);
   if (!closer(th.t, id, best)) return false;
   best.t = th.t, best.prim = id, best.u = th.u, best.v = th.v, best.sub = 0;

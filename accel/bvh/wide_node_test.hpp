@@ -17,7 +17,7 @@ namespace cb {
 // Returns the bit mask of children whose box the ray enters within [tmin, tmax]; their entry
 // distances are written to tnear[0..W).
 template <int W, class L = DefaultLanes<W>>
-inline uint32_t intersect_children(const WideNode<W>& n, const PreparedRay& r, float tmax,
+[[gnu::always_inline]] inline uint32_t intersect_children(const WideNode<W>& n, const PreparedRay& r, float tmax,
                                    float* tnear) {
   static_assert(L::width == W);
   using V = typename L::V;

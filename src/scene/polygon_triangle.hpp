@@ -84,7 +84,7 @@ template <class Triangle, class Stats>
 inline bool occludes_counted_triangle(const Triangle& t, const PreparedRay& r, Stats& stats) {
   if constexpr (Stats::counting) stats.add(Counter::prim_triangle);
   TriangleHit th;
-  if (!intersect_triangle(t.v0, t.v1, t.v2, t.side, r, r.tmin, r.tmax, th)) return false;
+  if (!intersect_triangle(t, r, r.tmin, r.tmax, th)) return false;
   if constexpr (Stats::counting) stats.add(Counter::hit_triangle);
   return true;
 }

@@ -45,17 +45,40 @@ inline double plane_t(const Vec3& v0, const Vec3& v1, const Vec3& v2, const Prep
 
 }  // namespace detail
 
-// True with `out` filled when the ray hits the triangle's visible side(s) at t in [tmin, tmax].
-// Front = the side from which v0, v1, v2 run counter-clockwise.
-inline bool intersect_triangle(const Vec3& v0, const Vec3& v1, const Vec3& v2, Side side,
-                               const PreparedRay& r, float tmin, float tmax, TriangleHit& out) {
+// The kernel's first half: the vertices relative to the origin, sheared into the ray's frame,
+// and the edge functions in float. Split off so that a SIMD pass can compute it for several
+// triangles with the same operations (bvh/wide_leaf_blocks.hpp) and hand it to the second half.
+struct TriangleEdges {
+  float ax, ay, bx, by, cx, cy;  // sheared x, y of v0, v1, v2
+  float az, bz, cz;              // their kz coordinates relative to the origin (not yet scaled)
+  float u, v, w;                 // edge functions, before an exact zero is recomputed in double
+};
+
+[[gnu::always_inline]] inline TriangleEdges triangle_edges(const Vec3& v0, const Vec3& v1, const Vec3& v2,
+                                    const PreparedRay& r) {
   const Vec3 a = v0 - r.org, b = v1 - r.org, c = v2 - r.org;
-  const float ax = a[r.kx] - r.sx * a[r.kz], ay = a[r.ky] - r.sy * a[r.kz];
-  const float bx = b[r.kx] - r.sx * b[r.kz], by = b[r.ky] - r.sy * b[r.kz];
-  const float cx = c[r.kx] - r.sx * c[r.kz], cy = c[r.ky] - r.sy * c[r.kz];
-  float u = cx * by - cy * bx;
-  float v = ax * cy - ay * cx;
-  float w = bx * ay - by * ax;
+  TriangleEdges e;
+  e.ax = a[r.kx] - r.sx * a[r.kz], e.ay = a[r.ky] - r.sy * a[r.kz];
+  e.bx = b[r.kx] - r.sx * b[r.kz], e.by = b[r.ky] - r.sy * b[r.kz];
+  e.cx = c[r.kx] - r.sx * c[r.kz], e.cy = c[r.ky] - r.sy * c[r.kz];
+  e.az = a[r.kz], e.bz = b[r.kz], e.cz = c[r.kz];
+  e.u = e.cx * e.by - e.cy * e.bx;
+  e.v = e.ax * e.cy - e.ay * e.cx;
+  e.w = e.bx * e.ay - e.by * e.ax;
+  return e;
+}
+
+// True with `out` filled when the ray hits the triangle's visible side(s) at t in [tmin, tmax],
+// from the first half `e` of this triangle and ray. Front = the side from which v0, v1, v2 run
+// counter-clockwise. Always inlined: the whole kernel below stays one function, as it was
+// before the split.
+[[gnu::always_inline]] inline bool intersect_triangle(const Vec3& v0, const Vec3& v1,
+                                                      const Vec3& v2, Side side,
+                                                      const PreparedRay& r, float tmin,
+                                                      float tmax, const TriangleEdges& e,
+                                                      TriangleHit& out) {
+  const float ax = e.ax, ay = e.ay, bx = e.bx, by = e.by, cx = e.cx, cy = e.cy;
+  float u = e.u, v = e.v, w = e.w;
   if (u == 0.0f || v == 0.0f || w == 0.0f) {
     u = float(double(cx) * double(by) - double(cy) * double(bx));
     v = float(double(ax) * double(cy) - double(ay) * double(cx));
@@ -70,7 +93,7 @@ inline bool intersect_triangle(const Vec3& v0, const Vec3& v1, const Vec3& v2, S
   // det > 0: the ray sees the front (counter-clockwise) side.
   if (side == Side::front && det < 0.0f) return false;
   if (side == Side::back && det > 0.0f) return false;
-  const float az = r.sz * a[r.kz], bz = r.sz * b[r.kz], cz = r.sz * c[r.kz];
+  const float az = r.sz * e.az, bz = r.sz * e.bz, cz = r.sz * e.cz;
   const float inv_det = 1.0f / det;
   float t = (u * az + v * bz + w * cz) * inv_det;
   // The bound on t's rounding: the sheared coordinates' (delta_x, delta_y), the edge functions'
@@ -90,6 +113,22 @@ inline bool intersect_triangle(const Vec3& v0, const Vec3& v1, const Vec3& v2, S
   if (!(t >= tmin && t <= tmax && t < kInf)) return false;
   out = {t, v * inv_det, w * inv_det};
   return true;
+}
+
+// The whole kernel.
+inline bool intersect_triangle(const Vec3& v0, const Vec3& v1, const Vec3& v2, Side side,
+                               const PreparedRay& r, float tmin, float tmax, TriangleHit& out) {
+  return intersect_triangle(v0, v1, v2, side, r, tmin, tmax, triangle_edges(v0, v1, v2, r), out);
+}
+
+// The kernel on anything with v0, v1, v2 and side; with `edges` too, from its first half.
+template <class Triangle>
+inline bool intersect_triangle(const Triangle& t, const PreparedRay& r, float tmin, float tmax,
+                               TriangleHit& out) {
+  if constexpr (requires { t.edges; })
+    return intersect_triangle(t.v0, t.v1, t.v2, t.side, r, tmin, tmax, t.edges, out);
+  else
+    return intersect_triangle(t.v0, t.v1, t.v2, t.side, r, tmin, tmax, out);
 }
 
 }  // namespace cb
