@@ -140,7 +140,6 @@ std::unique_ptr<Strategy> make_box_bvh(const PrimitiveSet& prims, const Params& 
         const LeafTriangleSource source = leaf_tris == "inline" ? LeafTriangleSource::inline_copy
                                           : leaf_tris == "simd" ? LeafTriangleSource::simd_blocks
                                                                 : LeafTriangleSource::by_id;
-        if (source == LeafTriangleSource::simd_blocks) b.info["leaf_test"] = LeafLanes<W, L>::name;
         b.info["build_ms"] = ms_since(t0);
         return std::make_unique<WideBvhStrategy<W, L>>(prims, std::move(wide),
                                                        std::move(b.items), source, std::move(b.info));

@@ -32,7 +32,12 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
     if (source == LeafTriangleSource::by_id) return;
     const std::size_t refs = bvh_.prims.size();
     if (source == LeafTriangleSource::inline_copy) leaf_tris_ = leaf_triangles(prims, bvh_.prims);
-    if (source == LeafTriangleSource::simd_blocks) blocks_ = block_leaves(prims, bvh_);
+    if (source == LeafTriangleSource::simd_blocks) {
+      // Without a plain triangle the blocks would only cost a load per leaf: test by id.
+      const bool any = has_plain_triangle(prims, bvh_.prims);
+      if (any) blocks_ = block_leaves(prims, bvh_);
+      info_["leaf_test"] = any ? V4::name : "none (no triangles)";
+    }
     // The references (padded for blocks) and the triangle copy replace the plain references.
     const std::size_t leaf_bytes = bvh_.prims.size() * sizeof(uint32_t) +
                                    leaf_tris_.size() * sizeof(LeafTriangle) +

@@ -78,6 +78,13 @@ template <int W, class L>
 using LeafLanes =
     std::conditional_t<std::is_same_v<L, ScalarLanes<W>>, ScalarLanes<4>, DefaultLanes<4>>;
 
+// Whether any leaf reference is a plain triangle (what the blocks are for).
+inline bool has_plain_triangle(const PrimitiveSet& prims, const std::vector<uint32_t>& refs) {
+  for (const uint32_t id : refs)
+    if (!LeafItems::is_triangle_of(id) && prims.type(id) == PrimType::triangle) return true;
+  return false;
+}
+
 // Renumbers `bvh` so that its leaves are packed as above (padding slots hold id 0 and are
 // never visited: leaf counts are unchanged), and returns the blocks.
 template <int W>

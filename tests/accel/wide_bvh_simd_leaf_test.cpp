@@ -158,7 +158,9 @@ TEST(WideBvhSimdLeaves, CountAndHitExactlyAsTheScalarLeafLoopOnEveryLaneSet) {
 
 TEST(WideBvhSimdLeaves, MatchBruteForceOnTriangleMeshesThroughEdgesAndVertices) {
   uint32_t seed = 60;
-  for (const Scene& scene : triangle_scenes()) {
+  std::vector<Scene> scenes = triangle_scenes();
+  scenes.push_back(generate("balls", {.size = 2}));  // no triangle at all: no blocks are built
+  for (const Scene& scene : scenes) {
     const std::vector<Ray> rays = edge_and_vertex_rays(scene, ++seed, 1500);
     for (int width : {4, 8})
       CB_EXPECT_PARITY(scene, rays, "bvh",
