@@ -1,6 +1,7 @@
 // leaf_triangles=simd: a leaf's triangles in structure-of-arrays blocks of 4, so that one SIMD
-// pass computes the watertight kernel's three edge functions (scene/ray_triangle.hpp) for 4
-// triangles at once, and only the triangles it cannot reject go to the scalar kernel.
+// pass computes the first half of the watertight kernel (triangle_edges in
+// scene/ray_triangle.hpp: sheared vertices and edge functions) for 4 triangles at once, and only
+// the triangles it cannot reject go on to the kernel's scalar second half.
 //
 // Exact by construction: the pass performs, per lane, the very IEEE single operations of
 // intersect_triangle up to u, v, w (separate mul and sub, no FMA; the build has
@@ -13,9 +14,11 @@
 //    and the kernel rejects a non-finite det or, after that, the invisible side.
 // None of this depends on the interval, so a rejected triangle is a miss whatever best.t is by
 // then, and it is counted as the kernel counts a miss (prim_triangle only). Every other lane —
-// a possible hit, an exact zero, a NaN — runs the scalar kernel itself, in leaf order, with
-// the current best.t: the ties, the shrinking interval and the first occluder of the scalar
-// leaf loop are unchanged, and so is every count.
+// a possible hit, an exact zero, a NaN — runs the kernel's second half on the pass's
+// (bit-identical) first half, which is the whole kernel's computation, in leaf order, with the
+// current best.t: the ties, the shrinking interval and the first occluder of the scalar leaf
+// loop are unchanged, and so is every count. The same holds on every lane set (LeafLanes),
+// since each performs the same IEEE operations.
 //
 // Leaves are packed into the blocks in tree order: the strategy lays its leaf references out
 // again (bvh_.prims and the nodes' leaf offsets renumbered) so that a leaf of up to 4 items
