@@ -1,0 +1,204 @@
+// leaf_triangles=simd: a leaf's triangles in structure-of-arrays blocks of 4, so that one SIMD
+// pass computes the first half of the watertight kernel (triangle_edges in
+// scene/ray_triangle.hpp: sheared vertices and edge functions) for 4 triangles at once, and only
+// the triangles it cannot reject go on to the kernel's scalar second half.
+//
+// Exact by construction: the pass performs, per lane, the very IEEE single operations of
+// intersect_triangle up to u, v, w (separate mul and sub, no FMA; the build has
+// -ffp-contract=off), so its values are bit-identical to the kernel's. It rejects a lane only
+// where u, v, w are all nonzero and not NaN (so the kernel does not recompute them in double)
+// and the kernel rejects it by them alone:
+//  * mixed signs: the kernel's first test;
+//  * all negative on a front-only triangle, all positive on a back-only one: det = u + v + w
+//    then has their sign or overflows (a sum of same-signed nonzero floats is never 0 or NaN),
+//    and the kernel rejects a non-finite det or, after that, the invisible side.
+// None of this depends on the interval, so a rejected triangle is a miss whatever best.t is by
+// then, and it is counted as the kernel counts a miss (prim_triangle only). Every other lane —
+// a possible hit, an exact zero, a NaN — runs the kernel's second half on the pass's
+// (bit-identical) first half, which is the whole kernel's computation, in leaf order, with the
+// current best.t: the ties, the shrinking interval and the first occluder of the scalar leaf
+// loop are unchanged, and so is every count. The same holds on every lane set (LeafLanes),
+// since each performs the same IEEE operations.
+//
+// Leaves are packed into the blocks in tree order: the strategy lays its leaf references out
+// again (bvh_.prims and the nodes' leaf offsets renumbered) so that a leaf of up to 4 items
+// never straddles two blocks (it moves on to the next block when the current one has too few
+// lanes left) and a larger one starts on a block; the slot index is block * 4 + lane, so no
+// index table is needed, and the padding stays small.
+#pragma once
+
+#include <bit>
+#include <cstdint>
+#include <type_traits>
+#include <vector>
+
+#include "bvh/leaf_items.hpp"
+#include "bvh/wide_bvh.hpp"
+#include "bvh/wide_lanes.hpp"
+#include "bvh/wide_leaf_triangles.hpp"
+#include "core/stats.hpp"
+#include "scene/primitive_set.hpp"
+#include "scene/ray_triangle.hpp"
+
+namespace cb {
+
+inline constexpr uint32_t kLeafBlock = 4;
+
+struct alignas(16) TriangleBlock {
+  float v[3][3][kLeafBlock];  // [vertex][axis][lane]
+  Side side[kLeafBlock];
+  uint8_t triangle_mask;  // lanes holding a plain triangle (LeafTriangle::is_triangle)
+  uint8_t front_only;     // lanes whose triangle is visible from the front only
+  uint8_t back_only;
+
+  void set_lane(uint32_t i, const LeafTriangle& t) {
+    const Vec3* vs[3] = {&t.v0, &t.v1, &t.v2};
+    for (int k = 0; k < 3; ++k)
+      for (int a = 0; a < 3; ++a) v[k][a][i] = (*vs[k])[a];
+    side[i] = t.side;
+    const uint8_t bit = uint8_t(1u << i);
+    if (t.is_triangle) triangle_mask |= bit;
+    if (t.side == Side::front) front_only |= bit;
+    if (t.side == Side::back) back_only |= bit;
+  }
+
+  LeafTriangle lane(uint32_t i) const {
+    LeafTriangle t;
+    t.v0 = Vec3(v[0][0][i], v[0][1][i], v[0][2][i]);
+    t.v1 = Vec3(v[1][0][i], v[1][1][i], v[1][2][i]);
+    t.v2 = Vec3(v[2][0][i], v[2][1][i], v[2][2][i]);
+    t.side = side[i];
+    t.is_triangle = true;
+    return t;
+  }
+};
+// As many bytes per slot as a LeafTriangle (the layout info reports one figure for both).
+static_assert(sizeof(TriangleBlock) == kLeafBlock * sizeof(LeafTriangle));
+
+// The 4-lane set of the leaf pass for a node-test lane set L: scalar with scalar nodes (so the
+// tests compare the SIMD pass with a plain loop), otherwise the best 4-lane set of the build.
+template <int W, class L>
+using LeafLanes =
+    std::conditional_t<std::is_same_v<L, ScalarLanes<W>>, ScalarLanes<4>, DefaultLanes<4>>;
+
+// Whether any leaf reference is a plain triangle (what the blocks are for).
+inline bool has_plain_triangle(const PrimitiveSet& prims, const std::vector<uint32_t>& refs) {
+  for (const uint32_t id : refs)
+    if (!LeafItems::is_triangle_of(id) && prims.type(id) == PrimType::triangle) return true;
+  return false;
+}
+
+// Renumbers `bvh` so that its leaves are packed as above (padding slots hold id 0 and are
+// never visited: leaf counts are unchanged), and returns the blocks.
+template <int W>
+std::vector<TriangleBlock> block_leaves(const PrimitiveSet& prims, WideBvh<W>& bvh) {
+  std::vector<uint32_t> padded;
+  padded.reserve(bvh.prims.size() + bvh.prims.size() / 4);
+  auto relocate = [&](uint32_t first, uint32_t count) {
+    const std::size_t lane = padded.size() % kLeafBlock;
+    if (lane != 0 && (count > kLeafBlock || lane + count > kLeafBlock))
+      padded.resize(padded.size() + kLeafBlock - lane, 0u);
+    const uint32_t at = uint32_t(padded.size());
+    padded.insert(padded.end(), bvh.prims.begin() + first, bvh.prims.begin() + first + count);
+    return at;
+  };
+  if (bvh.root_is_leaf) {
+    bvh.root_first = relocate(bvh.root_first, bvh.root_count);
+  } else {
+    for (WideNode<W>& n : bvh.nodes)
+      for (int i = 0; i < W; ++i)
+        if (n.count[i] > 0) n.child[i] = relocate(n.child[i], n.count[i]);
+  }
+  padded.resize((padded.size() + kLeafBlock - 1) / kLeafBlock * kLeafBlock, 0u);
+  std::vector<bool> used(padded.size(), false);
+  if (bvh.root_is_leaf) {
+    for (uint32_t i = 0; i < bvh.root_count; ++i) used[bvh.root_first + i] = true;
+  } else {
+    for (const WideNode<W>& n : bvh.nodes)
+      for (int i = 0; i < W; ++i)
+        for (uint32_t k = 0; k < n.count[i]; ++k) used[n.child[i] + k] = true;
+  }
+  const std::vector<LeafTriangle> tris = leaf_triangles(prims, padded);
+  std::vector<TriangleBlock> blocks(padded.size() / kLeafBlock);
+  for (std::size_t p = 0; p < padded.size(); ++p) {
+    // A padding slot stays zero: never valid, it is never tested.
+    if (used[p]) blocks[p / kLeafBlock].set_lane(uint32_t(p % kLeafBlock), tris[p]);
+  }
+  bvh.prims = std::move(padded);
+  return blocks;
+}
+
+// The ray's constants of the pass, splatted once per ray rather than once per leaf.
+template <class V4>
+struct LeafRay {
+  typename V4::V ox, oy, oz, sx, sy;
+  int kx, ky, kz;
+  explicit LeafRay(const PreparedRay& r)
+      : ox(V4::splat(r.org[r.kx])), oy(V4::splat(r.org[r.ky])), oz(V4::splat(r.org[r.kz])),
+        sx(V4::splat(r.sx)), sy(V4::splat(r.sy)), kx(r.kx), ky(r.ky), kz(r.kz) {}
+};
+
+// The kernel's first half (triangle_edges in scene/ray_triangle.hpp) for the 4 lanes of a block.
+template <class V4>
+struct BlockEdges {
+  using V = typename V4::V;
+  V ax, ay, bx, by, cx, cy, az, bz, cz, u, v, w;
+
+  [[gnu::always_inline]] BlockEdges(const TriangleBlock& b, const LeafRay<V4>& r) {
+    auto sheared = [&](int k, V& x, V& y, V& z) {
+      const V dx = V4::sub(V4::load(b.v[k][r.kx]), r.ox);
+      const V dy = V4::sub(V4::load(b.v[k][r.ky]), r.oy);
+      z = V4::sub(V4::load(b.v[k][r.kz]), r.oz);
+      x = V4::sub(dx, V4::mul(r.sx, z));  // a[kx] - sx * a[kz]: the kernel's product commuted
+      y = V4::sub(dy, V4::mul(r.sy, z));
+    };
+    sheared(0, ax, ay, az);
+    sheared(1, bx, by, bz);
+    sheared(2, cx, cy, cz);
+    u = V4::sub(V4::mul(cx, by), V4::mul(cy, bx));
+    v = V4::sub(V4::mul(ax, cy), V4::mul(ay, cx));
+    w = V4::sub(V4::mul(bx, ay), V4::mul(by, ax));
+  }
+
+  // The lanes that intersect_triangle rejects by their edge functions alone (above).
+  [[gnu::always_inline]] uint32_t certain_misses(const TriangleBlock& b) const {
+    const V zero = V4::splat(0.0f);
+    const uint32_t ordinary = V4::ne_mask(u, zero) & V4::ne_mask(v, zero) & V4::ne_mask(w, zero);
+    const uint32_t su = V4::sign_mask(u), sv = V4::sign_mask(v), sw = V4::sign_mask(w);
+    const uint32_t all_neg = su & sv & sw, all_pos = ~(su | sv | sw);
+    const uint32_t visible =
+        (all_neg & ~uint32_t(b.front_only)) | (all_pos & ~uint32_t(b.back_only));
+    return ordinary & ~visible & 0xfu;
+  }
+};
+
+// The lanes' first halves as scalars, for the second half of the kernel lane by lane.
+struct LaneEdges {
+  alignas(16) float f[12][kLeafBlock];
+
+  template <class V4>
+  void store(const BlockEdges<V4>& e) {
+    const typename V4::V* all[12] = {&e.ax, &e.ay, &e.bx, &e.by, &e.cx, &e.cy,
+                                     &e.az, &e.bz, &e.cz, &e.u,  &e.v,  &e.w};
+    for (int k = 0; k < 12; ++k) V4::store(f[k], *all[k]);
+  }
+  TriangleEdges lane(uint32_t i) const {
+    return {f[0][i], f[1][i], f[2][i], f[3][i], f[4][i],  f[5][i],
+            f[6][i], f[7][i], f[8][i], f[9][i], f[10][i], f[11][i]};
+  }
+};
+
+// A block lane's triangle with its first half done: what intersect_triangle(t, ...) finishes.
+struct LaneTriangle {
+  Vec3 v0, v1, v2;
+  Side side;
+  TriangleEdges edges;
+};
+
+// certain_misses for tests: the block's pass on its own.
+template <class V4>
+uint32_t certain_misses(const TriangleBlock& b, const LeafRay<V4>& r) {
+  return BlockEdges<V4>(b, r).certain_misses(b);
+}
+
+}  // namespace cb
