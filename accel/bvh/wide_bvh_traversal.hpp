@@ -33,8 +33,8 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
     const std::size_t refs = bvh_.prims.size();
     if (source == LeafTriangleSource::inline_copy) leaf_tris_ = leaf_triangles(prims, bvh_.prims);
     if (source == LeafTriangleSource::simd_blocks) {
-      // Without a plain triangle the blocks would only cost a load per leaf: test by id.
-      const bool any = has_plain_triangle(prims, bvh_.prims);
+      // Without a copyable triangle the blocks would only cost a load per leaf: test by id.
+      const bool any = has_copyable_triangle(prims, bvh_.prims);
       if (any) blocks_ = block_leaves(prims, bvh_);
       info_["leaf_test"] = any ? V4::name : "none (no triangles)";
     }
@@ -78,6 +78,14 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
     }
   }
 
+  // The tests of the block's `lanes` the pass rejected, counted as the kernel counts a miss.
+  template <class Stats>
+  static void count_misses(const TriangleBlock& block, uint32_t lanes, Stats& stats) {
+    const uint32_t polygons = lanes & block.polygon_mask;
+    stats.add(Counter::prim_triangle, uint32_t(std::popcount(lanes & ~polygons)));
+    stats.add(Counter::prim_polygon, uint32_t(std::popcount(polygons)));
+  }
+
   // The leaf from its blocks: the scalar loop below, item for item, except that the triangles
   // the SIMD pass rejects are only counted (see bvh/wide_leaf_blocks.hpp for why that is exact).
   template <bool Any, class Stats>
@@ -105,13 +113,13 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
           // Rejected lanes before this one: counted now, so that an occluder stops the count
           // exactly where the scalar loop stops.
           const uint32_t before = missed & ((1u << i) - 1);
-          stats.add(Counter::prim_triangle, uint32_t(std::popcount(before)));
+          count_misses(block, before, stats);
           missed &= ~before;
         }
         const uint32_t ref = bvh_.prims[base + i];
         if (tri >> i & 1) {
           const LeafTriangle l = block.lane(i);
-          const LaneTriangle t{l.v0, l.v1, l.v2, l.side, edges.lane(i)};
+          const LaneTriangle t{l.v0, l.v1, l.v2, l.side, l.is_polygon, edges.lane(i)};
           if constexpr (Any) {
             if (occludes_counted_triangle(t, r, stats)) return true;
           } else {
@@ -121,7 +129,7 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
           return true;
         }
       }
-      if constexpr (Stats::counting) stats.add(Counter::prim_triangle, uint32_t(std::popcount(missed)));
+      if constexpr (Stats::counting) count_misses(block, missed, stats);
     }
     return false;
   }

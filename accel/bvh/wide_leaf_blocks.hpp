@@ -47,7 +47,8 @@ inline constexpr uint32_t kLeafBlock = 4;
 struct alignas(16) TriangleBlock {
   float v[3][3][kLeafBlock];  // [vertex][axis][lane]
   Side side[kLeafBlock];
-  uint8_t triangle_mask;  // lanes holding a plain triangle (LeafTriangle::is_triangle)
+  uint8_t triangle_mask;  // lanes holding a copied triangle (LeafTriangle::is_triangle)
+  uint8_t polygon_mask;   // ... of which a one-triangle polygon (LeafTriangle::is_polygon)
   uint8_t front_only;     // lanes whose triangle is visible from the front only
   uint8_t back_only;
 
@@ -58,6 +59,7 @@ struct alignas(16) TriangleBlock {
     side[i] = t.side;
     const uint8_t bit = uint8_t(1u << i);
     if (t.is_triangle) triangle_mask |= bit;
+    if (t.is_polygon) polygon_mask |= bit;
     if (t.side == Side::front) front_only |= bit;
     if (t.side == Side::back) back_only |= bit;
   }
@@ -69,6 +71,7 @@ struct alignas(16) TriangleBlock {
     t.v2 = Vec3(v[2][0][i], v[2][1][i], v[2][2][i]);
     t.side = side[i];
     t.is_triangle = true;
+    t.is_polygon = polygon_mask >> i & 1;
     return t;
   }
 };
@@ -81,10 +84,10 @@ template <int W, class L>
 using LeafLanes =
     std::conditional_t<std::is_same_v<L, ScalarLanes<W>>, ScalarLanes<4>, DefaultLanes<4>>;
 
-// Whether any leaf reference is a plain triangle (what the blocks are for).
-inline bool has_plain_triangle(const PrimitiveSet& prims, const std::vector<uint32_t>& refs) {
+// Whether any leaf reference is a triangle the blocks can hold (what they are for).
+inline bool has_copyable_triangle(const PrimitiveSet& prims, const std::vector<uint32_t>& refs) {
   for (const uint32_t id : refs)
-    if (!LeafItems::is_triangle_of(id) && prims.type(id) == PrimType::triangle) return true;
+    if (copyable_triangle(prims, id)) return true;
   return false;
 }
 
@@ -192,6 +195,7 @@ struct LaneEdges {
 struct LaneTriangle {
   Vec3 v0, v1, v2;
   Side side;
+  bool is_polygon;
   TriangleEdges edges;
 };
 

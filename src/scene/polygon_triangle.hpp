@@ -80,12 +80,28 @@ inline bool intersect_polygon_triangle(const PrimitiveSet& prims, const PolygonT
 // Any hit on [r.tmin, r.tmax] of one triangle (a split polygon's, or a triangle copied into a
 // leaf: anything with v0, v1, v2 and side), counted as PrimitiveSet::occludes counts a
 // triangle. A split polygon occludes exactly when one of its triangles does.
+// The counters of a triangle tested from a copy: a copied polygon of one triangle (a leaf
+// triangle with is_polygon set) counts as the polygon, as PrimitiveSet counts it; a split
+// polygon's triangle (PolygonTriangle) or a plain triangle counts as a triangle.
+template <class Triangle>
+inline Counter prim_counter_of(const Triangle& t) {
+  if constexpr (requires { t.is_polygon; })
+    if (t.is_polygon) return Counter::prim_polygon;
+  return Counter::prim_triangle;
+}
+template <class Triangle>
+inline Counter hit_counter_of(const Triangle& t) {
+  if constexpr (requires { t.is_polygon; })
+    if (t.is_polygon) return Counter::hit_polygon;
+  return Counter::hit_triangle;
+}
+
 template <class Triangle, class Stats>
 inline bool occludes_counted_triangle(const Triangle& t, const PreparedRay& r, Stats& stats) {
-  if constexpr (Stats::counting) stats.add(Counter::prim_triangle);
+  if constexpr (Stats::counting) stats.add(prim_counter_of(t));
   TriangleHit th;
   if (!intersect_triangle(t, r, r.tmin, r.tmax, th)) return false;
-  if constexpr (Stats::counting) stats.add(Counter::hit_triangle);
+  if constexpr (Stats::counting) stats.add(hit_counter_of(t));
   return true;
 }
 

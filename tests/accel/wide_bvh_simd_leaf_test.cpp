@@ -48,6 +48,8 @@ std::vector<Scene> triangle_scenes() {
   out.push_back(generate("cube-mesh", {.size = 5}));
   out.push_back(generate("terrain", {.size = 3000, .seed = 4}));
   out.push_back(random_scene(41, 500));  // mixed: spheres, cones, polygons between triangles
+  // Polygons of one triangle (NFF's `p 3`), copied into the leaves but counted as polygons.
+  out.push_back(generate("tetra", {.size = 4, .primitive = "polygon"}));
   return out;
 }
 
@@ -64,7 +66,7 @@ TriangleBlock random_block(std::mt19937& rng) {
     if (rng() % 8 == 0) v[2] = v[1];                                 // degenerate
     if (rng() % 8 == 0) v[0].x = v[1].x = v[2].x = 0.0f;             // in the plane x = 0
     for (int k = 0; k < 3; ++k) prev[k] = v[k];
-    b.set_lane(lane, {v[0], v[1], v[2], Side(rng() % 3), true});
+    b.set_lane(lane, {v[0], v[1], v[2], Side(rng() % 3), true, lane == 3});
   }
   return b;
 }
@@ -121,6 +123,7 @@ Answers trace(const Strategy& s, const std::vector<Ray>& rays) {
   return a;
 }
 
+// Both copies (inline and simd) against the PrimitiveSet's own tests (by-id).
 TEST(WideBvhSimdLeaves, CountAndHitExactlyAsTheScalarLeafLoopOnEveryLaneSet) {
   uint32_t seed = 50;
   for (const Scene& scene : triangle_scenes()) {
@@ -132,25 +135,33 @@ TEST(WideBvhSimdLeaves, CountAndHitExactlyAsTheScalarLeafLoopOnEveryLaneSet) {
           // Split polygons put their triangles (tested through LeafItems) between the plain
           // triangles of a leaf.
           const char* polygons = leaf == 4 ? "triangles" : "large";
-          nlohmann::json p = {{"width", width}, {"leaf_size", leaf}, {"lanes", lanes},
-                              {"polygons", polygons}, {"leaf_triangles", "inline"}};
+          nlohmann::json p = {{"width", width},
+                              {"leaf_size", leaf},
+                              {"lanes", lanes},
+                              {"polygons", polygons},
+                              {"leaf_triangles", "by-id"}};
           const Answers ref = trace(*make_strategy("bvh", p, prims), rays);
-          ASSERT_GT(ref.closest[Counter::prim_triangle], 0u);
-          p["leaf_triangles"] = "simd";
-          const Answers got = trace(*make_strategy("bvh", p, prims), rays);
-          const std::string what = "scene " + std::to_string(seed) + " " + p.dump();
-          EXPECT_TRUE(got.closest == ref.closest) << what;
-          EXPECT_TRUE(got.any == ref.any) << what;
-          EXPECT_EQ(got.blocked, ref.blocked) << what;
-          for (std::size_t i = 0; i < rays.size(); ++i) {
-            ASSERT_EQ(got.hits[i].prim, ref.hits[i].prim) << what << " ray " << i;
-            ASSERT_EQ(std::bit_cast<uint32_t>(got.hits[i].t),
-                      std::bit_cast<uint32_t>(ref.hits[i].t)) << what << " ray " << i;
-            ASSERT_EQ(std::bit_cast<uint32_t>(got.hits[i].u),
-                      std::bit_cast<uint32_t>(ref.hits[i].u)) << what << " ray " << i;
-            ASSERT_EQ(std::bit_cast<uint32_t>(got.hits[i].v),
-                      std::bit_cast<uint32_t>(ref.hits[i].v)) << what << " ray " << i;
-            ASSERT_EQ(got.hits[i].sub, ref.hits[i].sub) << what << " ray " << i;
+          ASSERT_GT(ref.closest[Counter::prim_triangle] + ref.closest[Counter::prim_polygon], 0u);
+          for (const char* copy : {"inline", "simd"}) {
+            p["leaf_triangles"] = copy;
+            const Answers got = trace(*make_strategy("bvh", p, prims), rays);
+            const std::string what = "scene " + std::to_string(seed) + " " + p.dump();
+            EXPECT_TRUE(got.closest == ref.closest) << what;
+            EXPECT_TRUE(got.any == ref.any) << what;
+            EXPECT_EQ(got.blocked, ref.blocked) << what;
+            for (std::size_t i = 0; i < rays.size(); ++i) {
+              ASSERT_EQ(got.hits[i].prim, ref.hits[i].prim) << what << " ray " << i;
+              ASSERT_EQ(std::bit_cast<uint32_t>(got.hits[i].t),
+                        std::bit_cast<uint32_t>(ref.hits[i].t))
+                  << what << " ray " << i;
+              ASSERT_EQ(std::bit_cast<uint32_t>(got.hits[i].u),
+                        std::bit_cast<uint32_t>(ref.hits[i].u))
+                  << what << " ray " << i;
+              ASSERT_EQ(std::bit_cast<uint32_t>(got.hits[i].v),
+                        std::bit_cast<uint32_t>(ref.hits[i].v))
+                  << what << " ray " << i;
+              ASSERT_EQ(got.hits[i].sub, ref.hits[i].sub) << what << " ray " << i;
+            }
           }
         }
   }
