@@ -21,6 +21,8 @@ const std::vector<Config>& configs() {
       {"bvh", {{"builder", "lbvh"}}},
       {"bvh", {{"width", 4}}},
       {"bvh", {{"width", 8}, {"builder", "median"}}},
+      {"bvh", {{"width", 4}, {"leaf_triangles", "inline"}, {"polygons", "triangles"}}},
+      {"bvh", {{"width", 8}, {"leaf_triangles", "simd"}, {"leaf_size", 7}}},
       {"bvh-sphere", nlohmann::json::object()},
       {"grid", nlohmann::json::object()},
       {"grid", {{"assign", "bbox"}, {"mailbox", true}}},

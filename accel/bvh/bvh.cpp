@@ -181,10 +181,11 @@ StrategyEntry bvh_entry() {
                     "(sse: width 4; avx2, avx512: width 8); all count alike",
                     lanes});
   params.push_back({"leaf_triangles", "by-id",
-                    "width 4/8: triangles tested by id through the scene, from a leaf-ordered "
-                    "copy (inline: 40 more bytes per leaf reference), or from SIMD blocks of 4 "
-                    "that reject certain misses before the scalar test (simd: leaves padded to "
-                    "4, 44 bytes per slot); same tests and counts",
+                    "width 4/8: triangles (and one-triangle polygons) tested by id through the "
+                    "scene, from a leaf-ordered copy (inline: 40 more bytes per leaf reference), "
+                    "or from SIMD blocks of 4 that reject certain misses before the scalar test "
+                    "(simd: 40 bytes per slot, leaves packed so that few slots are padding); "
+                    "same tests and counts",
                     {"by-id", "inline", "simd"}});
   return {"bvh", "bounding-volume hierarchy of axis-aligned boxes (binary, or 4/8-wide)",
           params, make_box_bvh};
