@@ -35,7 +35,7 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
     if (source == LeafTriangleSource::simd_blocks) {
       // Without a copyable triangle the blocks would only cost a load per leaf: test by id.
       const bool any = has_copyable_triangle(prims, bvh_.prims);
-      if (any) blocks_ = block_leaves(prims, bvh_);
+      if (any) blocks_ = block_leaves(prims, items_, bvh_);
       info_["leaf_test"] = any ? V4::name : "none (no triangles)";
     }
     // The references (padded for blocks) and the triangle copy replace the plain references.
@@ -98,11 +98,12 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
       const TriangleBlock& block = blocks_[base / kLeafBlock];
       const uint32_t valid = ((1u << hi) - 1) & ~((1u << lo) - 1);
       const uint32_t tri = block.triangle_mask & valid;
+      const uint32_t filtered = (block.triangle_mask | block.split_mask) & valid;  // in the pass
       uint32_t missed = 0;
       LaneEdges edges;  // filled only when a triangle lane needs the scalar second half
-      if (tri) {
+      if (filtered) {
         const BlockEdges<V4> e(block, lr);
-        missed = e.certain_misses(block) & tri;
+        missed = e.certain_misses(block) & filtered;
         if (tri & ~missed) edges.store(e);
       }
       uint32_t todo = valid & ~missed;

@@ -20,6 +20,11 @@
 // loop are unchanged, and so is every count. The same holds on every lane set (LeafLanes),
 // since each performs the same IEEE operations.
 //
+// A split polygon's triangle (LeafItems, polygons=large|triangles: the gear faces) is in a lane
+// too, for the pass only: its test (intersect_polygon_triangle, occludes_counted_triangle) is
+// the same kernel, counted prim_triangle, so a certain miss is counted as that; a lane the pass
+// cannot reject runs the whole test by reference, with its polygon-boundary rule.
+//
 // Leaves are packed into the blocks in tree order: the strategy lays its leaf references out
 // again (bvh_.prims and the nodes' leaf offsets renumbered) so that a leaf of up to 4 items
 // never straddles two blocks (it moves on to the next block when the current one has too few
@@ -49,17 +54,28 @@ struct alignas(16) TriangleBlock {
   Side side[kLeafBlock];
   uint8_t triangle_mask;  // lanes holding a copied triangle (LeafTriangle::is_triangle)
   uint8_t polygon_mask;   // ... of which a one-triangle polygon (LeafTriangle::is_polygon)
+  uint8_t split_mask;     // lanes holding a split polygon's triangle: for the pass only
   uint8_t front_only;     // lanes whose triangle is visible from the front only
   uint8_t back_only;
 
   void set_lane(uint32_t i, const LeafTriangle& t) {
+    set_vertices(i, t);
+    const uint8_t bit = uint8_t(1u << i);
+    if (t.is_triangle) triangle_mask |= bit;
+    if (t.is_polygon) polygon_mask |= bit;
+  }
+  void set_split_lane(uint32_t i, const PolygonTriangle& t) {
+    set_vertices(i, t);
+    split_mask |= uint8_t(1u << i);
+  }
+
+  template <class Triangle>
+  void set_vertices(uint32_t i, const Triangle& t) {
     const Vec3* vs[3] = {&t.v0, &t.v1, &t.v2};
     for (int k = 0; k < 3; ++k)
       for (int a = 0; a < 3; ++a) v[k][a][i] = (*vs[k])[a];
     side[i] = t.side;
     const uint8_t bit = uint8_t(1u << i);
-    if (t.is_triangle) triangle_mask |= bit;
-    if (t.is_polygon) polygon_mask |= bit;
     if (t.side == Side::front) front_only |= bit;
     if (t.side == Side::back) back_only |= bit;
   }
@@ -87,14 +103,15 @@ using LeafLanes =
 // Whether any leaf reference is a triangle the blocks can hold (what they are for).
 inline bool has_copyable_triangle(const PrimitiveSet& prims, const std::vector<uint32_t>& refs) {
   for (const uint32_t id : refs)
-    if (copyable_triangle(prims, id)) return true;
+    if (LeafItems::is_triangle_of(id) || copyable_triangle(prims, id)) return true;
   return false;
 }
 
 // Renumbers `bvh` so that its leaves are packed as above (padding slots hold id 0 and are
 // never visited: leaf counts are unchanged), and returns the blocks.
 template <int W>
-std::vector<TriangleBlock> block_leaves(const PrimitiveSet& prims, WideBvh<W>& bvh) {
+std::vector<TriangleBlock> block_leaves(const PrimitiveSet& prims, const LeafItems& items,
+                                        WideBvh<W>& bvh) {
   std::vector<uint32_t> padded;
   padded.reserve(bvh.prims.size() + bvh.prims.size() / 4);
   auto relocate = [&](uint32_t first, uint32_t count) {
@@ -125,7 +142,12 @@ std::vector<TriangleBlock> block_leaves(const PrimitiveSet& prims, WideBvh<W>& b
   std::vector<TriangleBlock> blocks(padded.size() / kLeafBlock);
   for (std::size_t p = 0; p < padded.size(); ++p) {
     // A padding slot stays zero: never valid, it is never tested.
-    if (used[p]) blocks[p / kLeafBlock].set_lane(uint32_t(p % kLeafBlock), tris[p]);
+    if (!used[p]) continue;
+    const uint32_t lane = uint32_t(p % kLeafBlock);
+    if (LeafItems::is_triangle_of(padded[p]))
+      blocks[p / kLeafBlock].set_split_lane(lane, items.triangle_of(padded[p]));
+    else
+      blocks[p / kLeafBlock].set_lane(lane, tris[p]);
   }
   bvh.prims = std::move(padded);
   return blocks;
