@@ -9,6 +9,7 @@
 #include "bvh/wide_node_test.hpp"
 #include "parity.hpp"
 #include "registry.hpp"
+#include "same_answers.hpp"
 #include "scene/primitive_set.hpp"
 
 namespace cb::test {
@@ -83,20 +84,6 @@ TEST(WideNodeTest, EveryLaneSetMatchesTheScalarSlabTestBitForBit) {
 }
 
 
-struct Answers {
-  std::vector<Hit> hits;
-  std::vector<uint8_t> blocked;
-  Counters closest, any;
-};
-
-Answers trace(const Strategy& s, const std::vector<Ray>& rays) {
-  Answers a;
-  a.hits.resize(rays.size());
-  a.blocked.resize(rays.size());
-  s.intersect(std::span<const Ray>(rays), std::span<Hit>(a.hits), a.closest);
-  s.occluded(std::span<const Ray>(rays), std::span<uint8_t>(a.blocked), a.any);
-  return a;
-}
 
 TEST(WideBvhLanes, EveryLaneSetCountsAndHitsExactlyAsTheScalarOne) {
   for (uint32_t seed : {21u, 22u, 23u}) {
@@ -115,16 +102,7 @@ TEST(WideBvhLanes, EveryLaneSetCountsAndHitsExactlyAsTheScalarOne) {
         for (const std::string& lanes : lane_set_names(width)) {
           p["lanes"] = lanes;
           const Answers got = trace(*make_strategy("bvh", p, prims), rays);
-          const std::string what = "seed " + std::to_string(seed) + " " + p.dump();
-          EXPECT_TRUE(got.closest == ref.closest) << what;
-          EXPECT_TRUE(got.any == ref.any) << what;
-          EXPECT_EQ(got.blocked, ref.blocked) << what;
-          for (std::size_t i = 0; i < rays.size(); ++i) {
-            ASSERT_EQ(got.hits[i].prim, ref.hits[i].prim) << what << " ray " << i;
-            ASSERT_EQ(std::bit_cast<uint32_t>(got.hits[i].t),
-                      std::bit_cast<uint32_t>(ref.hits[i].t))
-                << what << " ray " << i;
-          }
+          expect_same_answers(got, ref, "seed " + std::to_string(seed) + " " + p.dump());
         }
       }
   }
@@ -142,15 +120,7 @@ TEST(WideBvhLeafTriangles, InlineTrianglesCountAndHitExactlyAsTrianglesById) {
       ASSERT_GT(ref.closest[Counter::prim_triangle], 0u);
       p["leaf_triangles"] = "inline";
       const Answers got = trace(*make_strategy("bvh", p, prims), rays);
-      EXPECT_TRUE(got.closest == ref.closest) << p.dump();
-      EXPECT_TRUE(got.any == ref.any) << p.dump();
-      EXPECT_EQ(got.blocked, ref.blocked);
-      for (std::size_t i = 0; i < rays.size(); ++i) {
-        ASSERT_EQ(got.hits[i].prim, ref.hits[i].prim) << p.dump() << " ray " << i;
-        ASSERT_EQ(std::bit_cast<uint32_t>(got.hits[i].t), std::bit_cast<uint32_t>(ref.hits[i].t));
-        ASSERT_EQ(got.hits[i].u, ref.hits[i].u);
-        ASSERT_EQ(got.hits[i].sub, ref.hits[i].sub);
-      }
+      expect_same_answers(got, ref, p.dump());
     }
   }
 }

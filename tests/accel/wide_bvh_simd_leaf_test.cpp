@@ -4,13 +4,13 @@
 // including rays through shared edges and vertices and axis-parallel rays.
 #include <gtest/gtest.h>
 
-#include <bit>
 #include <random>
 
 #include "bvh/wide_leaf_blocks.hpp"
 #include "gen/generators.hpp"
 #include "parity.hpp"
 #include "registry.hpp"
+#include "same_answers.hpp"
 #include "scene/primitive_set.hpp"
 #include "scene/ray_triangle.hpp"
 
@@ -108,20 +108,6 @@ TEST(WideBvhSimdLeaves, CertainMissesAreMissesOfTheScalarKernelOnEveryLaneSet) {
   EXPECT_GT(hits, 0u);
 }
 
-struct Answers {
-  std::vector<Hit> hits;
-  std::vector<uint8_t> blocked;
-  Counters closest, any;
-};
-
-Answers trace(const Strategy& s, const std::vector<Ray>& rays) {
-  Answers a;
-  a.hits.resize(rays.size());
-  a.blocked.resize(rays.size());
-  s.intersect(std::span<const Ray>(rays), std::span<Hit>(a.hits), a.closest);
-  s.occluded(std::span<const Ray>(rays), std::span<uint8_t>(a.blocked), a.any);
-  return a;
-}
 
 // Both copies (inline and simd) against the PrimitiveSet's own tests (by-id).
 TEST(WideBvhSimdLeaves, CountAndHitExactlyAsTheScalarLeafLoopOnEveryLaneSet) {
@@ -145,23 +131,7 @@ TEST(WideBvhSimdLeaves, CountAndHitExactlyAsTheScalarLeafLoopOnEveryLaneSet) {
           for (const char* copy : {"inline", "simd"}) {
             p["leaf_triangles"] = copy;
             const Answers got = trace(*make_strategy("bvh", p, prims), rays);
-            const std::string what = "scene " + std::to_string(seed) + " " + p.dump();
-            EXPECT_TRUE(got.closest == ref.closest) << what;
-            EXPECT_TRUE(got.any == ref.any) << what;
-            EXPECT_EQ(got.blocked, ref.blocked) << what;
-            for (std::size_t i = 0; i < rays.size(); ++i) {
-              ASSERT_EQ(got.hits[i].prim, ref.hits[i].prim) << what << " ray " << i;
-              ASSERT_EQ(std::bit_cast<uint32_t>(got.hits[i].t),
-                        std::bit_cast<uint32_t>(ref.hits[i].t))
-                  << what << " ray " << i;
-              ASSERT_EQ(std::bit_cast<uint32_t>(got.hits[i].u),
-                        std::bit_cast<uint32_t>(ref.hits[i].u))
-                  << what << " ray " << i;
-              ASSERT_EQ(std::bit_cast<uint32_t>(got.hits[i].v),
-                        std::bit_cast<uint32_t>(ref.hits[i].v))
-                  << what << " ray " << i;
-              ASSERT_EQ(got.hits[i].sub, ref.hits[i].sub) << what << " ray " << i;
-            }
+            expect_same_answers(got, ref, "scene " + std::to_string(seed) + " " + p.dump());
           }
         }
   }
