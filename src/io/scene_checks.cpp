@@ -11,6 +11,8 @@ namespace cb {
 namespace {
 bool in_range(float x) { return std::fabs(x) <= kMaxCoordinate; }
 bool in_range(Vec3 v) { return in_range(v.x) && in_range(v.y) && in_range(v.z); }
+// The checks return string literals, so the shared tail is joined to each at compile time.
+#define CB_BEYOND_RANGE " is beyond ±1e18 (the float kernels' range)"
 }  // namespace
 
 const char* polygon_problem(std::span<const Vec3> vertices) {
@@ -18,7 +20,7 @@ const char* polygon_problem(std::span<const Vec3> vertices) {
   for (const Vec3& v : vertices)
     if (!is_finite(v)) return "polygon vertex is not finite";
   for (const Vec3& v : vertices)
-    if (!in_range(v)) return "polygon vertex is beyond ±1e18 (the float kernels' range)";
+    if (!in_range(v)) return "polygon vertex" CB_BEYOND_RANGE;
   // The same area test PrimitiveSet's triangulation applies, so a polygon accepted here is
   // always triangulated later.
   const double len = glm::length(newell_normal(vertices));
@@ -29,7 +31,7 @@ const char* polygon_problem(std::span<const Vec3> vertices) {
 const char* sphere_problem(Vec3 center, float radius) {
   if (!is_finite(center) || !std::isfinite(radius)) return "sphere is not finite";
   if (!(radius > 0.0f)) return "sphere radius must not be zero";
-  if (!in_range(center) || !in_range(radius)) return "sphere is beyond ±1e18 (the float kernels' range)";
+  if (!in_range(center) || !in_range(radius)) return "sphere" CB_BEYOND_RANGE;
   return nullptr;
 }
 
@@ -39,7 +41,7 @@ const char* cone_problem(Vec3 base, float base_radius, Vec3 apex, float apex_rad
     return "cone is not finite";
   if (base_radius < 0.0f || apex_radius < 0.0f) return "cone radius is negative";
   if (!in_range(base) || !in_range(apex) || !in_range(base_radius) || !in_range(apex_radius))
-    return "cone is beyond ±1e18 (the float kernels' range)";
+    return "cone" CB_BEYOND_RANGE;
   if (base == apex) return "cone base and apex coincide";
   if (base_radius == 0.0f && apex_radius == 0.0f) return "cone has both radii zero";
   return nullptr;
@@ -49,7 +51,7 @@ const char* camera_problem(const Camera& c) {
   if (!is_finite(c.from) || !is_finite(c.at) || !is_finite(c.up) || !std::isfinite(c.fov_deg) ||
       !std::isfinite(c.hither) || !std::isfinite(c.aperture) || !std::isfinite(c.focal_distance))
     return "camera is not finite";
-  if (!in_range(c.from) || !in_range(c.at)) return "camera is beyond ±1e18 (the float kernels' range)";
+  if (!in_range(c.from) || !in_range(c.at)) return "camera" CB_BEYOND_RANGE;
   if (c.from == c.at) return "camera 'from' and 'at' coincide";
   const DVec3 d = DVec3(c.at) - DVec3(c.from);
   if (glm::length(glm::cross(d, DVec3(c.up))) == 0.0) return "camera 'up' is parallel to the view direction";
@@ -77,7 +79,7 @@ const char* material_problem(const Material& m) {
 
 const char* point_light_problem(const PointLight& l) {
   if (!is_finite(l.position)) return "light position is not finite";
-  if (!in_range(l.position)) return "light position is beyond ±1e18 (the float kernels' range)";
+  if (!in_range(l.position)) return "light position" CB_BEYOND_RANGE;
   if (!non_negative(l.color)) return "light colour must not be negative";
   if (!non_negative(l.attenuation)) return "light attenuation must not be negative";
   return nullptr;
@@ -89,7 +91,7 @@ const char* area_light_problem(const AreaLight& l) {
     return "area light is not finite";
   if (!in_range(l.position) || !in_range(l.position + l.u) || !in_range(l.position + l.v) ||
       !in_range(l.radius))
-    return "area light is beyond ±1e18 (the float kernels' range)";
+    return "area light" CB_BEYOND_RANGE;
   if (!non_negative(l.color)) return "area light colour must not be negative";
   if (l.samples < 1) return "area light needs at least 1 sample";
   switch (l.shape) {
