@@ -9,6 +9,7 @@
 #include "bvh/leaf_items.hpp"
 #include "bvh/wide_bvh.hpp"
 #include "bvh/wide_leaf_blocks.hpp"
+#include "bvh/wide_leaf_spheres.hpp"
 #include "bvh/wide_leaf_triangles.hpp"
 #include "bvh/wide_node_test.hpp"
 #include "strategy.hpp"
@@ -34,9 +35,9 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
     if (source == LeafTriangleSource::inline_copy) leaf_tris_ = leaf_triangles(prims, bvh_.prims);
     if (source == LeafTriangleSource::simd_blocks) {
       // Without a copyable triangle the blocks would only cost a load per leaf: test by id.
-      const bool any = has_copyable_triangle(prims, bvh_.prims);
+      const bool any = has_block_item(prims, bvh_.prims);
       if (any) blocks_ = block_leaves(prims, items_, bvh_);
-      info_["leaf_test"] = any ? V4::name : "none (no triangles)";
+      info_["leaf_test"] = any ? V4::name : "none (no triangles or spheres)";
     }
     // The references (padded for blocks) and the triangle copy replace the plain references.
     const std::size_t leaf_bytes = bvh_.prims.size() * sizeof(uint32_t) +
@@ -81,13 +82,15 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
   // The tests of the block's `lanes` the pass rejected, counted as the kernel counts a miss.
   template <class Stats>
   static void count_misses(const TriangleBlock& block, uint32_t lanes, Stats& stats) {
-    const uint32_t polygons = lanes & block.polygon_mask;
-    stats.add(Counter::prim_triangle, uint32_t(std::popcount(lanes & ~polygons)));
+    const uint32_t polygons = lanes & block.polygon_mask, spheres = lanes & block.sphere_mask;
+    stats.add(Counter::prim_triangle, uint32_t(std::popcount(lanes & ~polygons & ~spheres)));
     stats.add(Counter::prim_polygon, uint32_t(std::popcount(polygons)));
+    stats.add(Counter::prim_sphere, uint32_t(std::popcount(spheres)));
   }
 
   // The leaf from its blocks: the scalar loop below, item for item, except that the triangles
-  // the SIMD pass rejects are only counted (see bvh/wide_leaf_blocks.hpp for why that is exact).
+  // and spheres the SIMD passes reject are only counted (see bvh/wide_leaf_blocks.hpp for why
+  // that is exact).
   template <bool Any, class Stats>
   bool block_leaf(uint32_t first, uint32_t count, const PreparedRay& r, const LeafRay<V4>& lr,
                   Hit& best, Stats& stats, bool& found) const {
@@ -97,7 +100,7 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
       p += hi - lo;
       const TriangleBlock& block = blocks_[base / kLeafBlock];
       const uint32_t valid = ((1u << hi) - 1) & ~((1u << lo) - 1);
-      const uint32_t tri = block.triangle_mask & valid;
+      const uint32_t tri = block.triangle_mask & valid, sph = block.sphere_mask & valid;
       const uint32_t filtered = (block.triangle_mask | block.split_mask) & valid;  // in the pass
       uint32_t missed = 0;
       LaneEdges edges;  // filled only when a triangle lane needs the scalar second half
@@ -106,6 +109,7 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
         missed = e.certain_misses(block) & filtered;
         if (tri & ~missed) edges.store(e);
       }
+      if (sph) missed |= sphere_misses(block, lr) & sph;
       uint32_t todo = valid & ~missed;
       while (todo) {
         const uint32_t i = uint32_t(__builtin_ctz(todo));
@@ -125,6 +129,12 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
             if (occludes_counted_triangle(t, r, stats)) return true;
           } else {
             found |= intersect_leaf_triangle(t, ref, r, best, stats);
+          }
+        } else if (sph >> i & 1) {
+          if constexpr (Any) {
+            if (occludes_leaf_sphere(block, i, r, stats)) return true;
+          } else {
+            found |= intersect_leaf_sphere(block, i, ref, r, best, stats);
           }
         } else if (item<Any>(ref, r, best, stats, found)) {
           return true;

@@ -69,6 +69,15 @@ struct ScalarLanes {
     for (int i = 0; i < W; ++i) m |= uint32_t(a.f[i] < b.f[i] || a.f[i] > b.f[i]) << i;
     return m;
   }
+  // ... and for its sphere pass: the remaining IEEE operations of intersect_sphere's first half.
+  static V add(V a, V b) {
+    for (int i = 0; i < W; ++i) a.f[i] += b.f[i];
+    return a;
+  }
+  static V div(V a, V b) {
+    for (int i = 0; i < W; ++i) a.f[i] /= b.f[i];
+    return a;
+  }
   static uint32_t sign_mask(V a) {
     uint32_t m = 0;
     for (int i = 0; i < W; ++i) m |= (std::bit_cast<uint32_t>(a.f[i]) >> 31) << i;
@@ -93,6 +102,8 @@ struct X86Lanes {
   static void store(float* p, V v) { Ops::store(p, v); }
   static uint32_t ne_mask(V a, V b) { return Ops::ne_mask(a, b); }  // ordered: NaN gives 0
   static uint32_t sign_mask(V a) { return Ops::sign_mask(a); }
+  static V add(V a, V b) { return Ops::add(a, b); }
+  static V div(V a, V b) { return Ops::div(a, b); }
 };
 
 #if defined(__SSE4_1__)
@@ -104,6 +115,8 @@ struct Sse4Ops {
   static V load(const float* p) { return _mm_load_ps(p); }
   static V sub(V a, V b) { return _mm_sub_ps(a, b); }
   static V mul(V a, V b) { return _mm_mul_ps(a, b); }
+  static V add(V a, V b) { return _mm_add_ps(a, b); }
+  static V div(V a, V b) { return _mm_div_ps(a, b); }
   static V max(V a, V b) { return _mm_max_ps(a, b); }
   static V min(V a, V b) { return _mm_min_ps(a, b); }
   static uint32_t le_mask(V a, V b) { return uint32_t(_mm_movemask_ps(_mm_cmple_ps(a, b))); }
@@ -125,6 +138,8 @@ struct Avx2Ops {
   static V load(const float* p) { return _mm256_load_ps(p); }
   static V sub(V a, V b) { return _mm256_sub_ps(a, b); }
   static V mul(V a, V b) { return _mm256_mul_ps(a, b); }
+  static V add(V a, V b) { return _mm256_add_ps(a, b); }
+  static V div(V a, V b) { return _mm256_div_ps(a, b); }
   static V max(V a, V b) { return _mm256_max_ps(a, b); }
   static V min(V a, V b) { return _mm256_min_ps(a, b); }
   static uint32_t le_mask(V a, V b) {

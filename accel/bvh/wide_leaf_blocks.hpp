@@ -49,14 +49,25 @@ namespace cb {
 
 inline constexpr uint32_t kLeafBlock = 4;
 
+// Named for its first tenant; a lane holds a triangle or a sphere (centre, radius, side).
 struct alignas(16) TriangleBlock {
-  float v[3][3][kLeafBlock];  // [vertex][axis][lane]
+  float v[3][3][kLeafBlock];  // [vertex][axis][lane]; a sphere: v[0] its centre, v[1][0] radius
   Side side[kLeafBlock];
   uint8_t triangle_mask;  // lanes holding a copied triangle (LeafTriangle::is_triangle)
   uint8_t polygon_mask;   // ... of which a one-triangle polygon (LeafTriangle::is_polygon)
   uint8_t split_mask;     // lanes holding a split polygon's triangle: for the pass only
   uint8_t front_only;     // lanes whose triangle is visible from the front only
   uint8_t back_only;
+  uint8_t sphere_mask;    // lanes holding a sphere
+
+  void set_sphere_lane(uint32_t i, const PrimitiveSet::SphereData& s) {
+    for (int a = 0; a < 3; ++a) v[0][a][i] = s.center[a];
+    v[1][0][i] = s.radius;
+    side[i] = s.side;
+    sphere_mask |= uint8_t(1u << i);
+  }
+  Vec3 sphere_center(uint32_t i) const { return Vec3(v[0][0][i], v[0][1][i], v[0][2][i]); }
+  float sphere_radius(uint32_t i) const { return v[1][0][i]; }
 
   void set_lane(uint32_t i, const LeafTriangle& t) {
     set_vertices(i, t);
@@ -100,10 +111,16 @@ template <int W, class L>
 using LeafLanes =
     std::conditional_t<std::is_same_v<L, ScalarLanes<W>>, ScalarLanes<4>, DefaultLanes<4>>;
 
-// Whether any leaf reference is a triangle the blocks can hold (what they are for).
-inline bool has_copyable_triangle(const PrimitiveSet& prims, const std::vector<uint32_t>& refs) {
+// A plain sphere leaf reference (not a split polygon's triangle, whose top bit is no id).
+inline bool is_sphere_ref(const PrimitiveSet& prims, uint32_t ref) {
+  return !LeafItems::is_triangle_of(ref) && prims.type(ref) == PrimType::sphere;
+}
+
+// Whether any leaf reference is a triangle or sphere the blocks can hold (what they are for).
+inline bool has_block_item(const PrimitiveSet& prims, const std::vector<uint32_t>& refs) {
   for (const uint32_t id : refs)
-    if (LeafItems::is_triangle_of(id) || copyable_triangle(prims, id)) return true;
+    if (LeafItems::is_triangle_of(id) || copyable_triangle(prims, id) || is_sphere_ref(prims, id))
+      return true;
   return false;
 }
 
@@ -146,6 +163,8 @@ std::vector<TriangleBlock> block_leaves(const PrimitiveSet& prims, const LeafIte
     const uint32_t lane = uint32_t(p % kLeafBlock);
     if (LeafItems::is_triangle_of(padded[p]))
       blocks[p / kLeafBlock].set_split_lane(lane, items.triangle_of(padded[p]));
+    else if (is_sphere_ref(prims, padded[p]))
+      blocks[p / kLeafBlock].set_sphere_lane(lane, prims.sphere(padded[p]));
     else
       blocks[p / kLeafBlock].set_lane(lane, tris[p]);
   }
@@ -153,14 +172,20 @@ std::vector<TriangleBlock> block_leaves(const PrimitiveSet& prims, const LeafIte
   return blocks;
 }
 
-// The ray's constants of the pass, splatted once per ray rather than once per leaf.
+// The ray's constants of the pass, splatted once per ray rather than once per leaf: for the
+// triangles in the kernel's permuted axes, for the spheres in x, y, z, with intersect_sphere's
+// a = dot(dir, dir) (the same function of the same ray: the same value it computes).
 template <class V4>
 struct LeafRay {
   typename V4::V ox, oy, oz, sx, sy;
+  typename V4::V px, py, pz, dx, dy, dz, a;
   int kx, ky, kz;
   explicit LeafRay(const PreparedRay& r)
       : ox(V4::splat(r.org[r.kx])), oy(V4::splat(r.org[r.ky])), oz(V4::splat(r.org[r.kz])),
-        sx(V4::splat(r.sx)), sy(V4::splat(r.sy)), kx(r.kx), ky(r.ky), kz(r.kz) {}
+        sx(V4::splat(r.sx)), sy(V4::splat(r.sy)),
+        px(V4::splat(r.org.x)), py(V4::splat(r.org.y)), pz(V4::splat(r.org.z)),
+        dx(V4::splat(r.dir.x)), dy(V4::splat(r.dir.y)), dz(V4::splat(r.dir.z)),
+        a(V4::splat(glm::dot(r.dir, r.dir))), kx(r.kx), ky(r.ky), kz(r.kz) {}
 };
 
 // The kernel's first half (triangle_edges in scene/ray_triangle.hpp) for the 4 lanes of a block.
