@@ -1,7 +1,7 @@
 // The sphere lanes of the leaf blocks (bvh/wide_leaf_blocks.hpp): a SIMD pass of
-// intersect_sphere's first half (scene/ray_sphere.hpp) that rejects the lanes whose
-// discriminant says the ray's line misses the sphere, and the scalar closest-hit and occlusion
-// steps for the other lanes, from the block's copy of the sphere.
+// intersect_sphere's first half (sphere_disc in scene/ray_sphere.hpp) that rejects the lanes
+// whose discriminant says the ray's line misses the sphere, and the kernel's scalar second half
+// for the other lanes, from the pass's values, in the closest-hit and occlusion steps.
 #pragma once
 
 #include <cstdint>
@@ -12,37 +12,60 @@
 
 namespace cb {
 
-// The lanes whose sphere intersect_sphere rejects by !(disc >= 0), for any interval. The pass
-// performs the kernel's IEEE single operations in its order (glm::dot on a vec3 is
-// (x * x' + y * y') + z * z', glm's `s * v` is s * v[i], and -0 - x is -x exactly, zeros
-// included), so disc is the kernel's bit for bit, NaN where it is NaN.
+// sphere_disc for the 4 lanes of a block, with the kernel's IEEE single operations in its
+// order (glm::dot on a vec3 is (x * x' + y * y') + z * z', glm's `s * v` is s * v[i], and
+// -0 - x is -x exactly, zeros included), so every value is the kernel's bit for bit, NaN where
+// it is NaN.
 template <class V4>
-[[gnu::always_inline]] inline uint32_t sphere_misses(const TriangleBlock& b, const LeafRay<V4>& r) {
+struct BlockSpheres {
   using V = typename V4::V;
-  auto dot = [](V ax, V ay, V az, V bx, V by, V bz) {
-    return V4::add(V4::add(V4::mul(ax, bx), V4::mul(ay, by)), V4::mul(az, bz));
-  };
-  const V fx = V4::sub(r.px, V4::load(b.v[0][0]));  // f = r.org - center
-  const V fy = V4::sub(r.py, V4::load(b.v[0][1]));
-  const V fz = V4::sub(r.pz, V4::load(b.v[0][2]));
-  const V neg_b = V4::sub(V4::splat(-0.0f), dot(fx, fy, fz, r.dx, r.dy, r.dz));  // b
-  const V s = V4::div(neg_b, r.a);                                                // b / a
-  const V lx = V4::add(fx, V4::mul(s, r.dx));  // l = f + (b / a) * dir
-  const V ly = V4::add(fy, V4::mul(s, r.dy));
-  const V lz = V4::add(fz, V4::mul(s, r.dz));
-  const V radius = V4::load(b.v[1][0]);
-  const V disc = V4::sub(V4::mul(radius, radius), dot(lx, ly, lz, lx, ly, lz));
-  return ~V4::le_mask(V4::splat(0.0f), disc) & 0xfu;  // ordered <=: NaN is rejected too
-}
+  V fx, fy, fz, b, r2, disc;
 
-// PrimitiveSet::intersect for sphere `id`, from block lane i: the same test, counts and Hit.
+  [[gnu::always_inline]] BlockSpheres(const TriangleBlock& blk, const LeafRay<V4>& r) {
+    auto dot = [](V ax, V ay, V az, V bx, V by, V bz) {
+      return V4::add(V4::add(V4::mul(ax, bx), V4::mul(ay, by)), V4::mul(az, bz));
+    };
+    fx = V4::sub(r.px, V4::load(blk.v[0][0]));  // f = r.org - center
+    fy = V4::sub(r.py, V4::load(blk.v[0][1]));
+    fz = V4::sub(r.pz, V4::load(blk.v[0][2]));
+    b = V4::sub(V4::splat(-0.0f), dot(fx, fy, fz, r.dx, r.dy, r.dz));
+    const V s = V4::div(b, r.a);
+    const V lx = V4::add(fx, V4::mul(s, r.dx));  // l = f + (b / a) * dir
+    const V ly = V4::add(fy, V4::mul(s, r.dy));
+    const V lz = V4::add(fz, V4::mul(s, r.dz));
+    const V radius = V4::load(blk.v[1][0]);
+    r2 = V4::mul(radius, radius);
+    disc = V4::sub(r2, dot(lx, ly, lz, lx, ly, lz));
+  }
+
+  // The lanes intersect_sphere rejects by !(disc >= 0): for any interval and side.
+  [[gnu::always_inline]] uint32_t certain_misses() const {
+    return ~V4::le_mask(V4::splat(0.0f), disc) & 0xfu;  // ordered <=: NaN is rejected too
+  }
+};
+
+// The lanes' first halves as scalars, for the second half lane by lane.
+struct LaneSpheres {
+  alignas(16) float f[6][kLeafBlock];
+
+  template <class V4>
+  void store(const BlockSpheres<V4>& s) {
+    const typename V4::V* all[6] = {&s.fx, &s.fy, &s.fz, &s.b, &s.r2, &s.disc};
+    for (int k = 0; k < 6; ++k) V4::store(f[k], *all[k]);
+  }
+  // a: the ray's (LeafRay::a1), the same for every lane.
+  SphereDisc lane(uint32_t i, float a) const {
+    return {Vec3(f[0][i], f[1][i], f[2][i]), a, f[3][i], f[4][i], f[5][i]};
+  }
+};
+
+// PrimitiveSet::intersect for sphere `id` (its first half `s`): the same test, counts and Hit.
 template <class Stats>
-inline bool intersect_leaf_sphere(const TriangleBlock& b, uint32_t i, uint32_t id,
+inline bool intersect_leaf_sphere(const SphereDisc& s, Side side, uint32_t id,
                                   const PreparedRay& r, Hit& best, Stats& stats) {
   if constexpr (Stats::counting) stats.add(Counter::prim_sphere);
   Hit h;
-  if (!intersect_sphere(b.sphere_center(i), b.sphere_radius(i), b.side[i], r, r.tmin, best.t, h.t))
-    return false;
+  if (!intersect_sphere(s, side, r.tmin, best.t, h.t)) return false;
   if constexpr (Stats::counting) stats.add(Counter::hit_sphere);
   if (!closer(h.t, id, best)) return false;
   h.prim = id;
@@ -50,16 +73,21 @@ inline bool intersect_leaf_sphere(const TriangleBlock& b, uint32_t i, uint32_t i
   return true;
 }
 
-// PrimitiveSet::occludes for the sphere of block lane i.
+// PrimitiveSet::occludes for a sphere (its first half `s`).
 template <class Stats>
-inline bool occludes_leaf_sphere(const TriangleBlock& b, uint32_t i, const PreparedRay& r,
+inline bool occludes_leaf_sphere(const SphereDisc& s, Side side, const PreparedRay& r,
                                  Stats& stats) {
   if constexpr (Stats::counting) stats.add(Counter::prim_sphere);
   float t;
-  if (!intersect_sphere(b.sphere_center(i), b.sphere_radius(i), b.side[i], r, r.tmin, r.tmax, t))
-    return false;
+  if (!intersect_sphere(s, side, r.tmin, r.tmax, t)) return false;
   if constexpr (Stats::counting) stats.add(Counter::hit_sphere);
   return true;
+}
+
+// The block's sphere pass on its own, for tests.
+template <class V4>
+uint32_t sphere_misses(const TriangleBlock& b, const LeafRay<V4>& r) {
+  return BlockSpheres<V4>(b, r).certain_misses();
 }
 
 }  // namespace cb

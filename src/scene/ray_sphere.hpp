@@ -10,14 +10,30 @@
 
 namespace cb {
 
-inline bool intersect_sphere(const Vec3& center, float radius, Side side, const PreparedRay& r,
-                             float tmin, float tmax, float& t_out) {
-  const Vec3 f = r.org - center;
-  const float a = glm::dot(r.dir, r.dir);
-  const float b = -glm::dot(f, r.dir);
-  const Vec3 l = f + (b / a) * r.dir;
-  const float r2 = radius * radius;
-  const float disc = r2 - glm::dot(l, l);
+// The first half, up to the discriminant: all a SIMD pass needs to reject a sphere for any
+// interval (bvh/wide_leaf_spheres.hpp computes it for 4 spheres, with these very operations).
+struct SphereDisc {
+  Vec3 f;  // org - center
+  float a, b, r2, disc;
+};
+
+[[gnu::always_inline]] inline SphereDisc sphere_disc(const Vec3& center, float radius,
+                                                     const PreparedRay& r) {
+  SphereDisc s;
+  s.f = r.org - center;
+  s.a = glm::dot(r.dir, r.dir);
+  s.b = -glm::dot(s.f, r.dir);
+  const Vec3 l = s.f + (s.b / s.a) * r.dir;
+  s.r2 = radius * radius;
+  s.disc = s.r2 - glm::dot(l, l);
+  return s;
+}
+
+// The second half, from the first half's values.
+[[gnu::always_inline]] inline bool intersect_sphere(const SphereDisc& s, Side side, float tmin,
+                                                    float tmax, float& t_out) {
+  const float disc = s.disc, a = s.a, b = s.b, r2 = s.r2;
+  const Vec3& f = s.f;
   if (!(disc >= 0.0f)) return false;
   const float c = glm::dot(f, f) - r2;
   const float q = b + std::copysign(std::sqrt(a * disc), b);
@@ -39,6 +55,11 @@ inline bool intersect_sphere(const Vec3& center, float radius, Side side, const 
     return true;
   }
   return false;
+}
+
+inline bool intersect_sphere(const Vec3& center, float radius, Side side, const PreparedRay& r,
+                             float tmin, float tmax, float& t_out) {
+  return intersect_sphere(sphere_disc(center, radius, r), side, tmin, tmax, t_out);
 }
 
 }  // namespace cb
