@@ -1,5 +1,5 @@
-// leaf_triangles=simd: a leaf's triangles in structure-of-arrays blocks of 4, so that one SIMD
-// pass computes the first half of the watertight kernel (triangle_edges in
+// leaf_triangles=simd: a leaf's triangles (and spheres, below) in structure-of-arrays blocks of
+// 4, so that one SIMD pass computes the first half of the watertight kernel (triangle_edges in
 // scene/ray_triangle.hpp: sheared vertices and edge functions) for 4 triangles at once, and only
 // the triangles it cannot reject go on to the kernel's scalar second half.
 //
@@ -19,6 +19,16 @@
 // current best.t: the ties, the shrinking interval and the first occluder of the scalar leaf
 // loop are unchanged, and so is every count. The same holds on every lane set (LeafLanes),
 // since each performs the same IEEE operations.
+//
+// Spheres share the blocks (a lane holds a triangle or a sphere; bvh/wide_leaf_spheres.hpp):
+// their pass is intersect_sphere's first half (sphere_disc in scene/ray_sphere.hpp) with the
+// same IEEE operations in glm::dot's order, up to the discriminant, and it rejects a lane only
+// where !(disc >= 0), the kernel's first test. disc depends on the ray and the sphere alone (not
+// on the interval or the side), so a rejected sphere is a miss whatever best.t is by then; it
+// is counted as the kernel counts a miss (prim_sphere only). Every other sphere lane runs the
+// kernel's second half on the pass's values, in leaf order, as above. The ray's a = dot(dir,
+// dir) is computed once per ray (LeafRay): the same operations on the same ray, the same value.
+// Cones, and polygons of several triangles, keep their slots as ids and are tested by id.
 //
 // A split polygon's triangle (LeafItems, polygons=large|triangles: the gear faces) is in a lane
 // too, for the pass only: its test (intersect_polygon_triangle, occludes_counted_triangle) is
@@ -102,7 +112,8 @@ struct alignas(16) TriangleBlock {
     return t;
   }
 };
-// As many bytes per slot as a LeafTriangle (the layout info reports one figure for both).
+// As many bytes per slot as a LeafTriangle (the layout info reports one figure for both); the
+// sphere mask fits in the padding that alignment already added.
 static_assert(sizeof(TriangleBlock) == kLeafBlock * sizeof(LeafTriangle));
 
 // The 4-lane set of the leaf pass for a node-test lane set L: scalar with scalar nodes (so the
