@@ -111,7 +111,7 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
       }
       LaneSpheres spheres;  // filled only when a sphere lane needs the scalar second half
       if (sph) {
-        const BlockSpheres<V4> s(block, lr);
+        const BlockSpheres<V4> s(block, r, lr);
         const uint32_t sphere_missed = s.certain_misses() & sph;
         if (sph & ~sphere_missed) spheres.store(s);
         missed |= sphere_missed;
@@ -138,9 +138,9 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
           }
         } else if (sph >> i & 1) {
           if constexpr (Any) {
-            if (occludes_leaf_sphere(spheres.lane(i, lr.a1), block.side[i], r, stats)) return true;
+            if (occludes_leaf_sphere(spheres.lane(i, lr.a), block.side[i], r, stats)) return true;
           } else {
-            found |= intersect_leaf_sphere(spheres.lane(i, lr.a1), block.side[i], ref, r, best, stats);
+            found |= intersect_leaf_sphere(spheres.lane(i, lr.a), block.side[i], ref, r, best, stats);
           }
         } else if (item<Any>(ref, r, best, stats, found)) {
           return true;

@@ -183,22 +183,19 @@ std::vector<TriangleBlock> block_leaves(const PrimitiveSet& prims, const LeafIte
   return blocks;
 }
 
-// The ray's constants of the pass, splatted once per ray rather than once per leaf: for the
-// triangles in the kernel's permuted axes, for the spheres in x, y, z, with intersect_sphere's
-// a = dot(dir, dir) (the same function of the same ray: the same value it computes).
+// The ray's constants of the pass, splatted once per ray rather than once per leaf (for the
+// triangles; the sphere pass broadcasts org and dir from the ray as it needs them, so that
+// these few stay cheap to keep), and intersect_sphere's a = dot(dir, dir): the same
+// operations on the same ray, the same value every time.
 template <class V4>
 struct LeafRay {
   typename V4::V ox, oy, oz, sx, sy;
-  typename V4::V px, py, pz, dx, dy, dz, a;
-  float a1;  // a itself, for the kernel's second half
+  float a;
   int kx, ky, kz;
-  [[gnu::always_inline]] explicit LeafRay(const PreparedRay& r)
+  explicit LeafRay(const PreparedRay& r)
       : ox(V4::splat(r.org[r.kx])), oy(V4::splat(r.org[r.ky])), oz(V4::splat(r.org[r.kz])),
-        sx(V4::splat(r.sx)), sy(V4::splat(r.sy)),
-        px(V4::splat(r.org.x)), py(V4::splat(r.org.y)), pz(V4::splat(r.org.z)),
-        dx(V4::splat(r.dir.x)), dy(V4::splat(r.dir.y)), dz(V4::splat(r.dir.z)),
-        a(V4::splat(glm::dot(r.dir, r.dir))), a1(glm::dot(r.dir, r.dir)),
-        kx(r.kx), ky(r.ky), kz(r.kz) {}
+        sx(V4::splat(r.sx)), sy(V4::splat(r.sy)), a(glm::dot(r.dir, r.dir)), kx(r.kx), ky(r.ky),
+        kz(r.kz) {}
 };
 
 // The kernel's first half (triangle_edges in scene/ray_triangle.hpp) for the 4 lanes of a block.

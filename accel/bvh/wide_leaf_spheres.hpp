@@ -21,18 +21,20 @@ struct BlockSpheres {
   using V = typename V4::V;
   V fx, fy, fz, b, r2, disc;
 
-  [[gnu::always_inline]] BlockSpheres(const TriangleBlock& blk, const LeafRay<V4>& r) {
+  [[gnu::always_inline]] BlockSpheres(const TriangleBlock& blk, const PreparedRay& r,
+                                      const LeafRay<V4>& lr) {
     auto dot = [](V ax, V ay, V az, V bx, V by, V bz) {
       return V4::add(V4::add(V4::mul(ax, bx), V4::mul(ay, by)), V4::mul(az, bz));
     };
-    fx = V4::sub(r.px, V4::load(blk.v[0][0]));  // f = r.org - center
-    fy = V4::sub(r.py, V4::load(blk.v[0][1]));
-    fz = V4::sub(r.pz, V4::load(blk.v[0][2]));
-    b = V4::sub(V4::splat(-0.0f), dot(fx, fy, fz, r.dx, r.dy, r.dz));
-    const V s = V4::div(b, r.a);
-    const V lx = V4::add(fx, V4::mul(s, r.dx));  // l = f + (b / a) * dir
-    const V ly = V4::add(fy, V4::mul(s, r.dy));
-    const V lz = V4::add(fz, V4::mul(s, r.dz));
+    const V dx = V4::splat(r.dir.x), dy = V4::splat(r.dir.y), dz = V4::splat(r.dir.z);
+    fx = V4::sub(V4::splat(r.org.x), V4::load(blk.v[0][0]));  // f = r.org - center
+    fy = V4::sub(V4::splat(r.org.y), V4::load(blk.v[0][1]));
+    fz = V4::sub(V4::splat(r.org.z), V4::load(blk.v[0][2]));
+    b = V4::sub(V4::splat(-0.0f), dot(fx, fy, fz, dx, dy, dz));
+    const V s = V4::div(b, V4::splat(lr.a));
+    const V lx = V4::add(fx, V4::mul(s, dx));  // l = f + (b / a) * dir
+    const V ly = V4::add(fy, V4::mul(s, dy));
+    const V lz = V4::add(fz, V4::mul(s, dz));
     const V radius = V4::load(blk.v[1][0]);
     r2 = V4::mul(radius, radius);
     disc = V4::sub(r2, dot(lx, ly, lz, lx, ly, lz));
@@ -53,7 +55,7 @@ struct LaneSpheres {
     const typename V4::V* all[6] = {&s.fx, &s.fy, &s.fz, &s.b, &s.r2, &s.disc};
     for (int k = 0; k < 6; ++k) V4::store(f[k], *all[k]);
   }
-  // a: the ray's (LeafRay::a1), the same for every lane.
+  // a: the ray's (LeafRay::a), the same for every lane.
   SphereDisc lane(uint32_t i, float a) const {
     return {Vec3(f[0][i], f[1][i], f[2][i]), a, f[3][i], f[4][i], f[5][i]};
   }
@@ -86,8 +88,8 @@ inline bool occludes_leaf_sphere(const SphereDisc& s, Side side, const PreparedR
 
 // The block's sphere pass on its own, for tests.
 template <class V4>
-uint32_t sphere_misses(const TriangleBlock& b, const LeafRay<V4>& r) {
-  return BlockSpheres<V4>(b, r).certain_misses();
+uint32_t sphere_misses(const TriangleBlock& b, const PreparedRay& r) {
+  return BlockSpheres<V4>(b, r, LeafRay<V4>(r)).certain_misses();
 }
 
 }  // namespace cb

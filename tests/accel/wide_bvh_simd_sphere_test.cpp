@@ -81,9 +81,9 @@ TEST(WideBvhSimdSpheres, RejectedLanesAreExactlyTheKernelsNegativeDiscriminants)
       if (rng() % 6 == 0) ray.dir[a] = rng() % 2 ? 0.0f : -0.0f;
     if (ray.dir == Vec3(0.0f)) ray.dir.z = 1.0f;
     const PreparedRay r(ray);
-    const uint32_t scalar = sphere_misses(b, LeafRay<ScalarLanes<4>>(r));
+    const uint32_t scalar = sphere_misses<ScalarLanes<4>>(b, r);
 #if defined(__SSE4_1__)
-    ASSERT_EQ(sphere_misses(b, LeafRay<SseLanes>(r)), scalar) << "iteration " << iter;
+    ASSERT_EQ(sphere_misses<SseLanes>(b, r), scalar) << "iteration " << iter;
 #endif
     for (uint32_t lane = 0; lane < kLeafBlock; ++lane) {
       // On the whole line and from either side, a sphere whose discriminant is >= 0 is hit
@@ -120,9 +120,9 @@ TEST(WideBvhSimdSpheres, OverflowingLanesAgreeWithTheKernel) {
     ray.dir = std::pow(10.0f, e(rng) - 20.0f) * Vec3(u(rng), u(rng), u(rng));
     if (ray.dir == Vec3(0.0f)) ray.dir.x = 1.0f;
     const PreparedRay r(ray);
-    const uint32_t scalar = sphere_misses(b, LeafRay<ScalarLanes<4>>(r));
+    const uint32_t scalar = sphere_misses<ScalarLanes<4>>(b, r);
 #if defined(__SSE4_1__)
-    ASSERT_EQ(sphere_misses(b, LeafRay<SseLanes>(r)), scalar) << "iteration " << iter;
+    ASSERT_EQ(sphere_misses<SseLanes>(b, r), scalar) << "iteration " << iter;
 #endif
     for (uint32_t lane = 0; lane < kLeafBlock; ++lane) {
       if (!(scalar >> lane & 1)) continue;
