@@ -81,7 +81,7 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
   // The tests of the block's `lanes` the pass rejected, counted as the kernel counts a miss.
   template <class Stats>
   static void count_misses(const TriangleBlock& block, uint32_t lanes, Stats& stats) {
-    const uint32_t polygons = lanes & block.polygon_mask;
+    const uint32_t polygons = lanes & (block.polygon_mask | block.quad_mask);
     stats.add(Counter::prim_triangle, uint32_t(std::popcount(lanes & ~polygons)));
     stats.add(Counter::prim_polygon, uint32_t(std::popcount(polygons)));
   }
@@ -98,15 +98,18 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
       const TriangleBlock& block = blocks_[base / kLeafBlock];
       const uint32_t valid = ((1u << hi) - 1) & ~((1u << lo) - 1);
       const uint32_t tri = block.triangle_mask & valid;
-      const uint32_t filtered = (block.triangle_mask | block.split_mask) & valid;  // in the pass
-      uint32_t missed = 0;
+      const uint32_t filtered = block.pass_mask() & valid;
+      uint32_t missed = 0;  // item lanes
       LaneEdges edges;  // filled only when a triangle lane needs the scalar second half
       if (filtered) {
         const BlockEdges<V4> e(block, lr);
         missed = e.certain_misses(block) & filtered;
         if (tri & ~missed) edges.store(e);
+        // A quad is a miss when both its lanes are; it is then its first lane.
+        const uint32_t quads = block.quad_mask;
+        missed = (missed & ~(quads | quads << 1)) | (quads & missed & missed >> 1);
       }
-      uint32_t todo = valid & ~missed;
+      uint32_t todo = valid & block.item_mask & ~missed;
       while (todo) {
         const uint32_t i = uint32_t(__builtin_ctz(todo));
         todo &= todo - 1;

@@ -25,15 +25,25 @@
 // the same kernel, counted prim_triangle, so a certain miss is counted as that; a lane the pass
 // cannot reject runs the whole test by reference, with its polygon-boundary rule.
 //
+// A polygon of two triangles (a quad: the gear teeth's sides) takes two neighbouring lanes of
+// one block, its triangles in triangulation order. PrimitiveSet::test_polygon tests exactly
+// those two triangles with the same kernel, so when the pass rejects both the polygon is a
+// miss, counted as one prim_polygon; otherwise the polygon is tested whole by id (its tie rule
+// and counters unchanged). Its second lane is not an item of its own: `item_mask` has the
+// lanes where a leaf item starts.
+//
 // Leaves are packed into the blocks in tree order: the strategy lays its leaf references out
-// again (bvh_.prims and the nodes' leaf offsets renumbered) so that a leaf of up to 4 items
+// again (bvh_.prims and the nodes' leaf offsets renumbered) so that a leaf of up to 4 lanes
 // never straddles two blocks (it moves on to the next block when the current one has too few
-// lanes left) and a larger one starts on a block; the slot index is block * 4 + lane, so no
-// index table is needed, and the padding stays small.
+// lanes left) and a larger one starts on a block; within a leaf a quad that would straddle two
+// blocks is moved on by one padding lane. A node's leaf count becomes its number of lanes
+// (only the blocks' traversal reads it); the slot index is block * 4 + lane, so no index table
+// is needed, and the padding stays small.
 #pragma once
 
 #include <bit>
 #include <cstdint>
+#include <span>
 #include <type_traits>
 #include <vector>
 
@@ -55,6 +65,8 @@ struct alignas(16) TriangleBlock {
   uint8_t triangle_mask;  // lanes holding a copied triangle (LeafTriangle::is_triangle)
   uint8_t polygon_mask;   // ... of which a one-triangle polygon (LeafTriangle::is_polygon)
   uint8_t split_mask;     // lanes holding a split polygon's triangle: for the pass only
+  uint8_t quad_mask;      // first lanes of a two-triangle polygon (the next lane: its second)
+  uint8_t item_mask;      // lanes where a leaf item starts: not padding, not a quad's second
   uint8_t front_only;     // lanes whose triangle is visible from the front only
   uint8_t back_only;
 
@@ -67,6 +79,15 @@ struct alignas(16) TriangleBlock {
   void set_split_lane(uint32_t i, const PolygonTriangle& t) {
     set_vertices(i, t);
     split_mask |= uint8_t(1u << i);
+  }
+  void set_quad_lanes(uint32_t i, std::span<const PrimitiveSet::TriangleData> quad) {
+    set_vertices(i, quad[0]);
+    set_vertices(i + 1, quad[1]);
+    quad_mask |= uint8_t(1u << i);
+  }
+  // The lanes of the pass: every lane holding a triangle.
+  uint32_t pass_mask() const {
+    return uint32_t(triangle_mask | split_mask | quad_mask) | uint32_t(quad_mask) << 1;
   }
 
   template <class Triangle>
@@ -100,54 +121,72 @@ template <int W, class L>
 using LeafLanes =
     std::conditional_t<std::is_same_v<L, ScalarLanes<W>>, ScalarLanes<4>, DefaultLanes<4>>;
 
+// Whether leaf item `id` is a polygon of two triangles, which takes two lanes of a block.
+inline bool is_block_quad(const PrimitiveSet& prims, uint32_t id) {
+  return !LeafItems::is_triangle_of(id) && prims.type(id) == PrimType::polygon &&
+         prims.polygon_triangles(id).size() == 2;
+}
+
 // Whether any leaf reference is a triangle the blocks can hold (what they are for).
 inline bool has_copyable_triangle(const PrimitiveSet& prims, const std::vector<uint32_t>& refs) {
   for (const uint32_t id : refs)
-    if (LeafItems::is_triangle_of(id) || copyable_triangle(prims, id)) return true;
+    if (LeafItems::is_triangle_of(id) || copyable_triangle(prims, id) || is_block_quad(prims, id))
+      return true;
   return false;
 }
 
-// Renumbers `bvh` so that its leaves are packed as above (padding slots hold id 0 and are
-// never visited: leaf counts are unchanged), and returns the blocks.
+// Renumbers `bvh` so that its leaves are packed as above, leaf counts in lanes (padding lanes
+// and a quad's second lane hold 0 or the quad's id and are never visited as items), and
+// returns the blocks.
 template <int W>
 std::vector<TriangleBlock> block_leaves(const PrimitiveSet& prims, const LeafItems& items,
                                         WideBvh<W>& bvh) {
+  enum class Slot : uint8_t { padding, item, quad_second };
   std::vector<uint32_t> padded;
+  std::vector<Slot> slot;
   padded.reserve(bvh.prims.size() + bvh.prims.size() / 4);
-  auto relocate = [&](uint32_t first, uint32_t count) {
+  auto pad_to_block = [&] {
+    while (padded.size() % kLeafBlock != 0) padded.push_back(0u), slot.push_back(Slot::padding);
+  };
+  // Moves a leaf to the end of `padded`; `count` becomes its number of lanes.
+  auto relocate = [&](uint32_t& first, uint32_t& count) {
+    const auto refs = std::span(bvh.prims).subspan(first, count);
+    std::size_t lanes = 0;
+    for (const uint32_t id : refs) lanes += is_block_quad(prims, id) ? 2 : 1;
     const std::size_t lane = padded.size() % kLeafBlock;
-    if (lane != 0 && (count > kLeafBlock || lane + count > kLeafBlock))
-      padded.resize(padded.size() + kLeafBlock - lane, 0u);
-    const uint32_t at = uint32_t(padded.size());
-    padded.insert(padded.end(), bvh.prims.begin() + first, bvh.prims.begin() + first + count);
-    return at;
+    if (lane != 0 && (lanes > kLeafBlock || lane + lanes > kLeafBlock)) pad_to_block();
+    const std::size_t at = padded.size();
+    for (const uint32_t id : refs) {
+      const bool quad = is_block_quad(prims, id);
+      if (quad && padded.size() % kLeafBlock == kLeafBlock - 1) pad_to_block();
+      padded.push_back(id), slot.push_back(Slot::item);
+      if (quad) padded.push_back(id), slot.push_back(Slot::quad_second);
+    }
+    first = uint32_t(at);
+    count = uint32_t(padded.size() - at);
   };
   if (bvh.root_is_leaf) {
-    bvh.root_first = relocate(bvh.root_first, bvh.root_count);
+    relocate(bvh.root_first, bvh.root_count);
   } else {
     for (WideNode<W>& n : bvh.nodes)
       for (int i = 0; i < W; ++i)
-        if (n.count[i] > 0) n.child[i] = relocate(n.child[i], n.count[i]);
+        if (n.count[i] > 0) relocate(n.child[i], n.count[i]);
   }
-  padded.resize((padded.size() + kLeafBlock - 1) / kLeafBlock * kLeafBlock, 0u);
-  std::vector<bool> used(padded.size(), false);
-  if (bvh.root_is_leaf) {
-    for (uint32_t i = 0; i < bvh.root_count; ++i) used[bvh.root_first + i] = true;
-  } else {
-    for (const WideNode<W>& n : bvh.nodes)
-      for (int i = 0; i < W; ++i)
-        for (uint32_t k = 0; k < n.count[i]; ++k) used[n.child[i] + k] = true;
-  }
+  pad_to_block();
   const std::vector<LeafTriangle> tris = leaf_triangles(prims, padded);
   std::vector<TriangleBlock> blocks(padded.size() / kLeafBlock);
   for (std::size_t p = 0; p < padded.size(); ++p) {
-    // A padding slot stays zero: never valid, it is never tested.
-    if (!used[p]) continue;
-    const uint32_t lane = uint32_t(p % kLeafBlock);
-    if (LeafItems::is_triangle_of(padded[p]))
-      blocks[p / kLeafBlock].set_split_lane(lane, items.triangle_of(padded[p]));
+    // A padding lane stays zero: never valid, it is never tested.
+    if (slot[p] != Slot::item) continue;
+    TriangleBlock& b = blocks[p / kLeafBlock];
+    const uint32_t lane = uint32_t(p % kLeafBlock), id = padded[p];
+    b.item_mask |= uint8_t(1u << lane);
+    if (LeafItems::is_triangle_of(id))
+      b.set_split_lane(lane, items.triangle_of(id));
+    else if (is_block_quad(prims, id))
+      b.set_quad_lanes(lane, prims.polygon_triangles(id));
     else
-      blocks[p / kLeafBlock].set_lane(lane, tris[p]);
+      b.set_lane(lane, tris[p]);
   }
   bvh.prims = std::move(padded);
   return blocks;

@@ -7,7 +7,7 @@
 //       --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // Configurations: bvh width 2/4/8 (sah-binned), width 8 with each node-test lane set this
 // build has (avx512, avx2, scalar: the ISA's share of the speed), widths 4 and 8 with
-// leaf-ordered triangles (leaf_triangles=inline), polygons built whole, split when large or
+// leaf-ordered triangles (leaf_triangles=inline), width 8 with SIMD leaf blocks (simd), polygons built whole, split when large or
 // split into triangles at every width (polygons=whole|large|triangles), width 8 built with
 // spatial splits (bvh-w8-sbvh), and embree at its default (medium) and high (spatial splits)
 // quality. Times and Mrays/s are per CPU
@@ -92,6 +92,7 @@ int register_all() {
       add("bvh-w8-scalar", "bvh", {{"width", 8}, {"lanes", "scalar"}});
       add("bvh-w8-inline", "bvh", {{"width", 8}, {"leaf_triangles", "inline"}});
       add("bvh-w4-inline", "bvh", {{"width", 4}, {"leaf_triangles", "inline"}});
+      add("bvh-w8-simd", "bvh", {{"width", 8}, {"leaf_triangles", "simd"}});
       add("bvh-w8-sbvh", "bvh", {{"width", 8}, {"builder", "sbvh"}});
       // What the builder indexes of a polygon (the `polygons` parameter).
       add("bvh-w8-whole", "bvh", {{"width", 8}, {"polygons", "whole"}});

@@ -23,11 +23,22 @@ std::vector<Ray> edge_and_vertex_rays(const Scene& scene, uint32_t seed, uint32_
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> u(-3.0f, 3.0f);
   std::vector<Ray> out = random_rays(scene, seed, n / 2);
-  for (uint32_t i = 0; out.size() < n && !scene.triangles.empty(); ++i) {
-    const Triangle& t = scene.triangles[rng() % scene.triangles.size()];
-    const int k = int(rng() % 3);
-    Vec3 target = t.v[k];
-    if (rng() % 2) target = 0.5f * (t.v[k] + t.v[(k + 1) % 3]);
+  // A random triangle's or polygon's vertex ring.
+  const std::size_t faces = scene.triangles.size() + scene.polygons.size();
+  auto face = [&](std::size_t f) {
+    if (f < scene.triangles.size()) {
+      const Triangle& t = scene.triangles[f];
+      return std::vector<Vec3>{t.v[0], t.v[1], t.v[2]};
+    }
+    const Polygon& p = scene.polygons[f - scene.triangles.size()];
+    const auto first = scene.polygon_vertices.begin() + p.first_vertex;
+    return std::vector<Vec3>(first, first + p.vertex_count);
+  };
+  for (uint32_t i = 0; out.size() < n && faces > 0; ++i) {
+    const std::vector<Vec3> v = face(rng() % faces);
+    const std::size_t k = rng() % v.size();
+    Vec3 target = v[k];
+    if (rng() % 2) target = 0.5f * (v[k] + v[(k + 1) % v.size()]);
     Ray r;
     r.org = Vec3(u(rng), u(rng), u(rng));
     if (rng() % 4 == 0) {  // axis-parallel: the origin moved off the target along one axis
@@ -42,6 +53,24 @@ std::vector<Ray> edge_and_vertex_rays(const Scene& scene, uint32_t seed, uint32_
   return out;
 }
 
+// Polygons of two triangles (quads, which take two lanes of a block) in an n x n grid over a
+// corrugated surface: each quad planar, sharing its edges with its neighbours, the rows facing
+// alternately front, back and both ways.
+Scene quad_grid(int n) {
+  Scene s;
+  s.name = "quad-grid";
+  s.add_material(Material{});
+  auto z = [](int i) { return 0.3f * float((i * 7) % 5) - 0.6f; };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const float x0 = -1.0f + 2.0f * float(i) / float(n), x1 = -1.0f + 2.0f * float(i + 1) / float(n);
+      const float y0 = -1.0f + 2.0f * float(j) / float(n), y1 = -1.0f + 2.0f * float(j + 1) / float(n);
+      const Vec3 v[4] = {{x0, y0, z(i)}, {x1, y0, z(i + 1)}, {x1, y1, z(i + 1)}, {x0, y1, z(i)}};
+      s.add_polygon(v, 4, 0, Side(j % 3));
+    }
+  return s;
+}
+
 std::vector<Scene> triangle_scenes() {
   std::vector<Scene> out;
   out.push_back(generate("icosphere", {.size = 3}));
@@ -50,6 +79,9 @@ std::vector<Scene> triangle_scenes() {
   out.push_back(random_scene(41, 500));  // mixed: spheres, cones, polygons between triangles
   // Polygons of one triangle (NFF's `p 3`), copied into the leaves but counted as polygons.
   out.push_back(generate("tetra", {.size = 4, .primitive = "polygon"}));
+  out.push_back(quad_grid(24));
+  // Five quads (floor and walls) beside an icosphere's triangles.
+  out.push_back(generate("stadium", {.size = 1, .primitive = "triangle"}));
   return out;
 }
 
