@@ -102,8 +102,9 @@ struct SpatialBins {
 template <uint32_t Cap>
 class SpatialSplitBuilder {
  public:
-  SpatialSplitBuilder(const PrimitiveSet& set, std::vector<BuildPrim> prims, const BuildSettings& s)
-      : set_(set), prims_(std::move(prims)), s_(s), nb_(s.bins) {}
+  SpatialSplitBuilder(const PrimitiveSet& set, const std::vector<BuildItem>& items,
+                      std::vector<BuildPrim> prims, const BuildSettings& s)
+      : set_(set), items_(items), prims_(std::move(prims)), s_(s), nb_(s.bins) {}
 
   BuildTree run() {
     const uint32_t n = uint32_t(prims_.size());
@@ -326,7 +327,7 @@ class SpatialSplitBuilder {
                 continue;
               }
               for (uint32_t k = first; k <= last; ++k) piece[k] = Box3{};
-              sbvh::chop(set_, prims_[r.pos & kPosMask].id, r.box, axis, slabs, first, last, piece.data());
+              sbvh::chop(set_, items_, prims_[r.pos & kPosMask].id, r.box, axis, slabs, first, last, piece.data());
               for (uint32_t k = first; k <= last; ++k) acc.box[k].extend(piece[k]);
             }
           },
@@ -368,7 +369,7 @@ class SpatialSplitBuilder {
   // Boxes of reference r's parts either side of a plane.
   std::pair<Box3, Box3> cut(const Ref& r, int axis, float plane) const {
     Box3 part[2];
-    sbvh::chop(set_, prims_[r.pos].id, r.box, axis, sbvh::PlaneSlabs{plane}, 0, 1, part);
+    sbvh::chop(set_, items_, prims_[r.pos].id, r.box, axis, sbvh::PlaneSlabs{plane}, 0, 1, part);
     return {part[0], part[1]};
   }
 
@@ -423,6 +424,7 @@ class SpatialSplitBuilder {
   }
 
   const PrimitiveSet& set_;
+  const std::vector<BuildItem>& items_;  // what each build item stands for (empty: primitive i)
   const std::vector<BuildPrim> prims_;
   const BuildSettings& s_;
   const uint32_t nb_;
@@ -434,11 +436,13 @@ class SpatialSplitBuilder {
 
 }  // namespace
 
-BuildTree build_sbvh(const PrimitiveSet& set, std::vector<BuildPrim> prims, const BuildSettings& s) {
-  if (s.bins <= 16) return SpatialSplitBuilder<16>(set, std::move(prims), s).run();
-  if (s.bins <= 32) return SpatialSplitBuilder<32>(set, std::move(prims), s).run();
-  if (s.bins <= 64) return SpatialSplitBuilder<64>(set, std::move(prims), s).run();
-  return SpatialSplitBuilder<256>(set, std::move(prims), s).run();  // the registry's upper bound
+BuildTree build_sbvh(const PrimitiveSet& set, const std::vector<BuildItem>& items,
+                     std::vector<BuildPrim> prims, const BuildSettings& s) {
+  if (s.bins <= 16) return SpatialSplitBuilder<16>(set, items, std::move(prims), s).run();
+  if (s.bins <= 32) return SpatialSplitBuilder<32>(set, items, std::move(prims), s).run();
+  if (s.bins <= 64) return SpatialSplitBuilder<64>(set, items, std::move(prims), s).run();
+  // the registry's upper bound
+  return SpatialSplitBuilder<256>(set, items, std::move(prims), s).run();
 }
 
 }  // namespace cb

@@ -14,10 +14,7 @@ std::vector<BuildPrim> build_prims(const PrimitiveSet& prims) {
 }
 
 BuildTree build_tree(const PrimitiveSet& prims, const BuildSettings& s) {
-  // The spatial-split builder clips primitives through the PrimitiveSet by id, so it cannot
-  // take a polygon's triangles as items: it builds over whole polygons.
-  const bool split = s.builder != "sbvh";
-  BuildInput in = build_input(prims, split ? s.split_polygons_over : kNeverSplit);
+  BuildInput in = build_input(prims, s.split_polygons_over);
   std::vector<BuildPrim>& input = in.prims;
   BuildTree t;
   if (input.empty()) {
@@ -29,7 +26,7 @@ BuildTree build_tree(const PrimitiveSet& prims, const BuildSettings& s) {
   else if (s.builder == "sah-sweep") t = build_sah_sweep(input, s);
   else if (s.builder == "goldsmith-salmon") t = build_goldsmith_salmon(input, s);
   else if (s.builder == "lbvh") t = build_lbvh(input, s);
-  else if (s.builder == "sbvh") t = build_sbvh(prims, input, s);
+  else if (s.builder == "sbvh") t = build_sbvh(prims, in.items, input, s);
   else throw UsageError("unknown BVH builder '" + s.builder + "'");
   bound_depth(t, input, s);
   t.items = std::move(in.items);

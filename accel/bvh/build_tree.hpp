@@ -46,7 +46,7 @@ struct BuildSettings {
   float split_alpha = 1e-5f;       // sbvh: try spatial splits above this overlap / root area
   float max_duplication = 2.0f;    // sbvh: at most this many references per primitive in all
   // Polygons of more triangles than this are built as their triangles (0: all; UINT32_MAX:
-  // none). sbvh clips whole primitives by id and always sees polygons whole.
+  // none).
   uint32_t split_polygons_over = UINT32_MAX;
 };
 
@@ -65,7 +65,10 @@ BuildTree build_goldsmith_salmon(std::vector<BuildPrim> prims, const BuildSettin
 BuildTree build_lbvh(std::vector<BuildPrim> prims, const BuildSettings& s);
 // The spatial-split builder clips primitives, so it needs their geometry; its leaves may refer
 // to one primitive more than once across leaves.
-BuildTree build_sbvh(const PrimitiveSet& set, std::vector<BuildPrim> prims, const BuildSettings& s);
+// `items`: what each build item stands for (BuildInput::items), so that a split polygon's
+// triangle is clipped as that triangle.
+BuildTree build_sbvh(const PrimitiveSet& set, const std::vector<BuildItem>& items,
+                     std::vector<BuildPrim> prims, const BuildSettings& s);
 
 // Dispatch on s.builder over the items of build_input(prims, s.split_polygons_over); throws
 // UsageError for an unknown builder.

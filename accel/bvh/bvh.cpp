@@ -31,7 +31,7 @@ std::vector<ParamSpec> builder_params() {
        "(triangles; large: only polygons of more than 8 triangles, such as the 144-gon gear "
        "faces). Same hit by construction; a split polygon's tests count as "
        "prim_triangle/hit_triangle, one per triangle tested, plus one prim_polygon when a hit "
-       "on a shared edge is settled. sbvh always sees polygons whole",
+       "on a shared edge is settled",
        {"whole", "triangles", "large"}},
   };
 }

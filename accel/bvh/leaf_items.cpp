@@ -5,8 +5,8 @@ namespace cb {
 LeafItems::LeafItems(const PrimitiveSet& prims, const std::vector<BuildItem>& items,
                      std::vector<uint32_t>& refs) {
   if (items.empty()) return;  // item numbers are primitive ids already
-  // A triangle referred to by several leaves (never so far: only sbvh duplicates, and it sees
-  // polygons whole) gets one copy.
+  // A triangle referred to by several leaves (sbvh's spatial splits duplicate references) gets
+  // one copy.
   constexpr uint32_t kUnset = UINT32_MAX;
   std::vector<uint32_t> copy_of(items.size(), kUnset);
   for (uint32_t& ref : refs) {

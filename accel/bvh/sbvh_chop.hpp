@@ -14,6 +14,9 @@
 #include <cstdint>
 #include <utility>
 
+#include <vector>
+
+#include "bvh/build_tree.hpp"
 #include "core/bounds.hpp"
 #include "scene/primitive_set.hpp"
 
@@ -88,12 +91,21 @@ void chop_triangle(const Vec3* v, int axis, const Slabs& s, uint32_t first, uint
   }
 }
 
-// part[k], k in [first, last]: the box of primitive `id`'s part in slab k within `box` (the
-// reference's box). Triangles and polygons (by their triangles) are clipped; spheres and
-// cones by their box. part[first..last] must be empty on entry.
+// part[k], k in [first, last]: the box of build item `item`'s part in slab k within `box` (the
+// reference's box). Triangles, polygons (by their triangles) and a split polygon's triangle
+// (`items`: what each item stands for, bvh/build_items.hpp; empty: item i is primitive i) are
+// clipped; spheres and cones by their box. part[first..last] must be empty on entry.
 template <class Slabs>
-void chop(const PrimitiveSet& set, uint32_t id, const Box3& box, int axis, const Slabs& s,
-          uint32_t first, uint32_t last, Box3* part) {
+void chop(const PrimitiveSet& set, const std::vector<BuildItem>& items, uint32_t item,
+          const Box3& box, int axis, const Slabs& s, uint32_t first, uint32_t last, Box3* part) {
+  const uint32_t id = items.empty() ? item : items[item].prim;
+  if (!items.empty() && items[item].part != BuildItem::kWhole) {
+    const auto& t = set.polygon_triangles(id)[items[item].part];
+    const Vec3 v[3] = {t.v0, t.v1, t.v2};
+    chop_triangle(v, axis, s, first, last, part);
+    for (uint32_t k = first; k <= last; ++k) part[k] = intersect(part[k], box);
+    return;
+  }
   switch (set.type(id)) {
     case PrimType::triangle: {
       const auto& t = set.triangle(id);

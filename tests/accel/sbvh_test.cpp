@@ -6,6 +6,7 @@
 #include "bvh/build_tree.hpp"
 #include "bvh/flat_bvh.hpp"
 #include "gen/generators.hpp"
+#include "parity.hpp"
 #include "same_tree.hpp"
 #include "scene/primitive_set.hpp"
 
@@ -71,6 +72,48 @@ TEST(Sbvh, SahCostIsNeverAboveBinnedSah) {
       EXPECT_LT(sbvh, 0.98 * binned) << name;
     }
   }
+}
+
+// Two gear faces as in SPD's gears: concave 144-gons (72 teeth), whose ear-clipped
+// triangulation is a fan of long slivers across the face, one face above the other.
+Scene gear_faces() {
+  Scene scene;
+  scene.add_material(Material{});
+  for (int face = 0; face < 2; ++face) {
+    Vec3 v[144];
+    for (int k = 0; k < 144; ++k) {
+      const float angle = 2.0f * kPi * float(k / 2) / 72.0f + (k % 2 ? 0.04f : 0.0f);
+      const float radius = (k / 2) % 2 ? 1.0f : 0.9f;
+      v[k] = Vec3(radius * std::cos(angle), radius * std::sin(angle), 0.3f * float(face));
+    }
+    scene.add_polygon(v, 144, 0, Side::both);
+  }
+  return scene;
+}
+
+// sbvh clips a split polygon's triangles one by one (polygons=large): on the slivers of a
+// gear face that is what spatial splits are for, so it must beat binned SAH over the same
+// triangles, with triangles referred to from several leaves.
+TEST(Sbvh, ClipsTheTrianglesOfSplitPolygons) {
+  const Scene scene = gear_faces();
+  const PrimitiveSet prims(scene);
+  BuildSettings s;
+  s.split_polygons_over = kPolygonBvhMinTriangles;
+  s.builder = "sah-binned";
+  const double binned = sah_cost(build_tree(prims, s), s.traversal_cost, s.intersection_cost);
+  s.builder = "sbvh";
+  const BuildTree tree = build_tree(prims, s);
+  const double sbvh = sah_cost(tree, s.traversal_cost, s.intersection_cost);
+  std::printf("gear faces: sah-binned %.3f sbvh %.3f\n", binned, sbvh);
+  EXPECT_EQ(tree.items.size(), prims.polygon_triangles(0).size() + prims.polygon_triangles(1).size());
+  EXPECT_GT(tree.prim_order.size(), tree.items.size());  // triangles in several leaves
+  EXPECT_LT(sbvh, 0.8 * binned);
+  // And the duplicated, clipped triangles answer as brute force, from every leaf layout.
+  const std::vector<Ray> rays = test::random_rays(scene, 3, 4000);
+  for (const char* leaf_triangles : {"by-id", "inline", "simd"})
+    CB_EXPECT_PARITY(scene, rays, "bvh",
+                     nlohmann::json({{"builder", "sbvh"}, {"width", 8},
+                                     {"leaf_triangles", leaf_triangles}}));
 }
 
 using test::built_with;

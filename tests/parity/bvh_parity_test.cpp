@@ -34,7 +34,7 @@ std::vector<Config> configs() {
     for (int width : {4, 8})
       for (int leaf : {1, 8})
         out.push_back({"bvh", {{"leaf_size", leaf}, {"width", width}, {"leaf_triangles", leaf_tris}}});
-  // Polygons split into their triangles as build items (sbvh falls back to whole polygons).
+  // Polygons split into their triangles as build items (sbvh clips each triangle on its own).
   for (const char* polygons : {"triangles", "large"})
     for (const char* b : kBuilders)
       for (int leaf : {1, 4}) {
