@@ -82,7 +82,8 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
   // The tests of the block's `lanes` the pass rejected, counted as the kernel counts a miss.
   template <class Stats>
   static void count_misses(const TriangleBlock& block, uint32_t lanes, Stats& stats) {
-    const uint32_t polygons = lanes & block.polygon_mask, spheres = lanes & block.sphere_mask;
+    const uint32_t polygons = lanes & (block.polygon_mask | block.quad_mask);
+    const uint32_t spheres = lanes & block.sphere_mask;
     stats.add(Counter::prim_triangle, uint32_t(std::popcount(lanes & ~polygons & ~spheres)));
     stats.add(Counter::prim_polygon, uint32_t(std::popcount(polygons)));
     stats.add(Counter::prim_sphere, uint32_t(std::popcount(spheres)));
@@ -101,13 +102,16 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
       const TriangleBlock& block = blocks_[base / kLeafBlock];
       const uint32_t valid = ((1u << hi) - 1) & ~((1u << lo) - 1);
       const uint32_t tri = block.triangle_mask & valid, sph = block.sphere_mask & valid;
-      const uint32_t filtered = (block.triangle_mask | block.split_mask) & valid;  // in the pass
-      uint32_t missed = 0;
+      const uint32_t filtered = block.pass_mask() & valid;
+      uint32_t missed = 0;  // item lanes
       LaneEdges edges;  // filled only when a triangle lane needs the scalar second half
       if (filtered) {
         const BlockEdges<V4> e(block, lr);
         missed = e.certain_misses(block) & filtered;
         if (tri & ~missed) edges.store(e);
+        // A quad is a miss when both its lanes are; it is then its first lane.
+        const uint32_t quads = block.quad_mask;
+        missed = (missed & ~(quads | quads << 1)) | (quads & missed & missed >> 1);
       }
       LaneSpheres spheres;  // filled only when a sphere lane needs the scalar second half
       if (sph) {
@@ -116,7 +120,7 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
         if (sph & ~sphere_missed) spheres.store(s);
         missed |= sphere_missed;
       }
-      uint32_t todo = valid & ~missed;
+      uint32_t todo = valid & block.item_mask & ~missed;
       while (todo) {
         const uint32_t i = uint32_t(__builtin_ctz(todo));
         todo &= todo - 1;
@@ -137,10 +141,11 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
             found |= intersect_leaf_triangle(t, ref, r, best, stats);
           }
         } else if (sph >> i & 1) {
+          const SphereDisc s = spheres.lane(i, lr.a);
           if constexpr (Any) {
-            if (occludes_leaf_sphere(spheres.lane(i, lr.a), block.side[i], r, stats)) return true;
+            if (occludes_leaf_sphere(s, block.side[i], r, stats)) return true;
           } else {
-            found |= intersect_leaf_sphere(spheres.lane(i, lr.a), block.side[i], ref, r, best, stats);
+            found |= intersect_leaf_sphere(s, block.side[i], ref, r, best, stats);
           }
         } else if (item<Any>(ref, r, best, stats, found)) {
           return true;

@@ -112,8 +112,8 @@ TEST(WideBvhSimdSpheres, OverflowingLanesAgreeWithTheKernel) {
     TriangleBlock b{};
     for (uint32_t lane = 0; lane < kLeafBlock; ++lane) {
       const float scale = std::pow(10.0f, e(rng));
-      b.set_sphere_lane(lane, {scale * Vec3(u(rng), u(rng), u(rng)), scale * std::abs(u(rng)) + 1.0f,
-                               Side::both});
+      const Vec3 center = scale * Vec3(u(rng), u(rng), u(rng));
+      b.set_sphere_lane(lane, {center, scale * std::abs(u(rng)) + 1.0f, Side::both});
     }
     Ray ray;
     ray.org = std::pow(10.0f, e(rng)) * Vec3(u(rng), u(rng), u(rng));
