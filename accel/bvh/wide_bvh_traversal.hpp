@@ -113,8 +113,11 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
         const uint32_t quads = block.quad_mask;
         missed = (missed & ~(quads | quads << 1)) | (quads & missed & missed >> 1);
       }
+      // The sphere pass only where it tests two or more spheres at once: a lone sphere runs the
+      // scalar first half (the same kernel) instead, without the lane stores.
+      const bool sphere_pass = std::popcount(sph) >= 2;
       LaneSpheres spheres;  // filled only when a sphere lane needs the scalar second half
-      if (sph) {
+      if (sphere_pass) {
         const BlockSpheres<V4> s(block, r, lr);
         const uint32_t sphere_missed = s.certain_misses() & sph;
         if (sph & ~sphere_missed) spheres.store(s);
@@ -141,7 +144,9 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
             found |= intersect_leaf_triangle(t, ref, r, best, stats);
           }
         } else if (sph >> i & 1) {
-          const SphereDisc s = spheres.lane(i, lr.a);
+          const SphereDisc s = sphere_pass ? spheres.lane(i, lr.a)
+                                           : sphere_disc(block.sphere_center(i),
+                                                         block.sphere_radius(i), r);
           if constexpr (Any) {
             if (occludes_leaf_sphere(s, block.side[i], r, stats)) return true;
           } else {
