@@ -26,8 +26,10 @@
 // where !(disc >= 0), the kernel's first test. disc depends on the ray and the sphere alone (not
 // on the interval or the side), so a rejected sphere is a miss whatever best.t is by then; it
 // is counted as the kernel counts a miss (prim_sphere only). Every other sphere lane runs the
-// kernel's second half on the pass's values, in leaf order, as above. The ray's a = dot(dir,
-// dir) is computed once per ray (LeafRay): the same operations on the same ray, the same value.
+// kernel's second half on the pass's values, in leaf order, as above; a leaf's lone sphere in
+// a block skips the pass (it would cost as much as the scalar first half) and runs the whole
+// kernel from the block. The ray's a = dot(dir, dir) is computed once per ray (LeafRay): the
+// same operations on the same ray, the same value.
 // Cones, and polygons of more than two triangles, keep their slots as ids, tested by id.
 //
 // A split polygon's triangle (LeafItems, polygons=large|triangles: the gear faces) is in a lane
