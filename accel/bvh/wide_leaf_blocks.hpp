@@ -1,5 +1,5 @@
-// leaf_triangles=simd: a leaf's triangles in structure-of-arrays blocks of 4, so that one SIMD
-// pass computes the first half of the watertight kernel (triangle_edges in
+// leaf_triangles=simd: a leaf's triangles (and spheres, below) in structure-of-arrays blocks of
+// 4, so that one SIMD pass computes the first half of the watertight kernel (triangle_edges in
 // scene/ray_triangle.hpp: sheared vertices and edge functions) for 4 triangles at once, and only
 // the triangles it cannot reject go on to the kernel's scalar second half.
 //
@@ -19,6 +19,18 @@
 // current best.t: the ties, the shrinking interval and the first occluder of the scalar leaf
 // loop are unchanged, and so is every count. The same holds on every lane set (LeafLanes),
 // since each performs the same IEEE operations.
+//
+// Spheres share the blocks (a lane holds a triangle or a sphere; bvh/wide_leaf_spheres.hpp):
+// their pass is intersect_sphere's first half (sphere_disc in scene/ray_sphere.hpp) with the
+// same IEEE operations in glm::dot's order, up to the discriminant, and it rejects a lane only
+// where !(disc >= 0), the kernel's first test. disc depends on the ray and the sphere alone (not
+// on the interval or the side), so a rejected sphere is a miss whatever best.t is by then; it
+// is counted as the kernel counts a miss (prim_sphere only). Every other sphere lane runs the
+// kernel's second half on the pass's values, in leaf order, as above; a leaf's lone sphere in
+// a block skips the pass (it would cost as much as the scalar first half) and runs the whole
+// kernel from the block. The ray's a = dot(dir, dir) is computed once per ray (LeafRay): the
+// same operations on the same ray, the same value.
+// Cones, and polygons of more than two triangles, keep their slots as ids, tested by id.
 //
 // A split polygon's triangle (LeafItems, polygons=large|triangles: the gear faces) is in a lane
 // too, for the pass only: its test (intersect_polygon_triangle, occludes_counted_triangle) is
@@ -59,8 +71,9 @@ namespace cb {
 
 inline constexpr uint32_t kLeafBlock = 4;
 
+// Named for its first tenant; a lane holds a triangle or a sphere (centre, radius, side).
 struct alignas(16) TriangleBlock {
-  float v[3][3][kLeafBlock];  // [vertex][axis][lane]
+  float v[3][3][kLeafBlock];  // [vertex][axis][lane]; a sphere: v[0] its centre, v[1][0] radius
   Side side[kLeafBlock];
   uint8_t triangle_mask;  // lanes holding a copied triangle (LeafTriangle::is_triangle)
   uint8_t polygon_mask;   // ... of which a one-triangle polygon (LeafTriangle::is_polygon)
@@ -69,6 +82,16 @@ struct alignas(16) TriangleBlock {
   uint8_t item_mask;      // lanes where a leaf item starts: not padding, not a quad's second
   uint8_t front_only;     // lanes whose triangle is visible from the front only
   uint8_t back_only;
+  uint8_t sphere_mask;    // lanes holding a sphere
+
+  void set_sphere_lane(uint32_t i, const PrimitiveSet::SphereData& s) {
+    for (int a = 0; a < 3; ++a) v[0][a][i] = s.center[a];
+    v[1][0][i] = s.radius;
+    side[i] = s.side;
+    sphere_mask |= uint8_t(1u << i);
+  }
+  Vec3 sphere_center(uint32_t i) const { return Vec3(v[0][0][i], v[0][1][i], v[0][2][i]); }
+  float sphere_radius(uint32_t i) const { return v[1][0][i]; }
 
   void set_lane(uint32_t i, const LeafTriangle& t) {
     set_vertices(i, t);
@@ -112,7 +135,8 @@ struct alignas(16) TriangleBlock {
     return t;
   }
 };
-// As many bytes per slot as a LeafTriangle (the layout info reports one figure for both).
+// As many bytes per slot as a LeafTriangle (the layout info reports one figure for both); the
+// sphere mask fits in the padding that alignment already added.
 static_assert(sizeof(TriangleBlock) == kLeafBlock * sizeof(LeafTriangle));
 
 // The 4-lane set of the leaf pass for a node-test lane set L: scalar with scalar nodes (so the
@@ -127,10 +151,17 @@ inline bool is_block_quad(const PrimitiveSet& prims, uint32_t id) {
          prims.polygon_triangles(id).size() == 2;
 }
 
-// Whether any leaf reference is a triangle the blocks can hold (what they are for).
-inline bool has_copyable_triangle(const PrimitiveSet& prims, const std::vector<uint32_t>& refs) {
+// A plain sphere leaf reference (not a split polygon's triangle, whose top bit is no id).
+inline bool is_sphere_ref(const PrimitiveSet& prims, uint32_t ref) {
+  return !LeafItems::is_triangle_of(ref) && prims.type(ref) == PrimType::sphere;
+}
+
+// Whether any leaf reference is a triangle, quad or sphere the blocks can hold (what they are
+// for).
+inline bool has_block_item(const PrimitiveSet& prims, const std::vector<uint32_t>& refs) {
   for (const uint32_t id : refs)
-    if (LeafItems::is_triangle_of(id) || copyable_triangle(prims, id) || is_block_quad(prims, id))
+    if (LeafItems::is_triangle_of(id) || copyable_triangle(prims, id) ||
+        is_block_quad(prims, id) || is_sphere_ref(prims, id))
       return true;
   return false;
 }
@@ -185,6 +216,8 @@ std::vector<TriangleBlock> block_leaves(const PrimitiveSet& prims, const LeafIte
       b.set_split_lane(lane, items.triangle_of(id));
     else if (is_block_quad(prims, id))
       b.set_quad_lanes(lane, prims.polygon_triangles(id));
+    else if (is_sphere_ref(prims, id))
+      b.set_sphere_lane(lane, prims.sphere(id));
     else
       b.set_lane(lane, tris[p]);
   }
@@ -192,14 +225,19 @@ std::vector<TriangleBlock> block_leaves(const PrimitiveSet& prims, const LeafIte
   return blocks;
 }
 
-// The ray's constants of the pass, splatted once per ray rather than once per leaf.
+// The ray's constants of the pass, splatted once per ray rather than once per leaf (for the
+// triangles; the sphere pass broadcasts org and dir from the ray as it needs them, so that
+// these few stay cheap to keep), and intersect_sphere's a = dot(dir, dir): the same
+// operations on the same ray, the same value every time.
 template <class V4>
 struct LeafRay {
   typename V4::V ox, oy, oz, sx, sy;
+  float a;
   int kx, ky, kz;
   explicit LeafRay(const PreparedRay& r)
       : ox(V4::splat(r.org[r.kx])), oy(V4::splat(r.org[r.ky])), oz(V4::splat(r.org[r.kz])),
-        sx(V4::splat(r.sx)), sy(V4::splat(r.sy)), kx(r.kx), ky(r.ky), kz(r.kz) {}
+        sx(V4::splat(r.sx)), sy(V4::splat(r.sy)), a(glm::dot(r.dir, r.dir)), kx(r.kx), ky(r.ky),
+        kz(r.kz) {}
 };
 
 // The kernel's first half (triangle_edges in scene/ray_triangle.hpp) for the 4 lanes of a block.
