@@ -1,16 +1,19 @@
 #!/usr/bin/python3
-"""Throughput ratios against a reference strategy: `scripts/ratios.py RESULTS [--against embree]
-[--subset balls,rings,tree] [-o FILE]`.
+"""Throughput ratios against a reference strategy: `scripts/ratios.py RESULTS [RESULTS...]
+[--against embree] [--subset balls,rings,tree] [-o FILE]`.
 
 For every variant of every other strategy, its throughput over each variant of the reference
 strategy (reference time / time, medians of the repetitions, same scene, workload and threads:
 >1 = faster than the reference), as geometric means per workload and thread count over every
 scene and over the scenes whose family is in --subset, then per scene; and the build time over
-the reference's (build_ms, wall clock, one build per strategy variant and scene). Writes markdown."""
+the reference's (build_ms, wall clock, one build per strategy variant and scene). Given several
+runs of one experiment, each cell's ratio is the median of its per-run ratios: a ratio is taken
+within a run, where both sides ran minutes apart at most, never across runs. Writes markdown."""
 
 import argparse
 import math
 import os
+import statistics
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -27,31 +30,41 @@ def fmt(x):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("results", help="results/<experiment>/ or its CSV")
+    ap.add_argument("results", nargs="+", help="results/<experiment>/ or its CSV; several: runs of one experiment")
     ap.add_argument("--against", default="embree", help="reference strategy (default embree)")
     ap.add_argument("--subset", default="", help="comma-separated scene families for a separate mean")
     ap.add_argument("-o", "--output", default="-", help="write here (default stdout)")
     args = ap.parse_args()
-    path, rows = rc.load(args.results)
-    rows = [r for r in rc.ok(rows) if r["time_ms"]]
+    runs = []
+    for results in args.results:
+        path, rows = rc.load(results)
+        rows = [r for r in rc.ok(rows) if r["time_ms"]]
+        if not any(r["strategy"] == args.against for r in rows):
+            sys.exit(f"{path}: no timed cells of '{args.against}'")
+        runs.append(rows)
+    rows = runs[0]  # the first run names the variants, scenes and builds
     refs = [r for r in rows if r["strategy"] == args.against]
-    if not refs:
-        sys.exit(f"{path}: no timed cells of '{args.against}'")
     ref_labels = rc.unique(rc.label(r) for r in refs)
-    ref_time = {(rc.label(r), r["scene"], r["workload"], r["threads"]): r["time_ms"] for r in refs}
     others = [r for r in rows if r["strategy"] != args.against]
     labels = rc.unique(rc.label(r) for r in others)
     workloads = rc.unique(r["workload"] for r in rows)
     threads = rc.unique(r["threads"] for r in rows)
     subset = set(filter(None, args.subset.split(",")))
 
-    # ratio[(label, ref label, scene, workload, threads)] = ref time / time
-    ratio = {}
-    for r in others:
-        for ref in ref_labels:
-            t = ref_time.get((ref, r["scene"], r["workload"], r["threads"]))
-            if t:
-                ratio[(rc.label(r), ref, r["scene"], r["workload"], r["threads"])] = t / r["time_ms"]
+    # ratio[(label, ref label, scene, workload, threads)] = ref time / time, median over runs
+    per_run = {}
+    for run in runs:
+        ref_time = {(rc.label(r), r["scene"], r["workload"], r["threads"]): r["time_ms"]
+                    for r in run if r["strategy"] == args.against}
+        for r in run:
+            if r["strategy"] == args.against:
+                continue
+            for ref in ref_labels:
+                t = ref_time.get((ref, r["scene"], r["workload"], r["threads"]))
+                if t:
+                    key = (rc.label(r), ref, r["scene"], r["workload"], r["threads"])
+                    per_run.setdefault(key, []).append(t / r["time_ms"])
+    ratio = {k: statistics.median(v) for k, v in per_run.items()}
     family = {r["scene"]: r["family"] for r in rows}
     scenes = rc.unique(r["scene"] for r in sorted(rows, key=lambda r: (r["family"], r["size"] or 0)))
 
@@ -62,9 +75,12 @@ def main():
     cols = [(wl, th) for th in threads for wl in workloads]
     head = "| strategy | against | " + " | ".join(f"{wl} t{int(th)}" for wl, th in cols) + " |"
     rule = "|---|---|" + "---|" * len(cols)
-    md = [f"# Throughput over {args.against} ({os.path.basename(path)})", "",
+    names = ", ".join(os.path.basename(os.path.normpath(p)) for p in args.results)
+    md = [f"# Throughput over {args.against} ({names})", "",
           f"Cells: {args.against} variant's time / strategy's time on the same rays (medians of the "
-          "repetitions; >1 = faster). Geometric means over scenes.", ""]
+          "repetitions; >1 = faster)" +
+          (f", the median of {len(runs)} runs' ratios" if len(runs) > 1 else "") +
+          ". Geometric means over scenes.", ""]
     groups = [("every scene", lambda s: True)]
     if subset:
         groups.append((", ".join(sorted(subset)) + " only",
@@ -77,10 +93,17 @@ def main():
                 md.append(f"| {label} | {ref} | " +
                           " | ".join(fmt(mean(label, ref, wl, th, keep)) for wl, th in cols) + " |")
         md.append("")
-    build = {}  # (label, scene) -> build ms (every cell of a variant on a scene shares one build)
-    for r in rows:
-        if r["build_ms"]:
-            build.setdefault((rc.label(r), r["scene"]), r["build_ms"])
+    # (label, scene) -> build ms, the median over runs (every cell of a variant on a scene
+    # shares one build per run)
+    builds = {}
+    for run in runs:
+        seen = {}
+        for r in run:
+            if r["build_ms"]:
+                seen.setdefault((rc.label(r), r["scene"]), r["build_ms"])
+        for k, v in seen.items():
+            builds.setdefault(k, []).append(v)
+    build = {k: statistics.median(v) for k, v in builds.items()}
     md += [f"## Build time over {args.against}'s (wall clock; <1 = faster)", "",
            "| strategy | against | geometric mean | " + " | ".join(scenes) + " |",
            "|---|---|---|" + "---|" * len(scenes)]
