@@ -184,8 +184,8 @@ StrategyEntry bvh_entry() {
                     "width 4/8: triangles (and one-triangle polygons) tested by id through the "
                     "scene, from a leaf-ordered copy (inline: 40 more bytes per leaf reference), "
                     "or from SIMD blocks of 4 that reject certain misses before the scalar test "
-                    "(simd: spheres too; 40 bytes per slot, leaves packed so that few slots are "
-                    "padding); "
+                    "(simd: two-triangle polygons, in two slots, and spheres too; 40 bytes per "
+                    "slot, leaves packed so that few slots are padding); "
                     "same tests and counts",
                     {"by-id", "inline", "simd"}});
   return {"bvh", "bounding-volume hierarchy of axis-aligned boxes (binary, or 4/8-wide)",
