@@ -18,8 +18,8 @@ namespace cb {
 
 // Where a leaf's triangles are tested from (the `leaf_triangles` parameter): through the
 // PrimitiveSet by id, from a leaf-ordered copy (bvh/wide_leaf_triangles.hpp), or from SIMD
-// blocks of 4 that reject certain misses first (bvh/wide_leaf_blocks.hpp); the same tests and
-// counts in all three.
+// blocks of 4 that reject certain misses first (bvh/wide_leaf_blocks.hpp) where a leaf has two
+// or more lanes for the pass, from the copy elsewhere; the same tests and counts in all three.
 enum class LeafTriangleSource { by_id, inline_copy, simd_blocks };
 
 // L: the lane set of the node test (bvh/wide_lanes.hpp); the default is the best this build
@@ -34,10 +34,14 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
     const std::size_t refs = bvh_.prims.size();
     if (source == LeafTriangleSource::inline_copy) leaf_tris_ = leaf_triangles(prims, bvh_.prims);
     if (source == LeafTriangleSource::simd_blocks) {
-      // Without a copyable triangle the blocks would only cost a load per leaf: test by id.
-      const bool any = has_block_item(prims, bvh_.prims);
-      if (any) blocks_ = block_leaves(prims, items_, bvh_);
-      info_["leaf_test"] = any ? V4::name : "none (no triangles or spheres)";
+      LeafBlocks laid_out = block_leaves(prims, items_, bvh_);
+      blocks_ = std::move(laid_out.blocks);
+      block_slots_ = laid_out.block_slots;
+      leaf_tris_ = std::move(laid_out.scalar);
+      scalar_base_ = block_slots_;
+      info_["leaf_test"] = blocks_.empty() ? "none (no leaf with two triangles or spheres)" : V4::name;
+      info_["block_leaves"] = laid_out.block_leaves;
+      info_["scalar_leaves"] = laid_out.scalar_leaves;
     }
     // The references (padded for blocks) and the triangle copy replace the plain references.
     const std::size_t leaf_bytes = bvh_.prims.size() * sizeof(uint32_t) +
@@ -165,8 +169,8 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
   bool leaf(uint32_t first, uint32_t count, const PreparedRay& r, const LeafRay<V4>& lr,
             Hit& best, Stats& stats, bool& found) const {
     if constexpr (Stats::counting) stats.add(Counter::leaf);
-    if (!blocks_.empty()) return block_leaf<Any>(first, count, r, lr, best, stats, found);
-    const LeafTriangle* tris = leaf_tris_.empty() ? nullptr : leaf_tris_.data() + first;
+    if (first < block_slots_) return block_leaf<Any>(first, count, r, lr, best, stats, found);
+    const LeafTriangle* tris = leaf_tris_.empty() ? nullptr : leaf_tris_.data() + (first - scalar_base_);
     for (uint32_t i = 0; i < count; ++i) {
       const uint32_t ref = bvh_.prims[first + i];
       if (tris && tris[i].is_triangle) {
@@ -174,6 +178,15 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
           if (occludes_counted_triangle(tris[i], r, stats)) return true;
         } else {
           found |= intersect_leaf_triangle(tris[i], ref, r, best, stats);
+        }
+        continue;
+      }
+      if (tris && tris[i].is_sphere) {
+        const SphereDisc s = sphere_disc(tris[i].v0, tris[i].v1.x, r);
+        if constexpr (Any) {
+          if (occludes_leaf_sphere(s, tris[i].side, r, stats)) return true;
+        } else {
+          found |= intersect_leaf_sphere(s, tris[i].side, ref, r, best, stats);
         }
         continue;
       }
@@ -259,8 +272,13 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
   const PrimitiveSet& prims_;
   WideBvh<W> bvh_;
   LeafItems items_;
-  std::vector<LeafTriangle> leaf_tris_;  // parallel to bvh_.prims; empty: test by id
-  std::vector<TriangleBlock> blocks_;    // bvh_.prims / kLeafBlock blocks; empty: no SIMD pass
+  // Leaves starting below block_slots_ are in blocks_ (slot / kLeafBlock; none: no SIMD pass);
+  // the others are tested by the scalar loop, from leaf_tris_ (the copies of
+  // bvh_.prims[scalar_base_, end); empty: by id).
+  std::vector<TriangleBlock> blocks_;
+  uint32_t block_slots_ = 0;
+  std::vector<LeafTriangle> leaf_tris_;
+  uint32_t scalar_base_ = 0;
   nlohmann::json info_;
 };
 

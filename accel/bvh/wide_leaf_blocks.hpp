@@ -44,6 +44,9 @@
 // and counters unchanged). Its second lane is not an item of its own: `item_mask` has the
 // lanes where a leaf item starts.
 //
+// Only leaves worth it go into blocks (worth_blocks, below: two or more lanes for a pass);
+// the others stay with the scalar leaf loop of leaf_triangles=inline.
+//
 // Leaves are packed into the blocks in tree order: the strategy lays its leaf references out
 // again (bvh_.prims and the nodes' leaf offsets renumbered) so that a leaf of up to 4 lanes
 // never straddles two blocks (it moves on to the next block when the current one has too few
@@ -156,34 +159,66 @@ inline bool is_sphere_ref(const PrimitiveSet& prims, uint32_t ref) {
   return !LeafItems::is_triangle_of(ref) && prims.type(ref) == PrimType::sphere;
 }
 
-// Whether any leaf reference is a triangle, quad or sphere the blocks can hold (what they are
-// for).
-inline bool has_block_item(const PrimitiveSet& prims, const std::vector<uint32_t>& refs) {
-  for (const uint32_t id : refs)
-    if (LeafItems::is_triangle_of(id) || copyable_triangle(prims, id) ||
-        is_block_quad(prims, id) || is_sphere_ref(prims, id))
-      return true;
-  return false;
+// A leaf's lanes: the item slots of its references, two for a quad.
+inline std::size_t leaf_lanes(const PrimitiveSet& prims, std::span<const uint32_t> refs) {
+  std::size_t lanes = 0;
+  for (const uint32_t id : refs) lanes += is_block_quad(prims, id) ? 2 : 1;
+  return lanes;
 }
 
-// Renumbers `bvh` so that its leaves are packed as above, leaf counts in lanes (padding lanes
-// and a quad's second lane hold 0 or the quad's id and are never visited as items), and
-// returns the blocks.
+// Whether a leaf is worth its blocks: a pass that tests two or more triangle lanes (or two or
+// more spheres) at once. A leaf with less — one triangle, a lone sphere, cones only, the many
+// one- and two-item leaves of the sphere and cone scenes — would pay the blocks' bookkeeping
+// (masks, lane stores, padding) for no rejection the scalar kernel does not make as cheaply,
+// so it is left to the scalar leaf loop over a triangle copy: the same kernel, the same counts.
+inline bool worth_blocks(const PrimitiveSet& prims, std::span<const uint32_t> refs) {
+  std::size_t pass_lanes = 0, spheres = 0;
+  for (const uint32_t id : refs) {
+    if (LeafItems::is_triangle_of(id) || copyable_triangle(prims, id)) ++pass_lanes;
+    else if (is_block_quad(prims, id)) pass_lanes += 2;
+    else if (is_sphere_ref(prims, id)) ++spheres;
+  }
+  return pass_lanes >= 2 || spheres >= 2;
+}
+
+// The leaves of a WideBvh laid out for leaf_triangles=simd: bvh.prims[0, block_slots) are the
+// leaves worth blocks, in `blocks` (slot = block * 4 + lane); bvh.prims[block_slots, end) are
+// the others, tested by the scalar leaf loop from `scalar` (their triangle copies, parallel to
+// that range). A leaf is one or the other by where it starts.
+struct LeafBlocks {
+  std::vector<TriangleBlock> blocks;
+  uint32_t block_slots = 0;
+  std::vector<LeafTriangle> scalar;
+  std::size_t block_leaves = 0, scalar_leaves = 0;  // for the layout info
+};
+
+// Renumbers `bvh` so that its leaves are laid out as above — leaves in blocks packed as the
+// header says, leaf counts in lanes (padding lanes and a quad's second lane hold 0 or the
+// quad's id and are never visited as items); the other leaves after them, unpadded, counts in
+// references — and returns the blocks and the copies.
 template <int W>
-std::vector<TriangleBlock> block_leaves(const PrimitiveSet& prims, const LeafItems& items,
-                                        WideBvh<W>& bvh) {
+LeafBlocks block_leaves(const PrimitiveSet& prims, const LeafItems& items, WideBvh<W>& bvh) {
   enum class Slot : uint8_t { padding, item, quad_second };
-  std::vector<uint32_t> padded;
+  std::vector<uint32_t> padded, rest;
   std::vector<Slot> slot;
+  std::vector<uint32_t*> rest_firsts;  // the leaves in `rest`: offset there, until it is placed
   padded.reserve(bvh.prims.size() + bvh.prims.size() / 4);
   auto pad_to_block = [&] {
     while (padded.size() % kLeafBlock != 0) padded.push_back(0u), slot.push_back(Slot::padding);
   };
-  // Moves a leaf to the end of `padded`; `count` becomes its number of lanes.
+  LeafBlocks out;
+  // Moves a leaf to the end of `padded` (count becomes its number of lanes) or of `rest`.
   auto relocate = [&](uint32_t& first, uint32_t& count) {
-    const auto refs = std::span(bvh.prims).subspan(first, count);
-    std::size_t lanes = 0;
-    for (const uint32_t id : refs) lanes += is_block_quad(prims, id) ? 2 : 1;
+    const auto refs = std::span<const uint32_t>(bvh.prims).subspan(first, count);
+    if (!worth_blocks(prims, refs)) {
+      ++out.scalar_leaves;
+      first = uint32_t(rest.size());
+      rest.insert(rest.end(), refs.begin(), refs.end());
+      rest_firsts.push_back(&first);
+      return;
+    }
+    ++out.block_leaves;
+    const std::size_t lanes = leaf_lanes(prims, refs);
     const std::size_t lane = padded.size() % kLeafBlock;
     if (lane != 0 && (lanes > kLeafBlock || lane + lanes > kLeafBlock)) pad_to_block();
     const std::size_t at = padded.size();
@@ -205,11 +240,11 @@ std::vector<TriangleBlock> block_leaves(const PrimitiveSet& prims, const LeafIte
   }
   pad_to_block();
   const std::vector<LeafTriangle> tris = leaf_triangles(prims, padded);
-  std::vector<TriangleBlock> blocks(padded.size() / kLeafBlock);
+  out.blocks.resize(padded.size() / kLeafBlock);
   for (std::size_t p = 0; p < padded.size(); ++p) {
     // A padding lane stays zero: never valid, it is never tested.
     if (slot[p] != Slot::item) continue;
-    TriangleBlock& b = blocks[p / kLeafBlock];
+    TriangleBlock& b = out.blocks[p / kLeafBlock];
     const uint32_t lane = uint32_t(p % kLeafBlock), id = padded[p];
     b.item_mask |= uint8_t(1u << lane);
     if (LeafItems::is_triangle_of(id))
@@ -221,8 +256,12 @@ std::vector<TriangleBlock> block_leaves(const PrimitiveSet& prims, const LeafIte
     else
       b.set_lane(lane, tris[p]);
   }
+  out.block_slots = uint32_t(padded.size());
+  for (uint32_t* first : rest_firsts) *first += out.block_slots;
+  out.scalar = leaf_triangles(prims, rest);
+  padded.insert(padded.end(), rest.begin(), rest.end());
   bvh.prims = std::move(padded);
-  return blocks;
+  return out;
 }
 
 // The ray's constants of the pass, splatted once per ray rather than once per leaf (for the

@@ -2,7 +2,7 @@
 // triangles are tested from one contiguous array instead of through the PrimitiveSet's id →
 // type → per-type array indirection (two dependent loads per test; three for a polygon). A
 // polygon of one triangle (NFF's `p 3`: every face of the SPD tetra and mount scenes) is copied
-// too: PrimitiveSet tests it as exactly that triangle, so only its counters differ. The copy is the very data
+// too, and so is a sphere (below): PrimitiveSet tests it as exactly that triangle, so only its counters differ. The copy is the very data
 // the PrimitiveSet tests (degenerate triangles already collapsed to a point), and the tests are
 // PrimitiveSet::intersect (below) and occludes (occludes_counted_triangle) for a triangle,
 // counter for counter, so hits and counts do not change.
@@ -18,13 +18,17 @@
 
 namespace cb {
 
+// Named for its first tenant: a copied sphere is a slot too (v0 its centre, v1.x its radius),
+// tested with intersect_sphere's kernel from the copy (PrimitiveSet::intersect's very test),
+// since the sphere and cone scenes' leaves are mostly a lone sphere beside cones.
 struct LeafTriangle {
   Vec3 v0, v1, v2;
   Side side;
   // false: another primitive type, a polygon of several triangles, or a split polygon's
-  // triangle (LeafItems), all tested by id.
+  // triangle (LeafItems), all tested by id (unless a sphere).
   bool is_triangle;
   bool is_polygon;  // a polygon of one triangle: counted as a polygon
+  bool is_sphere;
 };
 static_assert(sizeof(LeafTriangle) == 40);
 
@@ -43,8 +47,12 @@ inline std::vector<LeafTriangle> leaf_triangles(const PrimitiveSet& prims,
   std::vector<LeafTriangle> out(leaf_order.size());
   for (std::size_t i = 0; i < leaf_order.size(); ++i) {
     const uint32_t id = leaf_order[i];
-    if (const PrimitiveSet::TriangleData* t = copyable_triangle(prims, id))
-      out[i] = {t->v0, t->v1, t->v2, t->side, true, prims.type(id) == PrimType::polygon};
+    if (const PrimitiveSet::TriangleData* t = copyable_triangle(prims, id)) {
+      out[i] = {t->v0, t->v1, t->v2, t->side, true, prims.type(id) == PrimType::polygon, false};
+    } else if (!LeafItems::is_triangle_of(id) && prims.type(id) == PrimType::sphere) {
+      const PrimitiveSet::SphereData& sp = prims.sphere(id);
+      out[i] = {sp.center, Vec3(sp.radius, 0.0f, 0.0f), Vec3(0.0f), sp.side, false, false, true};
+    }
   }
   return out;
 }

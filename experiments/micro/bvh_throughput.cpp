@@ -55,17 +55,24 @@ Loaded& scene(const std::string& file) {
   return *slot;
 }
 
+// The timed loop on its own, never inlined, so that a profile can collect it alone (the scene
+// cache fills within the first run() of each scene, tracing the reference strategy):
+//   valgrind --tool=callgrind --toggle-collect='*timed_passes*' micro_bvh_throughput ...
+[[gnu::noinline]] void timed_passes(benchmark::State& state, const Strategy& st, const RaySet& set) {
+  TraceBuffers out;
+  for (auto _ : state) {
+    trace_timed(st, set, 1, out);
+    benchmark::DoNotOptimize(out.hits.data());
+    benchmark::DoNotOptimize(out.blocked.data());
+  }
+}
+
 void run(benchmark::State& state, std::string file, int workload, std::string strategy,
          nlohmann::json params) {
   Loaded& s = scene(file);
   const RaySet& set = s.sets[workload];
   const auto st = make_strategy(strategy, params, *s.prims);
-  TraceBuffers out;
-  for (auto _ : state) {
-    trace_timed(*st, set, 1, out);
-    benchmark::DoNotOptimize(out.hits.data());
-    benchmark::DoNotOptimize(out.blocked.data());
-  }
+  timed_passes(state, *st, set);
   state.counters["Mrays/s"] = benchmark::Counter(
       double(set.rays.size()) * double(state.iterations()) / 1e6, benchmark::Counter::kIsRate);
 }
@@ -94,6 +101,7 @@ int register_all() {
       add("bvh-w4-inline", "bvh", {{"width", 4}, {"leaf_triangles", "inline"}});
       add("bvh-w8-simd", "bvh", {{"width", 8}, {"leaf_triangles", "simd"}});
       add("bvh-w8-sbvh", "bvh", {{"width", 8}, {"builder", "sbvh"}});
+      add("bvh-w8-sbvh-simd", "bvh", {{"width", 8}, {"builder", "sbvh"}, {"leaf_triangles", "simd"}});
       // What the builder indexes of a polygon (the `polygons` parameter).
       add("bvh-w8-whole", "bvh", {{"width", 8}, {"polygons", "whole"}});
       add("bvh-w8-large", "bvh", {{"width", 8}, {"polygons", "large"}});

@@ -98,7 +98,7 @@ TriangleBlock random_block(std::mt19937& rng) {
     if (rng() % 8 == 0) v[2] = v[1];                                 // degenerate
     if (rng() % 8 == 0) v[0].x = v[1].x = v[2].x = 0.0f;             // in the plane x = 0
     for (int k = 0; k < 3; ++k) prev[k] = v[k];
-    b.set_lane(lane, {v[0], v[1], v[2], Side(rng() % 3), true, lane == 3});
+    b.set_lane(lane, {v[0], v[1], v[2], Side(rng() % 3), true, lane == 3, false});
   }
   return b;
 }
@@ -140,6 +140,31 @@ TEST(WideBvhSimdLeaves, CertainMissesAreMissesOfTheScalarKernelOnEveryLaneSet) {
   EXPECT_GT(hits, 0u);
 }
 
+
+// Which leaves the blocks take: those whose pass tests two or more lanes at once (two
+// triangles, a quad's two triangles, two spheres); one triangle, a lone sphere or cones stay
+// with the scalar loop, whatever else they are with.
+TEST(WideBvhSimdLeaves, OnlyLeavesOfTwoOrMorePassLanesGoToBlocks) {
+  Scene s;
+  s.add_material(Material{});
+  const Triangle t0{{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)}};
+  const Triangle t1{{Vec3(0, 0, 1), Vec3(1, 0, 1), Vec3(0, 1, 1)}};
+  const uint32_t a = s.add(t0), b = s.add(t1);
+  const Vec3 quad[4] = {{0, 0, 2}, {1, 0, 2}, {1, 1, 2}, {0, 1, 2}};
+  const uint32_t q = s.add_polygon(quad, 4, 0, Side::both);
+  const uint32_t s0 = s.add(Sphere{{3, 0, 0}, 0.5f}), s1 = s.add(Sphere{{4, 0, 0}, 0.5f});
+  const uint32_t c = s.add(Cone{{6, 0, 0}, 0.5f, {6, 0, 1}, 0.2f});
+  const PrimitiveSet prims(s);
+  auto worth = [&](std::vector<uint32_t> refs) { return worth_blocks(prims, refs); };
+  EXPECT_TRUE(worth({a, b}));
+  EXPECT_TRUE(worth({q}));
+  EXPECT_TRUE(worth({s0, s1}));
+  EXPECT_TRUE(worth({a, s0, s1, c}));
+  EXPECT_FALSE(worth({a}));
+  EXPECT_FALSE(worth({s0}));
+  EXPECT_FALSE(worth({c}));
+  EXPECT_FALSE(worth({a, s0, c}));
+}
 
 // Both copies (inline and simd) against the PrimitiveSet's own tests (by-id).
 TEST(WideBvhSimdLeaves, CountAndHitExactlyAsTheScalarLeafLoopOnEveryLaneSet) {

@@ -162,9 +162,18 @@ TEST(WideBvhSimdSpheres, CountAndHitExactlyAsByIdOnEveryLaneSet) {
             p["leaf_triangles"] = copy;
             const auto s = make_strategy("bvh", p, prims);
             const std::string what = "scene " + std::to_string(seed) + " " + p.dump();
-            // The spheres are in blocks even where no triangle is (balls: spheres and a quad).
+            // Leaves of two or more spheres (or triangle lanes) are in blocks, the others (lone
+            // spheres, cones) go to the scalar loop: with leaves of 4 and more, both kinds are
+            // traced here, one after the other in the same traversals.
             if (p["leaf_triangles"] == "simd") {
-              ASSERT_NE(s->info()["leaf_test"].get<std::string>().rfind("none", 0), 0u) << what;
+              const nlohmann::json info = s->info();
+              const auto blocked = info["block_leaves"].get<std::size_t>();
+              const auto scalar = info["scalar_leaves"].get<std::size_t>();
+              ASSERT_EQ(blocked + scalar, info["leaves"].get<std::size_t>()) << what;
+              if (leaf >= 4) {
+                ASSERT_GT(blocked, 0u) << what;
+                ASSERT_GT(scalar, 0u) << what;
+              }
             }
             expect_same_answers(trace(*s, rays), ref, what);
           }
