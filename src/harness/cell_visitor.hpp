@@ -16,7 +16,14 @@ namespace cb {
 using CellVisit = std::function<void(const Cell& cell, nlohmann::json& record, const SceneWork* work,
                                      const BuiltStrategy* built)>;
 
+// What interleaved timing needs beyond the per-cell visit: every strategy variant of a scene
+// kept built until the scene is done, and a call at that point (work and builds still live).
+struct SceneHooks {
+  bool hold_builds = false;  // false: one built strategy live at a time (cells are strategy-major)
+  std::function<void()> scene_done;
+};
+
 void visit_cells(const Experiment& e, const CellPlan& plan, const std::vector<Cell>& cells,
-                 const CellVisit& visit);
+                 const CellVisit& visit, const SceneHooks& hooks = {});
 
 }  // namespace cb

@@ -284,7 +284,7 @@ Experiment parse_experiment(const nlohmann::json& doc, const std::string& file_l
                             const std::filesystem::path& source_dir) {
   const JsonAt root(doc, file_label);
   root.expect_keys({"name", "description", "scenes", "strategies", "workloads", "repetitions",
-                    "threads", "mode", "baseline", "reference", "budget", "min_time"},
+                    "threads", "mode", "baseline", "reference", "budget", "min_time", "interleave"},
                    {"scenes", "strategies", "workloads"});
   Experiment e;
   e.name = root.has("name") ? root["name"].as_string()
@@ -335,6 +335,7 @@ Experiment parse_experiment(const nlohmann::json& doc, const std::string& file_l
     e.min_time = root["min_time"].as_number();
     if (!(e.min_time > 0 && e.min_time <= 60)) root["min_time"].fail("expected seconds in (0, 60]");
   }
+  if (root.has("interleave")) e.interleave = root["interleave"].as_bool();
   if (root.has("budget")) {
     const JsonAt b = root["budget"];
     b.expect_keys({"max_prim_tests"}, {"max_prim_tests"});

@@ -69,6 +69,10 @@ struct Experiment {
   std::string reference = "bvh";  // finds the eye hits the secondary rays start from
   double min_time = 0.05;         // seconds per repetition (Google Benchmark's MinTime)
   double max_prim_tests = 0;      // budget; 0 = none (estimated as rays × primitives for brute)
+  // Timing order: true times the cells that differ only in strategy/params (same scene
+  // instance, workload and threads) in rounds, repetition k of each in turn, so the two sides
+  // of a ratio share the machine's load; false times cell after cell.
+  bool interleave = true;
 };
 
 // Reads and validates; InputError "file: /json/path: message" on any mistake.

@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <functional>
+#include <map>
+#include <stdexcept>
 
 #include "core/progress.hpp"
 #include "harness/cell_visitor.hpp"
@@ -96,35 +99,79 @@ void set_user_counters(benchmark::State& state, const nlohmann::json& record) {
   state.counters["t_mismatches"] = double(record.value("t_mismatches", 0));
 }
 
-void time_cell(const Experiment& e, const Cell& cell, const Strategy& strategy, const RaySet& rays,
-               nlohmann::json& record) {
-  CollectingReporter reporter;
-  TraceBuffers buffers;
-  const int threads = cell.threads;
+// A cell whose counting pass is done and whose timing pass is due; `strategy` and `rays`
+// stay valid until its scene is done (visit_cells holds the builds).
+struct TimedCell {
+  Cell cell;
+  nlohmann::json record;
+  const Strategy* strategy = nullptr;
+  const RaySet* rays = nullptr;
+};
+
+using Clock = std::chrono::steady_clock;
+
+// Times a group of cells of one scene instance, workload and thread count in rounds: round k
+// runs repetition k of every cell, in order, so each repetition of one strategy shares its
+// load window with a repetition of every other (this shared machine's load moves single cells
+// by tens of percent between minutes). A group of one cell is today's cell-by-cell timing.
+// Each round registers every cell with Repetitions(1) and runs them in one
+// RunSpecifiedBenchmarks call (registration order is run order): Google Benchmark still picks
+// each repetition's iteration count by MinTime, and the round structure is ours, exact and
+// observable — its own --benchmark_enable_random_interleaving is a process-wide flag that
+// shuffles repetitions without rounds. The cost: no iteration count carried between
+// repetitions, so each repetition re-estimates it (a few short runs more per repetition).
+// Each run records "repetition_index" k of "repetitions" and "start_s", when its measured run
+// began (seconds since `origin`), so the order is visible in the results.
+void time_group(const Experiment& e, std::vector<TimedCell*>& group, Clock::time_point origin,
+                const std::function<void(const std::string&)>& show) {
+  if (group.empty()) return;
+  const int threads = group.front()->cell.threads;
   const bool cpu_clock = times_on_cpu_clock(threads);
-  benchmark::internal::Benchmark* b = benchmark::RegisterBenchmark(cell.name.c_str(),
-                               [&](benchmark::State& state) {
-                                 for (auto _ : state) {
-                                   trace_timed(strategy, rays, threads, buffers);
-                                   benchmark::DoNotOptimize(buffers.hits.data());
-                                   benchmark::DoNotOptimize(buffers.blocked.data());
-                                 }
-                                 state.SetItemsProcessed(state.iterations() * int64_t(rays.ray_count()));
-                                 set_user_counters(state, record);
-                               })
-      ->Unit(benchmark::kMillisecond)
-      ->MinTime(e.min_time)
-      ->Repetitions(e.repetitions)
-      ->ComputeStatistics("min", [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); })
-      ->ComputeStatistics("max", [](const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); });
-  if (!cpu_clock) b->UseRealTime();
-  benchmark::RunSpecifiedBenchmarks(&reporter, ".");
-  benchmark::ClearRegisteredBenchmarks();
-  const auto runs = reporter.take();
-  nlohmann::json gb = nlohmann::json::array();
-  for (const auto& r : runs) gb.push_back(run_json(r));
-  record["gbench"] = gb;
-  record["time"] = time_summary(runs, cpu_clock);
+  TraceBuffers buffers;  // one ray set per group, so the cells can share the output buffers
+  std::vector<std::vector<benchmark::BenchmarkReporter::Run>> runs(group.size());
+  std::vector<nlohmann::json> gbench(group.size(), nlohmann::json::array());
+  for (int k = 0; k < e.repetitions; ++k) {
+    std::vector<double> started(group.size(), 0.0);  // the last (= measured) run's start
+    for (std::size_t i = 0; i < group.size(); ++i) {
+      const TimedCell& c = *group[i];
+      benchmark::internal::Benchmark* b = benchmark::RegisterBenchmark(c.cell.name.c_str(),
+                                   [&, i](benchmark::State& state) {
+                                     show(c.cell.name + (group.size() > 1 || e.repetitions > 1
+                                                             ? " rep " + std::to_string(k + 1) + "/" + std::to_string(e.repetitions)
+                                                             : ""));
+                                     started[i] = std::chrono::duration<double>(Clock::now() - origin).count();
+                                     for (auto _ : state) {
+                                       trace_timed(*c.strategy, *c.rays, threads, buffers);
+                                       benchmark::DoNotOptimize(buffers.hits.data());
+                                       benchmark::DoNotOptimize(buffers.blocked.data());
+                                     }
+                                     state.SetItemsProcessed(state.iterations() * int64_t(c.rays->ray_count()));
+                                     set_user_counters(state, c.record);
+                                   })
+          ->Unit(benchmark::kMillisecond)
+          ->MinTime(e.min_time)
+          ->Repetitions(1);
+      if (!cpu_clock) b->UseRealTime();
+    }
+    CollectingReporter reporter;
+    benchmark::RunSpecifiedBenchmarks(&reporter, ".");
+    benchmark::ClearRegisteredBenchmarks();
+    for (const auto& run : reporter.take()) {
+      std::size_t i = 0;
+      while (i < group.size() && group[i]->cell.name != run.run_name.function_name) ++i;
+      if (i == group.size()) throw std::logic_error("Google Benchmark reported an unknown run " + run.benchmark_name());
+      nlohmann::json j = run_json(run);
+      j["repetitions"] = e.repetitions;
+      j["repetition_index"] = k;
+      j["start_s"] = started[i];
+      gbench[i].push_back(std::move(j));
+      runs[i].push_back(run);
+    }
+  }
+  for (std::size_t i = 0; i < group.size(); ++i) {
+    group[i]->record["gbench"] = std::move(gbench[i]);
+    group[i]->record["time"] = time_summary(runs[i], cpu_clock);
+  }
 }
 
 // Count-only cells have no timing pass; their one "run" is the counting pass, so the JSON
@@ -191,19 +238,42 @@ SweepSummary run_sweep(const Experiment& e, const SweepOptions& options) {
   ProgressLine progress(selected.size());
   std::size_t done = summary.resumed;
   if (!todo.empty()) progress.show(todo.front().name, done);
+  const auto show = [&](const std::string& current) { progress.show(current, done); };
+  const Clock::time_point origin = Clock::now();
+  const auto finish = [&](const nlohmann::json& record) {
+    journal.append(record);
+    progress.show(record["cell"].get<std::string>(), ++done);
+  };
+  const bool interleave = e.interleave && e.mode != Mode::count;
+  // Interleaved: the scene's cells wait here, counted, until scene_done times them by group.
+  std::vector<TimedCell> waiting;
+  SceneHooks hooks;
+  hooks.hold_builds = interleave;
+  hooks.scene_done = [&] {
+    std::map<std::pair<std::size_t, int>, std::vector<TimedCell*>> groups;  // (workload, threads)
+    for (TimedCell& c : waiting) groups[{c.cell.workload, c.cell.threads}].push_back(&c);
+    for (auto& [key, group] : groups) {
+      time_group(e, group, origin, show);
+      for (const TimedCell* c : group) finish(c->record);  // the group is done: on disk now
+    }
+    waiting.clear();
+  };
   visit_cells(e, plan, todo, [&](const Cell& cell, nlohmann::json& record, const SceneWork* work,
                                  const BuiltStrategy* built) {
-    progress.show(cell.name, done);
-    if (built) {
-      const RaySet& rays = work->ray_sets[cell.workload];
-      if (e.mode != Mode::time) count_cell(*built->strategy, rays, cell.threads, e.repetitions, record);
-      if (e.mode != Mode::count) time_cell(e, cell, *built->strategy, rays, record);
-      else count_only_run(cell, record);
-      ++summary.ran;
+    show(cell.name);
+    if (!built) return finish(record);
+    ++summary.ran;
+    TimedCell c{cell, std::move(record), built->strategy.get(), &work->ray_sets[cell.workload]};
+    if (e.mode != Mode::time) count_cell(*c.strategy, *c.rays, cell.threads, e.repetitions, c.record);
+    if (e.mode == Mode::count) {
+      count_only_run(cell, c.record);
+      return finish(c.record);
     }
-    journal.append(record);
-    progress.show(cell.name, ++done);
-  });
+    if (interleave) return waiting.push_back(std::move(c));
+    std::vector<TimedCell*> alone{&c};
+    time_group(e, alone, origin, show);
+    finish(c.record);
+  }, hooks);
   for (const Cell& c : selected) {  // resumed cells too: a kept mismatch still fails the sweep
     const nlohmann::json& r = journal.finished().at(c.name);
     if (r.value("status", "") == "skipped") ++summary.skipped;
