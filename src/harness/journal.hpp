@@ -1,6 +1,6 @@
 // The sweep's journal: one JSON line per finished (or skipped) cell, appended and fsync'ed the
-// moment the cell finishes, so a sweep killed at any instant loses at most the cell it was
-// running. `--resume` reads it back (a torn last line is dropped) and carries on.
+// moment the cell finishes (an interleaved group's cells when its last round does), so a sweep
+// killed at any instant loses at most the cell or group it was timing. `--resume` reads it back (a torn last line is dropped) and carries on.
 #pragma once
 
 #include <filesystem>

@@ -1,6 +1,7 @@
 // `cullbench sweep`: runs an experiment's cells, each registered at run time as a Google
-// Benchmark (timing pass: non-counting batch calls, median of the repetitions) plus one
-// counting pass, journals each finished cell (see journal.hpp), and writes the results files.
+// Benchmark (timing pass: non-counting batch calls, median of the repetitions; by default the
+// cells that differ only in strategy/params are timed in interleaved rounds) plus one counting
+// pass, journals each finished cell (see journal.hpp), and writes the results files.
 #pragma once
 
 #include <filesystem>

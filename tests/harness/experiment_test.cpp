@@ -26,6 +26,18 @@ TEST(Experiment, TinyIsValid) {
   EXPECT_EQ(e.repetitions, 2);
 }
 
+// Interleaved timing is the default; "interleave" takes a boolean and nothing else.
+TEST(Experiment, InterleaveIsABooleanDefaultingToTrue) {
+  nlohmann::json doc = tiny_experiment();
+  EXPECT_TRUE(experiment_from(doc).interleave);
+  doc["interleave"] = false;
+  EXPECT_FALSE(experiment_from(doc).interleave);
+  doc["interleave"] = 1;
+  EXPECT_EQ(experiment_error(doc), "quick.json: /interleave: expected a boolean, got an integer");
+  doc["interleave"] = "no";
+  EXPECT_EQ(experiment_error(doc), "quick.json: /interleave: expected a boolean, got a string");
+}
+
 TEST(Experiment, WrongParameterTypeNamesTheJsonPath) {
   nlohmann::json doc = tiny_experiment();
   doc["strategies"].push_back({{"name", "bvh"}, {"params", {{"leaf_size", "big"}}}});

@@ -160,9 +160,11 @@ std::vector<std::vector<std::string>> without_timing_columns(std::vector<std::ve
 
 nlohmann::json benchmark_entries_without_timings(const std::filesystem::path& p) {
   nlohmann::json gb = nlohmann::json::parse(read_text_file(p))["benchmarks"];
+  // start_s is when a repetition ran; family_index is the cell's place in its timing round,
+  // which a resume changes (only the unfinished cells of a group are timed together).
   for (auto& b : gb)
     for (const char* k : {"real_time", "cpu_time", "iterations", "items_per_second", "build_ms", "count_overhead",
-                          "mrays_per_s", "speedup_brute", "speedup_baseline"})
+                          "mrays_per_s", "speedup_brute", "speedup_baseline", "start_s", "family_index"})
       b.erase(k);
   return gb;
 }
