@@ -269,7 +269,10 @@ SweepSummary run_sweep(const Experiment& e, const SweepOptions& options) {
       count_only_run(cell, c.record);
       return finish(c.record);
     }
-    if (interleave) return waiting.push_back(std::move(c));
+    if (interleave) {
+      waiting.push_back(std::move(c));
+      return;
+    }
     std::vector<TimedCell*> alone{&c};
     time_group(e, alone, origin, show);
     finish(c.record);
