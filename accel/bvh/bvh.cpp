@@ -129,6 +129,7 @@ std::unique_ptr<Strategy> make_box_bvh(const PrimitiveSet& prims, const Params& 
   const int width = p.get<int>("width");
   const std::string lanes = p.get<std::string>("lanes");
   const std::string leaf_tris = p.get<std::string>("leaf_triangles");
+  const std::string any_hit_order = p.get<std::string>("any_hit_order");
   if (width == 4 || width == 8) {
     auto make = [&](auto wide) -> std::unique_ptr<Strategy> {
       using Node = typename decltype(wide.nodes)::value_type;
@@ -141,14 +142,15 @@ std::unique_ptr<Strategy> make_box_bvh(const PrimitiveSet& prims, const Params& 
                                           : leaf_tris == "simd" ? LeafTriangleSource::simd_blocks
                                                                 : LeafTriangleSource::by_id;
         b.info["build_ms"] = ms_since(t0);
-        return std::make_unique<WideBvhStrategy<W, L>>(prims, std::move(wide),
-                                                       std::move(b.items), source, std::move(b.info));
+        return std::make_unique<WideBvhStrategy<W, L>>(prims, std::move(wide), std::move(b.items), source,
+                                                       any_hit_order == "nearest", std::move(b.info));
       });
     };
     return width == 4 ? make(collapse_to_wide<4>(b.flat)) : make(collapse_to_wide<8>(b.flat));
   }
   if (lanes != "best") throw UsageError("bvh: lanes applies to width 4 and 8 only");
   if (leaf_tris != "by-id") throw UsageError("bvh: leaf_triangles applies to width 4 and 8 only");
+  if (any_hit_order != "slot") throw UsageError("bvh: any_hit_order applies to width 4 and 8 only");
   layout_info<BvhNode>(b.info, b.flat.nodes.size(), b.flat.prims.size(), b.items);
   b.info["build_ms"] = ms_since(t0);
   return std::make_unique<BinaryBvh<BoxBounds>>(prims, std::move(b.flat), std::move(b.items),
@@ -184,10 +186,16 @@ StrategyEntry bvh_entry() {
                     "width 4/8: triangles (and one-triangle polygons) tested by id through the "
                     "scene, from a leaf-ordered copy (inline: 40 more bytes per leaf reference), "
                     "or from SIMD blocks of 4 that reject certain misses before the scalar test "
-                    "(simd: two-triangle polygons, in two slots, and spheres too; 40 bytes per "
-                    "slot, leaves packed so that few slots are padding); "
+                    "(simd: two-triangle polygons, in two slots, and spheres too; only leaves with two "
+                    "or more of them, the others from the copy; 40 bytes per slot, leaves packed so "
+                    "that few slots are padding); "
                     "same tests and counts",
                     {"by-id", "inline", "simd"}});
+  params.push_back({"any_hit_order", "slot",
+                    "width 4/8, any-hit (shadow) queries: hit children visited in slot order, "
+                    "unsorted, since the first occluder ends the query whatever its distance, or "
+                    "nearest first as closest-hit queries are (nearest); same answers, other counts",
+                    {"slot", "nearest"}});
   return {"bvh", "bounding-volume hierarchy of axis-aligned boxes (binary, or 4/8-wide)",
           params, make_box_bvh};
 }

@@ -27,9 +27,12 @@ enum class LeafTriangleSource { by_id, inline_copy, simd_blocks };
 template <int W, class L = DefaultLanes<W>>
 class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
  public:
+  // sort_any_hit: any-hit queries visit hit children nearest first, as closest-hit ones do
+  // (any_hit_order=nearest), rather than in slot order.
   WideBvhStrategy(const PrimitiveSet& prims, WideBvh<W> bvh, LeafItems items,
-                  LeafTriangleSource source, nlohmann::json info)
-      : prims_(prims), bvh_(std::move(bvh)), items_(std::move(items)), info_(std::move(info)) {
+                  LeafTriangleSource source, bool sort_any_hit, nlohmann::json info)
+      : prims_(prims), bvh_(std::move(bvh)), items_(std::move(items)), sort_any_hit_(sort_any_hit),
+        info_(std::move(info)) {
     if (source == LeafTriangleSource::by_id) return;
     const std::size_t refs = bvh_.prims.size();
     if (source == LeafTriangleSource::inline_copy) leaf_tris_ = leaf_triangles(prims, bvh_.prims);
@@ -223,7 +226,15 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
         // no distance check: its entry distance is <= best.t, which has not changed yet.
         int nearest = __builtin_ctz(mask);
         mask &= mask - 1;
-        if (mask != 0) {
+        if (Any && !sort_any_hit_ && mask != 0) {
+          // Any hit (any_hit_order=slot): the first occluder found ends the query, whatever
+          // its distance, so the children go in slot order (the lowest visited now) unsorted.
+          for (uint32_t m = mask; m;) {
+            const int i = 31 - __builtin_clz(m);
+            m &= ~(1u << i);
+            stack[sp++] = {n.child[i], n.count[i], tnear[i]};
+          }
+        } else if (mask != 0) {
           // Sort keys: the entry distance's bits (non-negative floats order as integers; +0.0f
           // turns a -0 from tmin = -0 into +0) above the slot, so ties go to the lower slot.
           uint64_t keys[W];
@@ -272,6 +283,7 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
   const PrimitiveSet& prims_;
   WideBvh<W> bvh_;
   LeafItems items_;
+  bool sort_any_hit_;
   // Leaves starting below block_slots_ are in blocks_ (slot / kLeafBlock; none: no SIMD pass);
   // the others are tested by the scalar loop, from leaf_tris_ (the copies of
   // bvh_.prims[scalar_base_, end); empty: by id).

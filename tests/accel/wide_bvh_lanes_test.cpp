@@ -125,6 +125,27 @@ TEST(WideBvhLeafTriangles, InlineTrianglesCountAndHitExactlyAsTrianglesById) {
   }
 }
 
+// any_hit_order: shadow queries visit hit children in slot order (default) or nearest first;
+// the occlusion answers are the same either way and match brute force, closest-hit queries are
+// untouched, and the any-hit counts differ (so the parameter reaches the traversal).
+TEST(WideBvhAnyHitOrder, SlotAndNearestOrderAnswerAlikeAndCountDifferently) {
+  const Scene scene = random_scene(33, 600);
+  const PrimitiveSet prims(scene);
+  const std::vector<Ray> rays = random_rays(scene, 33, 3000);
+  for (int width : {4, 8}) {
+    nlohmann::json p = {{"width", width}, {"leaf_triangles", "simd"}, {"any_hit_order", "nearest"}};
+    const Answers nearest = trace(*make_strategy("bvh", p, prims), rays);
+    p["any_hit_order"] = "slot";
+    const Answers slot = trace(*make_strategy("bvh", p, prims), rays);
+    EXPECT_EQ(slot.blocked, nearest.blocked) << width;
+    EXPECT_TRUE(slot.closest == nearest.closest) << width;
+    EXPECT_FALSE(slot.any == nearest.any) << width;
+    CB_EXPECT_PARITY(scene, rays, "bvh", p);
+  }
+  EXPECT_THROW(make_strategy("bvh", {{"width", 2}, {"any_hit_order", "nearest"}}, prims), UsageError);
+  EXPECT_THROW(make_strategy("bvh", {{"width", 8}, {"any_hit_order", "random"}}, prims), UsageError);
+}
+
 TEST(WideBvhLanes, AnUnavailableOrMisappliedLaneSetIsAnError) {
   const Scene scene = random_scene(5, 20);
   const PrimitiveSet prims(scene);
