@@ -19,7 +19,7 @@ namespace cb {
 // Where a leaf's triangles are tested from (the `leaf_triangles` parameter): through the
 // PrimitiveSet by id, from a leaf-ordered copy (bvh/wide_leaf_triangles.hpp), or from SIMD
 // blocks of 4 that reject certain misses first (bvh/wide_leaf_blocks.hpp) where a leaf has two
-// or more lanes for the pass, from the copy elsewhere; the same tests and counts in all three.
+// or more items for the pass, from the copy elsewhere; the same tests and counts in all three.
 enum class LeafTriangleSource { by_id, inline_copy, simd_blocks };
 
 // L: the lane set of the node test (bvh/wide_lanes.hpp); the default is the best this build

@@ -44,7 +44,7 @@
 // and counters unchanged). Its second lane is not an item of its own: `item_mask` has the
 // lanes where a leaf item starts.
 //
-// Only leaves worth it go into blocks (worth_blocks, below: two or more lanes for a pass);
+// Only leaves worth it go into blocks (worth_blocks, below: two or more items for a pass);
 // the others stay with the scalar leaf loop of leaf_triangles=inline.
 //
 // Leaves are packed into the blocks in tree order: the strategy lays its leaf references out
@@ -166,19 +166,22 @@ inline std::size_t leaf_lanes(const PrimitiveSet& prims, std::span<const uint32_
   return lanes;
 }
 
-// Whether a leaf is worth its blocks: a pass that tests two or more triangle lanes (or two or
-// more spheres) at once. A leaf with less — one triangle, a lone sphere, cones only, the many
-// one- and two-item leaves of the sphere and cone scenes — would pay the blocks' bookkeeping
-// (masks, lane stores, padding) for no rejection the scalar kernel does not make as cheaply,
-// so it is left to the scalar leaf loop over a triangle copy: the same kernel, the same counts.
+// Whether a leaf is worth its blocks: a pass that can reject two or more of its items at once
+// (triangles and quads, or spheres). A leaf with less — one triangle, a lone quad, a lone
+// sphere, cones only: the many one- and two-item leaves of the sphere and cone scenes, and
+// their ground quad, which most eye rays hit, so that the pass rarely spares its whole test —
+// would pay the blocks' bookkeeping (masks, lane stores, padding) for no rejection the scalar
+// test does not make as cheaply, so it is left to the scalar leaf loop over the copy: the same
+// kernels, the same counts.
 inline bool worth_blocks(const PrimitiveSet& prims, std::span<const uint32_t> refs) {
-  std::size_t pass_lanes = 0, spheres = 0;
+  std::size_t triangles = 0, spheres = 0;
   for (const uint32_t id : refs) {
-    if (LeafItems::is_triangle_of(id) || copyable_triangle(prims, id)) ++pass_lanes;
-    else if (is_block_quad(prims, id)) pass_lanes += 2;
-    else if (is_sphere_ref(prims, id)) ++spheres;
+    if (LeafItems::is_triangle_of(id) || copyable_triangle(prims, id) || is_block_quad(prims, id))
+      ++triangles;
+    else if (is_sphere_ref(prims, id))
+      ++spheres;
   }
-  return pass_lanes >= 2 || spheres >= 2;
+  return triangles >= 2 || spheres >= 2;
 }
 
 // The leaves of a WideBvh laid out for leaf_triangles=simd: bvh.prims[0, block_slots) are the

@@ -141,10 +141,10 @@ TEST(WideBvhSimdLeaves, CertainMissesAreMissesOfTheScalarKernelOnEveryLaneSet) {
 }
 
 
-// Which leaves the blocks take: those whose pass tests two or more lanes at once (two
-// triangles, a quad's two triangles, two spheres); one triangle, a lone sphere or cones stay
+// Which leaves the blocks take: those whose pass can reject two or more items at once (two
+// triangles or quads, two spheres); one triangle, a lone quad, a lone sphere or cones stay
 // with the scalar loop, whatever else they are with.
-TEST(WideBvhSimdLeaves, OnlyLeavesOfTwoOrMorePassLanesGoToBlocks) {
+TEST(WideBvhSimdLeaves, OnlyLeavesOfTwoOrMorePassItemsGoToBlocks) {
   Scene s;
   s.add_material(Material{});
   const Triangle t0{{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)}};
@@ -157,7 +157,8 @@ TEST(WideBvhSimdLeaves, OnlyLeavesOfTwoOrMorePassLanesGoToBlocks) {
   const PrimitiveSet prims(s);
   auto worth = [&](std::vector<uint32_t> refs) { return worth_blocks(prims, refs); };
   EXPECT_TRUE(worth({a, b}));
-  EXPECT_TRUE(worth({q}));
+  EXPECT_TRUE(worth({a, q}));
+  EXPECT_FALSE(worth({q}));
   EXPECT_TRUE(worth({s0, s1}));
   EXPECT_TRUE(worth({a, s0, s1, c}));
   EXPECT_FALSE(worth({a}));

@@ -162,7 +162,7 @@ TEST(WideBvhSimdSpheres, CountAndHitExactlyAsByIdOnEveryLaneSet) {
             p["leaf_triangles"] = copy;
             const auto s = make_strategy("bvh", p, prims);
             const std::string what = "scene " + std::to_string(seed) + " " + p.dump();
-            // Leaves of two or more spheres (or triangle lanes) are in blocks, the others (lone
+            // Leaves of two or more spheres (or triangles and quads) are in blocks, the others (lone
             // spheres, cones) go to the scalar loop: with leaves of 4 and more, both kinds are
             // traced here, one after the other in the same traversals.
             if (p["leaf_triangles"] == "simd") {
