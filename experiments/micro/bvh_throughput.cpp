@@ -9,7 +9,7 @@
 // build has (avx512, avx2, scalar: the ISA's share of the speed), widths 4 and 8 with
 // leaf-ordered triangles (leaf_triangles=inline), width 8 with SIMD leaf blocks (simd), polygons built whole, split when large or
 // split into triangles at every width (polygons=whole|large|triangles), width 8 built with
-// spatial splits (bvh-w8-sbvh), and embree at its default (medium) and high (spatial splits)
+// spatial splits (bvh-w8-sbvh; with SIMD leaf blocks: bvh-w8-sbvh-simd), and embree at its default (medium) and high (spatial splits)
 // quality. Times and Mrays/s are per CPU
 // second (single-threaded tracing; the machines are shared): compare ratios within one run.
 // Scenes come from ../shared/scenes/spd (nothing is registered when absent).
