@@ -154,11 +154,6 @@ inline bool is_block_quad(const PrimitiveSet& prims, uint32_t id) {
          prims.polygon_triangles(id).size() == 2;
 }
 
-// A plain sphere leaf reference (not a split polygon's triangle, whose top bit is no id).
-inline bool is_sphere_ref(const PrimitiveSet& prims, uint32_t ref) {
-  return !LeafItems::is_triangle_of(ref) && prims.type(ref) == PrimType::sphere;
-}
-
 // A leaf's lanes: the item slots of its references, two for a quad.
 inline std::size_t leaf_lanes(const PrimitiveSet& prims, std::span<const uint32_t> refs) {
   std::size_t lanes = 0;

@@ -2,10 +2,11 @@
 // triangles are tested from one contiguous array instead of through the PrimitiveSet's id →
 // type → per-type array indirection (two dependent loads per test; three for a polygon). A
 // polygon of one triangle (NFF's `p 3`: every face of the SPD tetra and mount scenes) is copied
-// too, and so is a sphere (below): PrimitiveSet tests it as exactly that triangle, so only its counters differ. The copy is the very data
-// the PrimitiveSet tests (degenerate triangles already collapsed to a point), and the tests are
-// PrimitiveSet::intersect (below) and occludes (occludes_counted_triangle) for a triangle,
-// counter for counter, so hits and counts do not change.
+// too: PrimitiveSet tests it as exactly that triangle, so only its counters differ. So is a
+// sphere (LeafTriangle, below). The copy is the very data the PrimitiveSet tests (degenerate
+// triangles already collapsed to a point), and the tests are PrimitiveSet::intersect (below)
+// and occludes (occludes_counted_triangle) for a triangle, counter for counter, so hits and
+// counts do not change.
 #pragma once
 
 #include <cstdint>
@@ -42,6 +43,11 @@ inline const PrimitiveSet::TriangleData* copyable_triangle(const PrimitiveSet& p
   return tris.size() == 1 && tris[0].index == 0 ? &tris[0] : nullptr;
 }
 
+// A plain sphere leaf reference (not a split polygon's triangle, whose top bit is no id).
+inline bool is_sphere_ref(const PrimitiveSet& prims, uint32_t ref) {
+  return !LeafItems::is_triangle_of(ref) && prims.type(ref) == PrimType::sphere;
+}
+
 inline std::vector<LeafTriangle> leaf_triangles(const PrimitiveSet& prims,
                                                 const std::vector<uint32_t>& leaf_order) {
   std::vector<LeafTriangle> out(leaf_order.size());
@@ -49,7 +55,7 @@ inline std::vector<LeafTriangle> leaf_triangles(const PrimitiveSet& prims,
     const uint32_t id = leaf_order[i];
     if (const PrimitiveSet::TriangleData* t = copyable_triangle(prims, id)) {
       out[i] = {t->v0, t->v1, t->v2, t->side, true, prims.type(id) == PrimType::polygon, false};
-    } else if (!LeafItems::is_triangle_of(id) && prims.type(id) == PrimType::sphere) {
+    } else if (is_sphere_ref(prims, id)) {
       const PrimitiveSet::SphereData& sp = prims.sphere(id);
       out[i] = {sp.center, Vec3(sp.radius, 0.0f, 0.0f), Vec3(0.0f), sp.side, false, false, true};
     }
