@@ -41,7 +41,6 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
       blocks_ = std::move(laid_out.blocks);
       block_slots_ = laid_out.block_slots;
       leaf_tris_ = std::move(laid_out.scalar);
-      scalar_base_ = block_slots_;
       info_["leaf_test"] = blocks_.empty() ? "none (no leaf with two triangles or spheres)" : V4::name;
       info_["block_leaves"] = laid_out.block_leaves;
       info_["scalar_leaves"] = laid_out.scalar_leaves;
@@ -173,7 +172,7 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
             Hit& best, Stats& stats, bool& found) const {
     if constexpr (Stats::counting) stats.add(Counter::leaf);
     if (first < block_slots_) return block_leaf<Any>(first, count, r, lr, best, stats, found);
-    const LeafTriangle* tris = leaf_tris_.empty() ? nullptr : leaf_tris_.data() + (first - scalar_base_);
+    const LeafTriangle* tris = leaf_tris_.empty() ? nullptr : leaf_tris_.data() + (first - block_slots_);
     for (uint32_t i = 0; i < count; ++i) {
       const uint32_t ref = bvh_.prims[first + i];
       if (tris && tris[i].is_triangle) {
@@ -284,13 +283,12 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
   WideBvh<W> bvh_;
   LeafItems items_;
   bool sort_any_hit_;
-  // Leaves starting below block_slots_ are in blocks_ (slot / kLeafBlock; none: no SIMD pass);
-  // the others are tested by the scalar loop, from leaf_tris_ (the copies of
-  // bvh_.prims[scalar_base_, end); empty: by id).
+  // Leaves starting below block_slots_ are in blocks_ (slot / kLeafBlock; none: no SIMD pass,
+  // block_slots_ = 0); the others are tested by the scalar loop, from leaf_tris_ (the copies of
+  // bvh_.prims[block_slots_, end); empty: by id).
   std::vector<TriangleBlock> blocks_;
   uint32_t block_slots_ = 0;
   std::vector<LeafTriangle> leaf_tris_;
-  uint32_t scalar_base_ = 0;
   nlohmann::json info_;
 };
 
