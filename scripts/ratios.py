@@ -8,7 +8,11 @@ strategy (reference time / time, medians of the repetitions, same scene, workloa
 scene and over the scenes whose family is in --subset, then per scene; and the build time over
 the reference's (build_ms, wall clock, one build per strategy variant and scene). Given several
 runs of one experiment, each cell's ratio is the median of its per-run ratios: a ratio is taken
-within a run, where both sides ran minutes apart at most, never across runs. Writes markdown."""
+within a run, where both sides ran minutes apart at most, never across runs. With --paired, a
+run's ratio is instead the median over the sweep's rounds of the reference's time in round k over
+the strategy's time in round k (read from the JSON beside each CSV): an interleaved sweep runs
+round k of every strategy back to back, so each quotient shares one load window and a slow
+spell moves both of its sides. Writes markdown."""
 
 import argparse
 import math
@@ -33,15 +37,18 @@ def main():
     ap.add_argument("results", nargs="+", help="results/<experiment>/ or its CSV; several: runs of one experiment")
     ap.add_argument("--against", default="embree", help="reference strategy (default embree)")
     ap.add_argument("--subset", default="", help="comma-separated scene families for a separate mean")
+    ap.add_argument("--paired", action="store_true",
+                    help="per run, the median over rounds of the per-round ratio (needs the JSON)")
     ap.add_argument("-o", "--output", default="-", help="write here (default stdout)")
     args = ap.parse_args()
-    runs = []
+    runs, rounds = [], []
     for results in args.results:
         path, rows = rc.load(results)
         rows = [r for r in rc.ok(rows) if r["time_ms"]]
         if not any(r["strategy"] == args.against for r in rows):
             sys.exit(f"{path}: no timed cells of '{args.against}'")
         runs.append(rows)
+        rounds.append(rc.repetition_times(path) if args.paired else None)
     rows = runs[0]  # the first run names the variants, scenes and builds
     refs = [r for r in rows if r["strategy"] == args.against]
     ref_labels = rc.unique(rc.label(r) for r in refs)
@@ -52,18 +59,27 @@ def main():
     subset = set(filter(None, args.subset.split(",")))
 
     # ratio[(label, ref label, scene, workload, threads)] = ref time / time, median over runs
+    def run_ratio(ref_row, row, times):
+        if times is None:
+            return ref_row["time_ms"] / row["time_ms"]
+        ref_k, k_times = times.get(ref_row["cell"], {}), times.get(row["cell"], {})
+        shared = sorted(set(ref_k) & set(k_times))
+        if not shared:
+            sys.exit(f"no shared rounds for {row['cell']} and {ref_row['cell']} in the JSON")
+        return statistics.median(ref_k[k] / k_times[k] for k in shared)
+
     per_run = {}
-    for run in runs:
-        ref_time = {(rc.label(r), r["scene"], r["workload"], r["threads"]): r["time_ms"]
-                    for r in run if r["strategy"] == args.against}
+    for run, times in zip(runs, rounds):
+        ref_row = {(rc.label(r), r["scene"], r["workload"], r["threads"]): r
+                   for r in run if r["strategy"] == args.against}
         for r in run:
             if r["strategy"] == args.against:
                 continue
             for ref in ref_labels:
-                t = ref_time.get((ref, r["scene"], r["workload"], r["threads"]))
-                if t:
+                ref_r = ref_row.get((ref, r["scene"], r["workload"], r["threads"]))
+                if ref_r:
                     key = (rc.label(r), ref, r["scene"], r["workload"], r["threads"])
-                    per_run.setdefault(key, []).append(t / r["time_ms"])
+                    per_run.setdefault(key, []).append(run_ratio(ref_r, r, times))
     ratio = {k: statistics.median(v) for k, v in per_run.items()}
     family = {r["scene"]: r["family"] for r in rows}
     scenes = rc.unique(r["scene"] for r in sorted(rows, key=lambda r: (r["family"], r["size"] or 0)))
@@ -77,8 +93,10 @@ def main():
     rule = "|---|---|" + "---|" * len(cols)
     names = ", ".join(os.path.basename(os.path.normpath(p)) for p in args.results)
     md = [f"# Throughput over {args.against} ({names})", "",
-          f"Cells: {args.against} variant's time / strategy's time on the same rays (medians of the "
-          "repetitions; >1 = faster)" +
+          (f"Cells: the median over rounds of {args.against} variant's time / strategy's time in "
+           "the same round, on the same rays (>1 = faster)" if args.paired else
+           f"Cells: {args.against} variant's time / strategy's time on the same rays (medians of the "
+           "repetitions; >1 = faster)") +
           (f", the median of {len(runs)} runs' ratios" if len(runs) > 1 else "") +
           ". Geometric means over scenes.", ""]
     groups = [("every scene", lambda s: True)]

@@ -3,6 +3,7 @@
 plots.py: typed rows, the path of the CSV given a folder or file, and the grouping helpers."""
 
 import csv
+import json
 import math
 import os
 import sys
@@ -39,6 +40,27 @@ def load(results):
             v = r.get(k, "")
             r[k] = float(v) if v not in ("", None) else None
     return path, rows
+
+
+def repetition_times(csv_file):
+    """The sweep's JSON beside CSV_FILE (same name, .json): cell -> {repetition index: time}.
+    An interleaved sweep runs repetition k of every cell of a scene, workload and thread count
+    in one round, so equal indices ran side by side."""
+    path = os.path.splitext(csv_file)[0] + ".json"
+    try:
+        with open(path) as f:
+            runs = json.load(f)["benchmarks"]
+    except OSError as e:
+        sys.exit(f"{path}: {e.strerror} (--paired needs the sweep's JSON beside its CSV)")
+    except (ValueError, KeyError) as e:
+        sys.exit(f"{path}: not a sweep's JSON ({e})")
+    times = {}
+    for run in runs:
+        if run.get("run_type") != "iteration" or "repetition_index" not in run:
+            continue
+        cell = run["run_name"].split("/min_time:")[0]
+        times.setdefault(cell, {})[int(run["repetition_index"])] = float(run["real_time"])
+    return times
 
 
 def ok(rows):

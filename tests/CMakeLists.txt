@@ -32,3 +32,8 @@ cb_test_dir(harness smoke)
 cb_test_dir(parity full)
 cb_test_dir(stability full)
 cb_test_dir(regression golden)
+
+# The result scripts' own tests (unittest; python3 is one of scripts/setup's packages).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME scripts COMMAND Python3::Interpreter -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/scripts -p "*_test.py")
+set_tests_properties(scripts PROPERTIES LABELS smoke TIMEOUT 120)
