@@ -58,6 +58,18 @@ std::vector<Ray> sphere_rays(const Scene& scene, uint32_t seed, uint32_t n) {
   return out;
 }
 
+// The lanes the sphere pass rejects, after checking that every 4-lane set of the build rejects
+// the same ones.
+uint32_t misses_on_every_lane_set(const TriangleBlock& b, const PreparedRay& r, int iter) {
+  const uint32_t scalar = sphere_misses<ScalarLanes<4>>(b, r);
+#if defined(__SSE4_1__)
+  EXPECT_EQ(sphere_misses<SseLanes>(b, r), scalar) << "iteration " << iter;
+#else
+  (void)iter;
+#endif
+  return scalar;
+}
+
 TEST(WideBvhSimdSpheres, RejectedLanesAreExactlyTheKernelsNegativeDiscriminants) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<float> u(-3.0f, 3.0f), radius(1e-3f, 2.0f);
@@ -81,10 +93,7 @@ TEST(WideBvhSimdSpheres, RejectedLanesAreExactlyTheKernelsNegativeDiscriminants)
       if (rng() % 6 == 0) ray.dir[a] = rng() % 2 ? 0.0f : -0.0f;
     if (ray.dir == Vec3(0.0f)) ray.dir.z = 1.0f;
     const PreparedRay r(ray);
-    const uint32_t scalar = sphere_misses<ScalarLanes<4>>(b, r);
-#if defined(__SSE4_1__)
-    ASSERT_EQ(sphere_misses<SseLanes>(b, r), scalar) << "iteration " << iter;
-#endif
+    const uint32_t scalar = misses_on_every_lane_set(b, r, iter);
     for (uint32_t lane = 0; lane < kLeafBlock; ++lane) {
       // On the whole line and from either side, a sphere whose discriminant is >= 0 is hit
       // (these values are far from overflow), one whose discriminant is negative is not.
@@ -120,10 +129,7 @@ TEST(WideBvhSimdSpheres, OverflowingLanesAgreeWithTheKernel) {
     ray.dir = std::pow(10.0f, e(rng) - 20.0f) * Vec3(u(rng), u(rng), u(rng));
     if (ray.dir == Vec3(0.0f)) ray.dir.x = 1.0f;
     const PreparedRay r(ray);
-    const uint32_t scalar = sphere_misses<ScalarLanes<4>>(b, r);
-#if defined(__SSE4_1__)
-    ASSERT_EQ(sphere_misses<SseLanes>(b, r), scalar) << "iteration " << iter;
-#endif
+    const uint32_t scalar = misses_on_every_lane_set(b, r, iter);
     for (uint32_t lane = 0; lane < kLeafBlock; ++lane) {
       if (!(scalar >> lane & 1)) continue;
       float t;

@@ -118,9 +118,9 @@ TEST(Interleave, ResumeRetimesOnlyTheUnfinishedCellsOfAGroup) {
 
   // Keep the header, the whole shadow group and one eye cell; drop two eye cells.
   std::istringstream in(read_text_file(dir.path / "journal.jsonl"));
-  std::string header, line, kept = "";
+  std::string header;
   std::getline(in, header);
-  kept = header + "\n";
+  std::string kept = header + "\n";
   std::vector<std::string> dropped;
   std::map<std::string, nlohmann::json> kept_records;
   for (const auto& r : first) {
