@@ -21,7 +21,7 @@ const std::vector<Config>& configs() {
       {"bvh", {{"builder", "lbvh"}}},
       {"bvh", {{"width", 4}}},
       {"bvh", {{"width", 8}, {"builder", "median"}}},
-      {"bvh", {{"width", 4}, {"leaf_triangles", "inline"}, {"polygons", "triangles"}}},
+      {"bvh", {{"width", 4}, {"leaf_triangles", "inline"}, {"polygons", "triangles"}, {"any_hit_order", "nearest"}}},
       {"bvh", {{"width", 8}, {"leaf_triangles", "simd"}, {"leaf_size", 7}}},
       {"bvh", {{"builder", "sbvh"}, {"width", 8}, {"leaf_triangles", "simd"}, {"split_alpha", 0}}},
       {"bvh-sphere", nlohmann::json::object()},
