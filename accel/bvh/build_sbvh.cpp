@@ -312,8 +312,9 @@ class SpatialSplitBuilder {
     const double inv_area = 1.0 / std::max(box.surface_area(), 1e-30f);
     Split best;
     for (int axis = 0; axis < 3; ++axis) {
-      const sbvh::BinSlabs slabs{box.lo[axis], box.hi[axis] - box.lo[axis], nb};
-      if (!(slabs.ext > 0.0f)) continue;
+      const float ext = box.hi[axis] - box.lo[axis];
+      if (!(ext > 0.0f)) continue;
+      const sbvh::BinSlabs slabs(box.lo[axis], ext, nb);
       const SpatialBins<Cap> bins = reduce_refs<SpatialBins<Cap>>(
           refs,
           [&](std::span<const Ref> part, SpatialBins<Cap>& acc) {

@@ -37,20 +37,35 @@ inline float step_down(float x) {
 }
 inline float step_up(float x) { return -step_down(-x); }
 
-// Slabs of a node along an axis: slab k is [plane(k), plane(k + 1)); slab(x) is clamped to the
-// node, so vertices outside it land in the outer slabs (their parts are then cut by the
-// reference box).
-struct BinSlabs {
-  float lo, ext;
-  uint32_t count;
-  float plane(uint32_t k) const { return lo + ext * float(k) / float(count); }
+// Slabs of a node along an axis: slab k is [plane(k), plane(k + 1)), plane(k) = lo + ext·k /
+// count; slab(x) is clamped to the node, so vertices outside it land in the outer slabs (their
+// parts are then cut by the reference box). The planes are computed once per node and axis:
+// the chopping loops read them for every vertex and crossing, and a division each time was
+// the largest part of the spatial-split search.
+class BinSlabs {
+ public:
+  BinSlabs(float lo, float ext, uint32_t count)
+      : lo_(lo), per_unit_(float(count) / ext), count_(count), planes_(count + 1) {
+    for (uint32_t k = 0; k <= count; ++k) planes_[k] = lo + ext * float(k) / float(count);
+  }
+  float plane(uint32_t k) const { return planes_[k]; }
+  // The slab whose [plane(b), plane(b + 1)) holds x (clamped to the node). The estimate only
+  // chooses where the search starts: the loops end at that one slab from any start, since the
+  // planes ascend. (NaN from a denormal extent, or far outside the node: start at an end.)
   uint32_t slab(float x) const {
-    uint32_t b = std::min(uint32_t(std::max((x - lo) / ext * float(count), 0.0f)), count - 1);
-    // Keep the binning consistent with the planes: x lies in [plane(b), plane(b + 1)).
-    while (b > 0 && x < plane(b)) --b;
-    while (b + 1 < count && x >= plane(b + 1)) ++b;
+    float estimate = (x - lo_) * per_unit_;
+    if (!(estimate > 0.0f)) estimate = 0.0f;
+    if (estimate > float(count_ - 1)) estimate = float(count_ - 1);
+    uint32_t b = uint32_t(estimate);
+    while (b > 0 && x < planes_[b]) --b;
+    while (b + 1 < count_ && x >= planes_[b + 1]) ++b;
     return b;
   }
+
+ private:
+  float lo_, per_unit_;
+  uint32_t count_;
+  std::vector<float> planes_;
 };
 
 // Two slabs either side of one plane.
