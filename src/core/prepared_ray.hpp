@@ -27,7 +27,7 @@ struct PreparedRay {
     if (dir[kz] < 0.0f) std::swap(kx, ky);
     sx = dir[kx] / dir[kz];
     sy = dir[ky] / dir[kz];
-    sz = 1.0f / dir[kz];
+    sz = inv_dir[kz];  // 1 / dir[kz], already divided out above
   }
 };
 
