@@ -9,6 +9,7 @@
 #include "bvh/leaf_items.hpp"
 #include "bvh/wide_bvh.hpp"
 #include "bvh/wide_leaf_blocks.hpp"
+#include "bvh/wide_leaf_cones.hpp"
 #include "bvh/wide_leaf_spheres.hpp"
 #include "bvh/wide_leaf_triangles.hpp"
 #include "bvh/wide_node_test.hpp"
@@ -68,6 +69,7 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
  private:
   static constexpr int kStackSize = 128 * W;
   using V4 = LeafLanes<W, L>;  // the lanes of the leaf blocks' pass
+  using D4 = DoubleLanesOf<V4>;  // ... and of its cone pass
 
   struct Entry {
     uint32_t child, count;  // count > 0: a leaf
@@ -89,14 +91,16 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
   template <class Stats>
   static void count_misses(const TriangleBlock& block, uint32_t lanes, Stats& stats) {
     const uint32_t polygons = lanes & (block.polygon_mask | block.quad_mask);
-    const uint32_t spheres = lanes & block.sphere_mask;
-    stats.add(Counter::prim_triangle, uint32_t(std::popcount(lanes & ~polygons & ~spheres)));
+    const uint32_t spheres = lanes & block.sphere_mask, cones = lanes & block.cone_mask;
+    stats.add(Counter::prim_triangle,
+              uint32_t(std::popcount(lanes & ~polygons & ~spheres & ~cones)));
     stats.add(Counter::prim_polygon, uint32_t(std::popcount(polygons)));
     stats.add(Counter::prim_sphere, uint32_t(std::popcount(spheres)));
+    stats.add(Counter::prim_cone, uint32_t(std::popcount(cones)));
   }
 
-  // The leaf from its blocks: the scalar loop below, item for item, except that the triangles
-  // and spheres the SIMD passes reject are only counted (see bvh/wide_leaf_blocks.hpp for why
+  // The leaf from its blocks: the scalar loop below, item for item, except that the triangles,
+  // spheres and cones the SIMD passes reject are only counted (see bvh/wide_leaf_blocks.hpp for why
   // that is exact).
   template <bool Any, class Stats>
   bool block_leaf(uint32_t first, uint32_t count, const PreparedRay& r, const LeafRay<V4>& lr,
@@ -129,6 +133,16 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
         if (sph & ~sphere_missed) spheres.store(s);
         missed |= sphere_missed;
       }
+      // The cone pass likewise, in double over 4 lanes (bvh/wide_leaf_cones.hpp).
+      const uint32_t con = block.cone_mask & valid;
+      const bool cone_pass = std::popcount(con) >= 2;
+      LaneCones cones;  // filled only when a cone lane needs the scalar second half
+      if (cone_pass) {
+        const BlockCones<D4> c(block, r);
+        const uint32_t cone_missed = c.certain_misses() & con;
+        if (con & ~cone_missed) cones.store(c);
+        missed |= cone_missed;
+      }
       uint32_t todo = valid & block.item_mask & ~missed;
       while (todo) {
         const uint32_t i = uint32_t(__builtin_ctz(todo));
@@ -157,6 +171,14 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
             if (occludes_leaf_sphere(s, block.side[i], r, stats)) return true;
           } else {
             found |= intersect_leaf_sphere(s, block.side[i], ref, r, best, stats);
+          }
+        } else if (con >> i & 1) {
+          const ConeFrame f = block.cone_frame(i);
+          const ConeQuadratic q = cone_pass ? cones.lane(i) : cone_quadratic(f, r);
+          if constexpr (Any) {
+            if (occludes_leaf_cone(f, q, r, stats)) return true;
+          } else {
+            found |= intersect_leaf_cone(f, q, ref, r, best, stats);
           }
         } else if (item<Any>(ref, r, best, stats, found)) {
           return true;

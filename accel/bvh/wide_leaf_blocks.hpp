@@ -68,15 +68,19 @@
 #include "bvh/wide_leaf_triangles.hpp"
 #include "core/stats.hpp"
 #include "scene/primitive_set.hpp"
+#include "scene/ray_cone.hpp"
 #include "scene/ray_triangle.hpp"
 
 namespace cb {
 
 inline constexpr uint32_t kLeafBlock = 4;
 
-// Named for its first tenant; a lane holds a triangle or a sphere (centre, radius, side).
+// Named for its first tenant; a lane holds a triangle, a sphere (centre, radius, side) or a cone
+// (its ConeFrame: base, axis, height, base radius, slope, side).
 struct alignas(16) TriangleBlock {
-  float v[3][3][kLeafBlock];  // [vertex][axis][lane]; a sphere: v[0] its centre, v[1][0] radius
+  // [vertex][axis][lane]; a sphere: v[0] its centre, v[1][0] radius; a cone: v[0] its base,
+  // v[1] its axis, v[2] its height, base radius and slope
+  float v[3][3][kLeafBlock];
   Side side[kLeafBlock];
   uint8_t triangle_mask;  // lanes holding a copied triangle (LeafTriangle::is_triangle)
   uint8_t polygon_mask;   // ... of which a one-triangle polygon (LeafTriangle::is_polygon)
@@ -86,6 +90,7 @@ struct alignas(16) TriangleBlock {
   uint8_t front_only;     // lanes whose triangle is visible from the front only
   uint8_t back_only;
   uint8_t sphere_mask;    // lanes holding a sphere
+  uint8_t cone_mask;      // lanes holding a cone
 
   void set_sphere_lane(uint32_t i, const PrimitiveSet::SphereData& s) {
     for (int a = 0; a < 3; ++a) v[0][a][i] = s.center[a];
@@ -95,6 +100,21 @@ struct alignas(16) TriangleBlock {
   }
   Vec3 sphere_center(uint32_t i) const { return Vec3(v[0][0][i], v[0][1][i], v[0][2][i]); }
   float sphere_radius(uint32_t i) const { return v[1][0][i]; }
+
+  void set_cone_lane(uint32_t i, const ConeFrame& f) {
+    for (int a = 0; a < 3; ++a) v[0][a][i] = f.base[a], v[1][a][i] = f.axis[a];
+    v[2][0][i] = f.height, v[2][1][i] = f.base_radius, v[2][2][i] = f.slope;
+    side[i] = f.side;
+    cone_mask |= uint8_t(1u << i);
+  }
+  ConeFrame cone_frame(uint32_t i) const {
+    ConeFrame f;
+    f.base = Vec3(v[0][0][i], v[0][1][i], v[0][2][i]);
+    f.axis = Vec3(v[1][0][i], v[1][1][i], v[1][2][i]);
+    f.height = v[2][0][i], f.base_radius = v[2][1][i], f.slope = v[2][2][i];
+    f.side = side[i];
+    return f;
+  }
 
   void set_lane(uint32_t i, const LeafTriangle& t) {
     set_vertices(i, t);
@@ -139,7 +159,7 @@ struct alignas(16) TriangleBlock {
   }
 };
 // As many bytes per slot as a LeafTriangle (the layout info reports one figure for both); the
-// sphere mask fits in the padding that alignment already added.
+// sphere and cone masks fit in the padding that alignment already added.
 static_assert(sizeof(TriangleBlock) == kLeafBlock * sizeof(LeafTriangle));
 
 // The 4-lane set of the leaf pass for a node-test lane set L: scalar with scalar nodes (so the
@@ -147,6 +167,11 @@ static_assert(sizeof(TriangleBlock) == kLeafBlock * sizeof(LeafTriangle));
 template <int W, class L>
 using LeafLanes =
     std::conditional_t<std::is_same_v<L, ScalarLanes<W>>, ScalarLanes<4>, DefaultLanes<4>>;
+
+// A plain cone leaf reference.
+inline bool is_cone_ref(const PrimitiveSet& prims, uint32_t ref) {
+  return !LeafItems::is_triangle_of(ref) && prims.type(ref) == PrimType::cone;
+}
 
 // Whether leaf item `id` is a polygon of two triangles, which takes two lanes of a block.
 inline bool is_block_quad(const PrimitiveSet& prims, uint32_t id) {
@@ -169,14 +194,16 @@ inline std::size_t leaf_lanes(const PrimitiveSet& prims, std::span<const uint32_
 // test does not make as cheaply, so it is left to the scalar leaf loop over the copy: the same
 // kernels, the same counts.
 inline bool worth_blocks(const PrimitiveSet& prims, std::span<const uint32_t> refs) {
-  std::size_t triangles = 0, spheres = 0;
+  std::size_t triangles = 0, spheres = 0, cones = 0;
   for (const uint32_t id : refs) {
     if (LeafItems::is_triangle_of(id) || copyable_triangle(prims, id) || is_block_quad(prims, id))
       ++triangles;
     else if (is_sphere_ref(prims, id))
       ++spheres;
+    else if (is_cone_ref(prims, id))
+      ++cones;
   }
-  return triangles >= 2 || spheres >= 2;
+  return triangles >= 2 || spheres >= 2 || cones >= 2;
 }
 
 // The leaves of a WideBvh laid out for leaf_triangles=simd: bvh.prims[0, block_slots) are the
@@ -251,6 +278,8 @@ LeafBlocks block_leaves(const PrimitiveSet& prims, const LeafItems& items, WideB
       b.set_quad_lanes(lane, prims.polygon_triangles(id));
     else if (is_sphere_ref(prims, id))
       b.set_sphere_lane(lane, prims.sphere(id));
+    else if (is_cone_ref(prims, id))
+      b.set_cone_lane(lane, prims.cone(id));
     else
       b.set_lane(lane, tris[p]);
   }
@@ -334,6 +363,30 @@ struct LaneTriangle {
   bool is_polygon;
   TriangleEdges edges;
 };
+
+// PrimitiveSet::intersect's closest-hit step for primitive `id` of `type` (a sphere or a cone
+// tested from a lane), whose test on [r.tmin, tmax] is test(tmax, t): the same counts and Hit.
+template <PrimType type, class Stats, class Test>
+inline bool leaf_closest_step(uint32_t id, Hit& best, Stats& stats, Test&& test) {
+  if constexpr (Stats::counting) stats.add(detail::prim_counter(type));
+  Hit h;
+  if (!test(best.t, h.t)) return false;
+  if constexpr (Stats::counting) stats.add(detail::hit_counter(type));
+  if (!closer(h.t, id, best)) return false;
+  h.prim = id;
+  best = h;
+  return true;
+}
+
+// ... and PrimitiveSet::occludes's step.
+template <PrimType type, class Stats, class Test>
+inline bool leaf_occlusion_step(const PreparedRay& r, Stats& stats, Test&& test) {
+  if constexpr (Stats::counting) stats.add(detail::prim_counter(type));
+  float t;
+  if (!test(r.tmax, t)) return false;
+  if constexpr (Stats::counting) stats.add(detail::hit_counter(type));
+  return true;
+}
 
 // certain_misses for tests: the block's pass on its own.
 template <class V4>

@@ -65,25 +65,16 @@ struct LaneSpheres {
 template <class Stats>
 inline bool intersect_leaf_sphere(const SphereDisc& s, Side side, uint32_t id,
                                   const PreparedRay& r, Hit& best, Stats& stats) {
-  if constexpr (Stats::counting) stats.add(Counter::prim_sphere);
-  Hit h;
-  if (!intersect_sphere(s, side, r.tmin, best.t, h.t)) return false;
-  if constexpr (Stats::counting) stats.add(Counter::hit_sphere);
-  if (!closer(h.t, id, best)) return false;
-  h.prim = id;
-  best = h;
-  return true;
+  return leaf_closest_step<PrimType::sphere>(
+      id, best, stats, [&](float tmax, float& t) { return intersect_sphere(s, side, r.tmin, tmax, t); });
 }
 
 // PrimitiveSet::occludes for a sphere (its first half `s`).
 template <class Stats>
 inline bool occludes_leaf_sphere(const SphereDisc& s, Side side, const PreparedRay& r,
                                  Stats& stats) {
-  if constexpr (Stats::counting) stats.add(Counter::prim_sphere);
-  float t;
-  if (!intersect_sphere(s, side, r.tmin, r.tmax, t)) return false;
-  if constexpr (Stats::counting) stats.add(Counter::hit_sphere);
-  return true;
+  return leaf_occlusion_step<PrimType::sphere>(
+      r, stats, [&](float tmax, float& t) { return intersect_sphere(s, side, r.tmin, tmax, t); });
 }
 
 // The block's sphere pass on its own, for tests.

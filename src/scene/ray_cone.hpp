@@ -40,8 +40,16 @@ inline DVec3 cone_normal(const ConeFrame& f, const DVec3& p) {
   return (len > 0.0 ? perp / len : DVec3(0.0)) - double(f.slope) * w;
 }
 
-inline bool intersect_cone(const ConeFrame& f, const PreparedRay& r, float tmin, float tmax,
-                           float& t_out) {
+// The kernel's first half: the ray's line against the cone's quadric, t² A + 2 t B + C = 0 (B is
+// half the linear coefficient), with the origin's and the direction's heights along the axis.
+// It depends on the ray and the cone alone (not on the interval or the side), so a SIMD pass
+// can compute it for several cones at once (bvh/wide_leaf_cones.hpp) with these very double
+// operations in this order, glm::dot's being (x * x' + y * y') + z * z'.
+struct ConeQuadratic {
+  double oz, dz, A, B, C;
+};
+
+inline ConeQuadratic cone_quadratic(const ConeFrame& f, const PreparedRay& r) {
   const DVec3 w(f.axis), d(r.dir);
   const DVec3 o = DVec3(r.org) - DVec3(f.base);
   const double oz = glm::dot(o, w), dz = glm::dot(d, w);
@@ -51,6 +59,17 @@ inline bool intersect_cone(const ConeFrame& f, const PreparedRay& r, float tmin,
   const double A = glm::dot(dp, dp) - k * k * dz * dz;
   const double B = glm::dot(op, dp) - k * dz * rz;  // half the linear coefficient
   const double C = glm::dot(op, op) - rz * rz;
+  return {oz, dz, A, B, C};
+}
+
+// The kernel's second half, from its first half (cone_quadratic(f, r)). Its first tests (|A| <
+// 1e-30 with B = 0; otherwise a negative discriminant) reject the cone for any interval and
+// side, by the first half alone: those are the lanes the SIMD pass rejects.
+inline bool intersect_cone(const ConeFrame& f, const ConeQuadratic& quadratic,
+                           const PreparedRay& r, float tmin, float tmax, float& t_out) {
+  const DVec3 d(r.dir);
+  const auto [oz, dz, A, B, C] = quadratic;
+  const double k = f.slope;
   double roots[2];
   int n = 0;
   if (std::fabs(A) < 1e-30) {
@@ -89,6 +108,11 @@ inline bool intersect_cone(const ConeFrame& f, const PreparedRay& r, float tmin,
     return true;
   }
   return false;
+}
+
+inline bool intersect_cone(const ConeFrame& f, const PreparedRay& r, float tmin, float tmax,
+                           float& t_out) {
+  return intersect_cone(f, cone_quadratic(f, r), r, tmin, tmax, t_out);
 }
 
 }  // namespace cb
