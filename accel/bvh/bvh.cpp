@@ -186,9 +186,10 @@ StrategyEntry bvh_entry() {
                     "width 4/8: triangles (and one-triangle polygons) tested by id through the "
                     "scene, from a leaf-ordered copy (inline: 40 more bytes per leaf reference), "
                     "or from SIMD blocks of 4 that reject certain misses before the scalar test "
-                    "(simd: two-triangle polygons, in two slots, and spheres too; only leaves with two "
-                    "or more of them, the others from the copy; 40 bytes per slot, leaves packed so "
-                    "that few slots are padding); "
+                    "(simd: two-triangle polygons, in two slots, spheres and cones too, cones in "
+                    "double; only leaves with two or more triangles, spheres or cones, the others "
+                    "from the copy; 40 bytes per slot, leaves packed so that few slots are "
+                    "padding); "
                     "same tests and counts",
                     {"by-id", "inline", "simd"}});
   params.push_back({"any_hit_order", "slot",

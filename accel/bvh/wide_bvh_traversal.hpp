@@ -20,7 +20,7 @@ namespace cb {
 // Where a leaf's triangles are tested from (the `leaf_triangles` parameter): through the
 // PrimitiveSet by id, from a leaf-ordered copy (bvh/wide_leaf_triangles.hpp), or from SIMD
 // blocks of 4 that reject certain misses first (bvh/wide_leaf_blocks.hpp) where a leaf has two
-// or more items for the pass, from the copy elsewhere; the same tests and counts in all three.
+// or more items for a pass, from the copy elsewhere; the same tests and counts in all three.
 enum class LeafTriangleSource { by_id, inline_copy, simd_blocks };
 
 // L: the lane set of the node test (bvh/wide_lanes.hpp); the default is the best this build
@@ -42,9 +42,11 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
       blocks_ = std::move(laid_out.blocks);
       block_slots_ = laid_out.block_slots;
       leaf_tris_ = std::move(laid_out.scalar);
-      info_["leaf_test"] = blocks_.empty() ? "none (no leaf with two triangles or spheres)" : V4::name;
+      info_["leaf_test"] = blocks_.empty() ? "none (no leaf with two triangles, spheres or cones)"
+                                           : V4::name;
       info_["block_leaves"] = laid_out.block_leaves;
       info_["scalar_leaves"] = laid_out.scalar_leaves;
+      info_["block_cones"] = laid_out.block_cones;  // cone lanes, for the cone pass
     }
     // The references (padded for blocks) and the triangle copy replace the plain references.
     const std::size_t leaf_bytes = bvh_.prims.size() * sizeof(uint32_t) +

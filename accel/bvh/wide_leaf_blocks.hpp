@@ -30,7 +30,14 @@
 // a block skips the pass (it would cost as much as the scalar first half) and runs the whole
 // kernel from the block. The ray's a = dot(dir, dir) is computed once per ray (LeafRay): the
 // same operations on the same ray, the same value.
-// Cones, and polygons of more than two triangles, keep their slots as ids, tested by id.
+// Cones share them too (a lane holds the cone's ConeFrame; bvh/wide_leaf_cones.hpp): their pass
+// is intersect_cone's first half (cone_quadratic in scene/ray_cone.hpp) in double, 4 lanes at
+// once, with the kernel's IEEE operations in its order, and it rejects a lane only where the
+// kernel's second half returns false before any root (negative discriminant; |A| < 1e-30 with
+// B = 0), for any interval and side; a rejected cone is counted as a miss (prim_cone only), the
+// others run the second half on the pass's values, in leaf order. Like the sphere pass it runs
+// only on two or more cones; a lone cone in a block runs the whole kernel from its lane.
+// Polygons of more than two triangles keep their slots as ids, tested by id.
 //
 // A split polygon's triangle (LeafItems, polygons=large|triangles: the gear faces) is in a lane
 // too, for the pass only: its test (intersect_polygon_triangle, occludes_counted_triangle) is
@@ -187,8 +194,10 @@ inline std::size_t leaf_lanes(const PrimitiveSet& prims, std::span<const uint32_
 }
 
 // Whether a leaf is worth its blocks: a pass that can reject two or more of its items at once
-// (triangles and quads, or spheres). A leaf with less — one triangle, a lone quad, a lone
-// sphere, cones only: the many one- and two-item leaves of the sphere and cone scenes, and
+// (triangles and quads, spheres, or cones). A leaf with less — one triangle, a lone quad, a
+// lone sphere or cone, a sphere beside a cone: the many one- and two-item leaves of the sphere
+// and cone scenes (measured: putting lone cones or sphere-and-cone pairs into blocks, so that
+// the cone is tested from its lane, is no faster), and
 // their ground quad, which most eye rays hit, so that the pass rarely spares its whole test —
 // would pay the blocks' bookkeeping (masks, lane stores, padding) for no rejection the scalar
 // test does not make as cheaply, so it is left to the scalar leaf loop over the copy: the same
@@ -214,7 +223,7 @@ struct LeafBlocks {
   std::vector<TriangleBlock> blocks;
   uint32_t block_slots = 0;
   std::vector<LeafTriangle> scalar;
-  std::size_t block_leaves = 0, scalar_leaves = 0;  // for the layout info
+  std::size_t block_leaves = 0, scalar_leaves = 0, block_cones = 0;  // for the layout info
 };
 
 // Renumbers `bvh` so that its leaves are laid out as above — leaves in blocks packed as the
@@ -279,7 +288,7 @@ LeafBlocks block_leaves(const PrimitiveSet& prims, const LeafItems& items, WideB
     else if (is_sphere_ref(prims, id))
       b.set_sphere_lane(lane, prims.sphere(id));
     else if (is_cone_ref(prims, id))
-      b.set_cone_lane(lane, prims.cone(id));
+      b.set_cone_lane(lane, prims.cone(id)), ++out.block_cones;
     else
       b.set_lane(lane, tris[p]);
   }
