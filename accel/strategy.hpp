@@ -4,6 +4,7 @@
 // counts nothing and a counting variant that counts every test exactly.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 
@@ -66,6 +67,16 @@ inline void check_ray(const Ray& r) {
 //   template <class Stats> bool closest(const PreparedRay&, Hit&, Stats&) const;
 //   template <class Stats> bool any(const PreparedRay&, Stats&) const;
 // and both variants are instantiated from the same traversal code (DESIGN.md rule 1).
+// An Impl may also answer the batches in packets of consecutive rays (the wide BVH's packet
+// traversal): it then provides
+//   uint32_t packet_size() const;  // rays per packet, 1..32; 1: the batches ray by ray
+//   template <class Stats>         // returns the mask of rays that found a hit
+//   uint32_t closest_packet(std::span<const Ray>, Hit*, uint32_t active, Stats&) const;
+//   template <class Stats>         // returns the mask of occluded rays
+//   uint32_t any_packet(std::span<const Ray>, uint32_t active, Stats&) const;
+// where the packet's rays are valid, bit i of `active` is set for ray i unless tmin > tmax, and
+// the closest hits start as for a single ray (start_closest); the checks, the empty-interval
+// rule and the reset of a missed hit stay here, shared with the single-ray queries.
 template <class Impl>
 class StrategyBase : public Strategy {
  public:
@@ -87,41 +98,101 @@ class StrategyBase : public Strategy {
   }
   void intersect(std::span<const Ray> rays, std::span<Hit> hits) const final {
     NoStats s;
-    for (std::size_t i = 0; i < rays.size(); ++i) run_closest(rays[i], hits[i], s);
+    closest_batch(rays, hits, s);
   }
   void intersect(std::span<const Ray> rays, std::span<Hit> hits, Counters& c) const final {
     CountStats s{&c};
-    for (std::size_t i = 0; i < rays.size(); ++i) run_closest(rays[i], hits[i], s);
+    closest_batch(rays, hits, s);
   }
   void occluded(std::span<const Ray> rays, std::span<uint8_t> blocked) const final {
     NoStats s;
-    for (std::size_t i = 0; i < rays.size(); ++i) blocked[i] = run_any(rays[i], s);
+    any_batch(rays, blocked, s);
   }
   void occluded(std::span<const Ray> rays, std::span<uint8_t> blocked, Counters& c) const final {
     CountStats s{&c};
-    for (std::size_t i = 0; i < rays.size(); ++i) blocked[i] = run_any(rays[i], s);
+    any_batch(rays, blocked, s);
   }
 
  private:
   const Impl& impl() const { return static_cast<const Impl&>(*this); }
-  template <class Stats>
-  bool run_closest(const Ray& ray, Hit& hit, Stats& s) const {
+
+  // What a closest-hit query does around the traversal, for single rays and packets alike:
+  // the ray is checked, the hit starts empty at t = tmax, an empty interval (tmin > tmax, or
+  // tmax = NaN ruled out by check_ray) hits nothing, and a miss leaves Hit{}.
+  static bool start_closest(const Ray& ray, Hit& hit) {
     check_ray(ray);
     hit = Hit{};
     hit.t = ray.tmax;
+    return ray.tmin <= ray.tmax;
+  }
+  static bool finish_closest(Hit& hit, bool found) {
+    if (!found) hit = Hit{};
+    return found;
+  }
+  static bool start_any(const Ray& ray) {
+    check_ray(ray);
+    return ray.tmin <= ray.tmax;
+  }
+
+  template <class Stats>
+  bool run_closest(const Ray& ray, Hit& hit, Stats& s) const {
+    if (!start_closest(ray, hit)) return finish_closest(hit, false);
     const PreparedRay r(ray);
-    if (!(ray.tmin <= ray.tmax) || !impl().closest(r, hit, s)) {
-      hit = Hit{};
-      return false;
-    }
-    return true;
+    return finish_closest(hit, impl().closest(r, hit, s));
   }
   template <class Stats>
   bool run_any(const Ray& ray, Stats& s) const {
-    check_ray(ray);
-    if (!(ray.tmin <= ray.tmax)) return false;
+    if (!start_any(ray)) return false;
     const PreparedRay r(ray);
     return impl().any(r, s);
+  }
+
+  // Cuts a batch into packets of k consecutive rays, the last one partial. An invalid ray ends
+  // its packet early: the rays before it are answered, then check_ray throws for it, as the
+  // single-ray loop would.
+  template <class F>
+  static void for_packets(std::span<const Ray> rays, uint32_t k, F&& packet) {
+    for (std::size_t first = 0; first < rays.size();) {
+      const std::size_t want = std::min<std::size_t>(k, rays.size() - first);
+      std::size_t m = 0;
+      while (m < want && is_valid(rays[first + m])) ++m;
+      if (m > 0) packet(first, m);
+      if (m < want) check_ray(rays[first + m]);  // throws
+      first += m;
+    }
+  }
+
+  template <class Stats>
+  void closest_batch(std::span<const Ray> rays, std::span<Hit> hits, Stats& s) const {
+    if constexpr (requires(const Impl& i) { i.packet_size(); }) {
+      if (const uint32_t k = impl().packet_size(); k > 1) {
+        for_packets(rays, k, [&](std::size_t first, std::size_t m) {
+          uint32_t active = 0;
+          for (std::size_t i = 0; i < m; ++i)
+            active |= uint32_t(start_closest(rays[first + i], hits[first + i])) << i;
+          const uint32_t found =
+              impl().closest_packet(rays.subspan(first, m), hits.data() + first, active, s);
+          for (std::size_t i = 0; i < m; ++i) finish_closest(hits[first + i], (found & active) >> i & 1);
+        });
+        return;
+      }
+    }
+    for (std::size_t i = 0; i < rays.size(); ++i) run_closest(rays[i], hits[i], s);
+  }
+  template <class Stats>
+  void any_batch(std::span<const Ray> rays, std::span<uint8_t> blocked, Stats& s) const {
+    if constexpr (requires(const Impl& i) { i.packet_size(); }) {
+      if (const uint32_t k = impl().packet_size(); k > 1) {
+        for_packets(rays, k, [&](std::size_t first, std::size_t m) {
+          uint32_t active = 0;
+          for (std::size_t i = 0; i < m; ++i) active |= uint32_t(start_any(rays[first + i])) << i;
+          const uint32_t occluded = impl().any_packet(rays.subspan(first, m), active, s);
+          for (std::size_t i = 0; i < m; ++i) blocked[first + i] = (occluded & active) >> i & 1;
+        });
+        return;
+      }
+    }
+    for (std::size_t i = 0; i < rays.size(); ++i) blocked[i] = run_any(rays[i], s);
   }
 };
 

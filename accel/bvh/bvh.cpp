@@ -130,6 +130,7 @@ std::unique_ptr<Strategy> make_box_bvh(const PrimitiveSet& prims, const Params& 
   const std::string lanes = p.get<std::string>("lanes");
   const std::string leaf_tris = p.get<std::string>("leaf_triangles");
   const std::string any_hit_order = p.get<std::string>("any_hit_order");
+  const int packet = p.get<int>("packet");
   if (width == 4 || width == 8) {
     auto make = [&](auto wide) -> std::unique_ptr<Strategy> {
       using Node = typename decltype(wide.nodes)::value_type;
@@ -143,7 +144,8 @@ std::unique_ptr<Strategy> make_box_bvh(const PrimitiveSet& prims, const Params& 
                                                                 : LeafTriangleSource::by_id;
         b.info["build_ms"] = ms_since(t0);
         return std::make_unique<WideBvhStrategy<W, L>>(prims, std::move(wide), std::move(b.items), source,
-                                                       any_hit_order == "nearest", std::move(b.info));
+                                                       any_hit_order == "nearest", uint32_t(packet),
+                                                       std::move(b.info));
       });
     };
     return width == 4 ? make(collapse_to_wide<4>(b.flat)) : make(collapse_to_wide<8>(b.flat));
@@ -151,6 +153,7 @@ std::unique_ptr<Strategy> make_box_bvh(const PrimitiveSet& prims, const Params& 
   if (lanes != "best") throw UsageError("bvh: lanes applies to width 4 and 8 only");
   if (leaf_tris != "by-id") throw UsageError("bvh: leaf_triangles applies to width 4 and 8 only");
   if (any_hit_order != "slot") throw UsageError("bvh: any_hit_order applies to width 4 and 8 only");
+  if (packet != 1) throw UsageError("bvh: packet applies to width 4 and 8 only");
   layout_info<BvhNode>(b.info, b.flat.nodes.size(), b.flat.prims.size(), b.items);
   b.info["build_ms"] = ms_since(t0);
   return std::make_unique<BinaryBvh<BoxBounds>>(prims, std::move(b.flat), std::move(b.items),
@@ -196,6 +199,13 @@ StrategyEntry bvh_entry() {
                     "unsorted, since the first occluder ends the query whatever its distance, or "
                     "nearest first as closest-hit queries are (nearest); same answers, other counts",
                     {"slot", "nearest"}});
+  params.push_back({"packet", 1,
+                    "width 4/8, batch queries (the harness; single-ray queries such as the "
+                    "renderer's stay ray by ray): rays traversed together as one packet of that "
+                    "many consecutive rays, SIMD over the rays per child box, leaves ray by ray "
+                    "(1: no packets). Same answers; counts: node once per packet visit, bound_box "
+                    "per child box and active ray, leaf and primitive tests per ray",
+                    {1, 8, 16}});
   return {"bvh", "bounding-volume hierarchy of axis-aligned boxes (binary, or 4/8-wide)",
           params, make_box_bvh};
 }

@@ -8,6 +8,7 @@
 
 #include "bvh/leaf_items.hpp"
 #include "bvh/wide_bvh.hpp"
+#include "bvh/wide_bvh_packet.hpp"
 #include "bvh/wide_leaf_blocks.hpp"
 #include "bvh/wide_leaf_spheres.hpp"
 #include "bvh/wide_leaf_triangles.hpp"
@@ -28,11 +29,12 @@ template <int W, class L = DefaultLanes<W>>
 class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
  public:
   // sort_any_hit: any-hit queries visit hit children nearest first, as closest-hit ones do
-  // (any_hit_order=nearest), rather than in slot order.
+  // (any_hit_order=nearest), rather than in slot order. packet: rays per packet of the batch
+  // queries (1: ray by ray; 8 or 16: bvh/wide_bvh_packet.hpp).
   WideBvhStrategy(const PrimitiveSet& prims, WideBvh<W> bvh, LeafItems items,
-                  LeafTriangleSource source, bool sort_any_hit, nlohmann::json info)
+                  LeafTriangleSource source, bool sort_any_hit, uint32_t packet, nlohmann::json info)
       : prims_(prims), bvh_(std::move(bvh)), items_(std::move(items)), sort_any_hit_(sort_any_hit),
-        info_(std::move(info)) {
+        packet_(packet), info_(std::move(info)) {
     if (source == LeafTriangleSource::by_id) return;
     const std::size_t refs = bvh_.prims.size();
     if (source == LeafTriangleSource::inline_copy) leaf_tris_ = leaf_triangles(prims, bvh_.prims);
@@ -65,9 +67,25 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
   }
   nlohmann::json info() const override { return info_; }
 
+  // The batch queries in packets (StrategyBase's packet hook).
+  uint32_t packet_size() const { return packet_; }
+  template <class Stats>
+  uint32_t closest_packet(std::span<const Ray> rays, Hit* hits, uint32_t active, Stats& s) const {
+    return packet_ == 8 ? WidePacket<W, L, 8>::template run<false>(*this, rays, hits, active, s)
+                        : WidePacket<W, L, 16>::template run<false>(*this, rays, hits, active, s);
+  }
+  template <class Stats>
+  uint32_t any_packet(std::span<const Ray> rays, uint32_t active, Stats& s) const {
+    return packet_ == 8 ? WidePacket<W, L, 8>::template run<true>(*this, rays, nullptr, active, s)
+                        : WidePacket<W, L, 16>::template run<true>(*this, rays, nullptr, active, s);
+  }
+
  private:
+  template <int, class, int>
+  friend struct WidePacket;
   static constexpr int kStackSize = 128 * W;
   using V4 = LeafLanes<W, L>;  // the lanes of the leaf blocks' pass
+  using LeafRayType = LeafRay<V4>;
 
   struct Entry {
     uint32_t child, count;  // count > 0: a leaf
@@ -283,6 +301,7 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
   WideBvh<W> bvh_;
   LeafItems items_;
   bool sort_any_hit_;
+  uint32_t packet_;
   // Leaves starting below block_slots_ are in blocks_ (slot / kLeafBlock; none: no SIMD pass,
   // block_slots_ = 0); the others are tested by the scalar loop, from leaf_tris_ (the copies of
   // bvh_.prims[block_slots_, end); empty: by id).

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <type_traits>
@@ -83,6 +84,12 @@ struct ScalarLanes {
     for (int i = 0; i < W; ++i) m |= (std::bit_cast<uint32_t>(a.f[i]) >> 31) << i;
     return m;
   }
+  // For the ray packets (bvh/wide_bvh_packet.hpp): b where sel's sign bit is set, else a — the
+  // slab test's `sign ? hi : lo` per ray, sel being the ray's direction component.
+  static V select_sign(V a, V b, V sel) {
+    for (int i = 0; i < W; ++i) a.f[i] = std::signbit(sel.f[i]) ? b.f[i] : a.f[i];
+    return a;
+  }
 };
 
 // The x86 lane sets differ only in register type, intrinsic prefix and how a comparison becomes
@@ -104,6 +111,7 @@ struct X86Lanes {
   static uint32_t sign_mask(V a) { return Ops::sign_mask(a); }
   static V add(V a, V b) { return Ops::add(a, b); }
   static V div(V a, V b) { return Ops::div(a, b); }
+  static V select_sign(V a, V b, V sel) { return Ops::blendv(a, b, sel); }
 };
 
 #if defined(__SSE4_1__)
@@ -125,6 +133,7 @@ struct Sse4Ops {
     return uint32_t(_mm_movemask_ps(_mm_or_ps(_mm_cmplt_ps(a, b), _mm_cmpgt_ps(a, b))));
   }
   static uint32_t sign_mask(V a) { return uint32_t(_mm_movemask_ps(a)); }
+  static V blendv(V a, V b, V sel) { return _mm_blendv_ps(a, b, sel); }  // by sel's sign bit
 };
 using SseLanes = X86Lanes<Sse4Ops>;
 #endif
@@ -150,6 +159,7 @@ struct Avx2Ops {
     return uint32_t(_mm256_movemask_ps(_mm256_cmp_ps(a, b, _CMP_NEQ_OQ)));
   }
   static uint32_t sign_mask(V a) { return uint32_t(_mm256_movemask_ps(a)); }
+  static V blendv(V a, V b, V sel) { return _mm256_blendv_ps(a, b, sel); }
 };
 using Avx2Lanes = X86Lanes<Avx2Ops>;
 #endif

@@ -1,0 +1,238 @@
+// Packet traversal of the W-wide BVH (the `packet` parameter): K consecutive rays of a batch
+// (eye rays in scanline order, shadow rays in their eye rays' order: coherent) go down the
+// tree together, so that a node's boxes are loaded once for K rays. Per node each child box is
+// slab-tested against all rays of the packet at once, SIMD over the rays: every lane performs
+// the operations of the scalar slab_test (core/ray_box.hpp) in its order, with the ray's own
+// interval [tmin, best.t], so each ray's decision and entry distance are bit-identical to what
+// the single-ray node test would give it on every lane set. Hit children are pushed with the
+// mask of the rays entering them and their entry distances; the nearest (by the smallest entry
+// distance of its rays, ties by slot; slot order for any-hit queries with any_hit_order=slot)
+// is visited first. On a pop, a ray whose best.t has dropped below its entry distance leaves
+// the entry, as the single-ray traversal skips such an entry. Leaves run the single-ray leaf
+// kernels ray by ray, so hits and primitive counts come from the same code; an occluded ray
+// leaves the packet, which ends when all its rays are done.
+//
+// Counting (DESIGN.md rule 1: the same code, instantiated with CountStats): `node` once per
+// packet visit of a node (its boxes are loaded once), `bound_box` once per child box and ray of
+// the packet that is still active at the visit (the ray-box tests whose answer is used; the
+// lanes of finished or absent rays are computed and ignored, not counted), `leaf` and the
+// primitive counters per ray as the leaf kernels count them. The visiting order is the
+// packet's, so the counts differ from packet=1's (a ray may test boxes its single traversal
+// would have culled by an earlier best.t), but they do not depend on the ISA.
+#pragma once
+
+#include <bit>
+#include <cstdint>
+#include <cstring>
+#include <new>
+#include <span>
+#include <type_traits>
+
+#include "bvh/wide_bvh.hpp"
+#include "bvh/wide_lanes.hpp"
+#include "core/prepared_ray.hpp"
+#include "core/ray_box.hpp"
+#include "core/stats.hpp"
+
+namespace cb {
+
+// N objects constructed later, one by one (PreparedRay and LeafRay have no empty state).
+template <class T, int N>
+class LateArray {
+  static_assert(std::is_trivially_destructible_v<T>);
+  alignas(T) unsigned char bytes_[N * sizeof(T)];
+
+ public:
+  template <class... A>
+  void emplace(int i, A&&... a) {
+    new (bytes_ + i * sizeof(T)) T(std::forward<A>(a)...);
+  }
+  const T& operator[](int i) const { return std::launder(reinterpret_cast<const T*>(bytes_))[i]; }
+};
+
+// Tree: WideBvhStrategy<W, L> (a friend: it uses the tree, the leaf kernels and the single-ray
+// queries). K: rays per packet, a multiple of the lane width W and at most 32.
+template <int W, class L, int K>
+struct WidePacket {
+  static_assert(L::width == W && K % W == 0 && K <= 32);
+  using V = typename L::V;
+  static constexpr int kGroups = K / W;  // lane groups per packet row
+
+  // The packet in structure-of-arrays form; tfar is each ray's current best.t.
+  struct Rays {
+    alignas(64) float org[3][K];
+    alignas(64) float inv[3][K];
+    alignas(64) float dir[3][K];  // for its sign bits
+    alignas(64) float tmin[K];
+    alignas(64) float tfar[K];
+  };
+  struct Entry {
+    alignas(32) float tnear[K];  // per ray; meaningful where `rays` has its bit
+    uint32_t child, count, rays;  // count > 0: a leaf
+  };
+
+  // Returns the mask of rays that found a closest hit (Any = false; hits[i] as start_closest
+  // left them) or that are occluded (Any = true; hits unused).
+  template <bool Any, class Tree, class Stats>
+  static uint32_t run(const Tree& tree, std::span<const Ray> rays, Hit* hits, uint32_t active,
+                      Stats& stats) {
+    using LR = typename Tree::LeafRayType;
+    const int m = int(rays.size());
+    LateArray<PreparedRay, K> pr;
+    LateArray<LR, K> lr;
+    Rays p;
+    Hit any_hits[Any ? K : 1];
+    Hit* best = Any ? any_hits : hits;
+    for (int i = 0; i < K; ++i) {
+      const bool on = i < m && (active >> i & 1);
+      if (on) {
+        pr.emplace(i, rays[i]);
+        lr.emplace(i, pr[i]);
+        if constexpr (Any) any_hits[i].t = pr[i].tmax;
+      }
+      for (int a = 0; a < 3; ++a) {  // absent rays: harmless lanes, masked off anyway
+        p.org[a][i] = on ? pr[i].org[a] : 0.0f;
+        p.inv[a][i] = on ? pr[i].inv_dir[a] : 1.0f;
+        p.dir[a][i] = on ? pr[i].dir[a] : 1.0f;
+      }
+      p.tmin[i] = on ? pr[i].tmin : 0.0f;
+      p.tfar[i] = on ? best[i].t : -1.0f;
+    }
+    uint32_t done = 0;  // found a hit (closest) / occluded (any)
+    // A lone ray, or a tree without nodes: the single-ray traversal.
+    if (std::popcount(active) <= 1 || tree.bvh_.root_is_leaf) {
+      for (uint32_t a = active; a; a &= a - 1) {
+        const int i = std::countr_zero(a);
+        const bool yes = Any ? tree.any(pr[i], stats) : tree.closest(pr[i], hits[i], stats);
+        done |= uint32_t(yes) << i;
+      }
+      return done;
+    }
+
+    // The leaf for each ray of `mask`, by the single-ray kernels; true when all rays are done.
+    auto leaf = [&](uint32_t first, uint32_t count, uint32_t mask) {
+      for (; mask; mask &= mask - 1) {
+        const int i = std::countr_zero(mask);
+        bool found = false;
+        const bool occluded =
+            tree.template leaf<Any>(first, count, pr[i], lr[i], best[i], stats, found);
+        if constexpr (Any) {
+          done |= uint32_t(occluded) << i;
+        } else if (found) {
+          done |= 1u << i;
+          p.tfar[i] = best[i].t;
+        }
+      }
+      return Any && done == active;
+    };
+
+    Entry stack[Tree::kStackSize];
+    int sp = 0;
+    uint32_t index = 0, live = active;
+    const V near_scale = L::splat(kSlabNearScale), far_scale = L::splat(kSlabFarScale);
+    for (;;) {
+      const WideNode<W>& n = tree.bvh_.nodes[index];
+      alignas(32) float tnear[W][K];
+      uint32_t enter[W];  // per child: the live rays entering it
+      uint32_t hit_children = 0;
+      int children = 0;
+      for (; children < W && n.lo[0][children] <= n.hi[0][children]; ++children) {
+        const int c = children;  // empty slots come last (collapse_to_wide)
+        const V lo[3] = {L::splat(n.lo[0][c]), L::splat(n.lo[1][c]), L::splat(n.lo[2][c])};
+        const V hi[3] = {L::splat(n.hi[0][c]), L::splat(n.hi[1][c]), L::splat(n.hi[2][c])};
+        uint32_t mask = 0;
+        for (int g = 0; g < kGroups; ++g) {
+          const int o = g * W;
+          V t0 = L::load(p.tmin + o), t1 = L::load(p.tfar + o);
+          for (int a = 0; a < 3; ++a) {
+            const V sign = L::load(p.dir[a] + o);
+            const V org = L::load(p.org[a] + o), inv = L::load(p.inv[a] + o);
+            const V tn = L::mul(L::sub(L::select_sign(lo[a], hi[a], sign), org), inv);
+            const V tf = L::mul(L::sub(L::select_sign(hi[a], lo[a], sign), org), inv);
+            t0 = L::max_keep(L::mul(tn, near_scale), t0);
+            t1 = L::min_keep(L::mul(tf, far_scale), t1);
+          }
+          L::store(tnear[c] + o, t0);
+          mask |= L::le_mask(t0, t1) << o;
+        }
+        enter[c] = mask & live;
+        hit_children |= uint32_t(enter[c] != 0) << c;
+      }
+      if constexpr (Stats::counting) {
+        stats.add(Counter::node);
+        stats.add(Counter::bound_box, uint64_t(children) * uint32_t(std::popcount(live)));
+      }
+      if (hit_children != 0) {
+        auto push = [&](int c) {
+          Entry& e = stack[sp++];
+          std::memcpy(e.tnear, tnear[c], sizeof e.tnear);
+          e.child = n.child[c];
+          e.count = n.count[c];
+          e.rays = enter[c];
+        };
+        int nearest = std::countr_zero(hit_children);
+        uint32_t rest = hit_children & (hit_children - 1);
+        if (Any && !tree.sort_any_hit_) {
+          // Slot order (any_hit_order=slot), as the single-ray any-hit traversal.
+          for (uint32_t r = rest; r;) {
+            const int c = 31 - std::countl_zero(r);
+            r &= ~(1u << c);
+            push(c);
+          }
+        } else if (rest != 0) {
+          // Sort keys as in the single-ray traversal, from the smallest entry distance of the
+          // child's rays (+0.0f turns -0 into +0), ties by slot.
+          auto key = [&](int c) {
+            float t = kInf;
+            for (uint32_t r = enter[c]; r; r &= r - 1) t = std::min(t, tnear[c][std::countr_zero(r)]);
+            return uint64_t(std::bit_cast<uint32_t>(t + 0.0f)) << 32 | uint32_t(c);
+          };
+          uint64_t keys[W];
+          int k = 0;
+          keys[k++] = key(nearest);
+          for (; rest; rest &= rest - 1) {
+            const uint64_t e = key(std::countr_zero(rest));
+            int j = k++;
+            while (j > 0 && keys[j - 1] > e) {
+              keys[j] = keys[j - 1];
+              --j;
+            }
+            keys[j] = e;
+          }
+          for (int j = k - 1; j > 0; --j) push(int(keys[j] & 0xff));
+          nearest = int(keys[0] & 0xff);
+        }
+        // Visited now: its rays entered within their current best.t, which has not changed.
+        if (n.count[nearest] == 0) {
+          index = n.child[nearest];
+          live = enter[nearest];
+          continue;
+        }
+        if (leaf(n.child[nearest], n.count[nearest], enter[nearest])) return done;
+      }
+      // Pop until an interior node with rays is found, testing leaves on the way.
+      for (;;) {
+        if (sp == 0) return done;
+        const Entry& e = stack[--sp];
+        uint32_t mask = e.rays;
+        if constexpr (Any) {
+          mask &= ~done;  // best.t stays tmax: no ray is culled by distance
+        } else {
+          uint32_t within = 0;  // entry distance <= best.t (never NaN)
+          for (int g = 0; g < kGroups; ++g)
+            within |= L::le_mask(L::load(e.tnear + g * W), L::load(p.tfar + g * W)) << (g * W);
+          mask &= within;
+        }
+        if (mask == 0) continue;
+        if (e.count == 0) {
+          index = e.child;
+          live = mask;
+          break;
+        }
+        if (leaf(e.child, e.count, mask)) return done;
+      }
+    }
+  }
+};
+
+}  // namespace cb
