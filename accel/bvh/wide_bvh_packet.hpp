@@ -5,18 +5,23 @@
 // the operations of the scalar slab_test (core/ray_box.hpp) in its order, with the ray's own
 // interval [tmin, best.t], so each ray's decision and entry distance are bit-identical to what
 // the single-ray node test would give it on every lane set. Hit children are pushed with the
-// mask of the rays entering them and their entry distances; the nearest (by the smallest entry
-// distance of its rays, ties by slot; slot order for any-hit queries with any_hit_order=slot)
+// mask of the rays entering them and their entry distances; the nearest (by the entry distance
+// of its first ray, ties by slot; slot order for any-hit queries with any_hit_order=slot)
 // is visited first. On a pop, a ray whose best.t has dropped below its entry distance leaves
 // the entry, as the single-ray traversal skips such an entry. Leaves run the single-ray leaf
 // kernels ray by ray, so hits and primitive counts come from the same code; an occluded ray
-// leaves the packet, which ends when all its rays are done.
+// leaves the packet, which ends when all its rays are done. A child entered by one ray only is
+// left to that ray's single-ray traversal of the subtree (no packet bookkeeping for a packet of
+// one). When all rays of a packet share their direction signs (neighbouring eye rays mostly
+// do), the near and far planes are the same for every lane and the per-lane selection is
+// skipped; the lanes' operations are the same either way.
 //
 // Counting (DESIGN.md rule 1: the same code, instantiated with CountStats): `node` once per
 // packet visit of a node (its boxes are loaded once), `bound_box` once per child box and ray of
 // the packet that is still active at the visit (the ray-box tests whose answer is used; the
 // lanes of finished or absent rays are computed and ignored, not counted), `leaf` and the
-// primitive counters per ray as the leaf kernels count them. The visiting order is the
+// primitive counters per ray as the leaf kernels count them; a lone ray's subtree counts as
+// the single-ray traversal does (a packet of one). The visiting order is the
 // packet's, so the counts differ from packet=1's (a ray may test boxes its single traversal
 // would have culled by an earlier best.t), but they do not depend on the ISA.
 #pragma once
@@ -71,6 +76,55 @@ struct WidePacket {
     uint32_t child, count, rays;  // count > 0: a leaf
   };
 
+  // The slab test of each child box of `n` against the packet's rays (lane i: ray i, the
+  // operations of slab_test in its order), their entry distances in tnear[child][ray] and the
+  // live rays entering each child in enter[child]. Uniform: all live rays have the direction
+  // signs `sign`. Returns the mask of children some ray enters.
+  template <bool Uniform>
+  [[gnu::always_inline]] static uint32_t test_children(
+      const WideNode<W>& n, const Rays& p, const int* sign, uint32_t live, float (*tnear)[K],
+      uint32_t* enter) {
+    const V near_scale = L::splat(kSlabNearScale), far_scale = L::splat(kSlabFarScale);
+    uint32_t hit_children = 0;
+    // All W slots, so that the loop unrolls: an empty slot (lo = +inf > hi = -inf) is missed
+    // by every ray, whatever its signs, as in intersect_children.
+    for (int c = 0; c < W; ++c) {
+      V near_plane[3], far_plane[3];
+      for (int a = 0; a < 3; ++a) {
+        if constexpr (Uniform) {
+          near_plane[a] = L::splat(sign[a] ? n.hi[a][c] : n.lo[a][c]);
+          far_plane[a] = L::splat(sign[a] ? n.lo[a][c] : n.hi[a][c]);
+        } else {
+          near_plane[a] = L::splat(n.lo[a][c]);  // selected per lane below
+          far_plane[a] = L::splat(n.hi[a][c]);
+        }
+      }
+      uint32_t mask = 0;
+      for (int g = 0; g < kGroups; ++g) {
+        const int o = g * W;
+        V t0 = L::load(p.tmin + o), t1 = L::load(p.tfar + o);
+        for (int a = 0; a < 3; ++a) {
+          V np = near_plane[a], fp = far_plane[a];
+          if constexpr (!Uniform) {
+            const V s = L::load(p.dir[a] + o);
+            np = L::select_sign(near_plane[a], far_plane[a], s);  // sign ? hi : lo
+            fp = L::select_sign(far_plane[a], near_plane[a], s);
+          }
+          const V org = L::load(p.org[a] + o), inv = L::load(p.inv[a] + o);
+          const V tn = L::mul(L::sub(np, org), inv);
+          const V tf = L::mul(L::sub(fp, org), inv);
+          t0 = L::max_keep(L::mul(tn, near_scale), t0);
+          t1 = L::min_keep(L::mul(tf, far_scale), t1);
+        }
+        L::store(tnear[c] + o, t0);
+        mask |= L::le_mask(t0, t1) << o;
+      }
+      enter[c] = mask & live;
+      hit_children |= uint32_t(enter[c] != 0) << c;
+    }
+    return hit_children;
+  }
+
   // Returns the mask of rays that found a closest hit (Any = false; hits[i] as start_closest
   // left them) or that are occluded (Any = true; hits unused).
   template <bool Any, class Tree, class Stats>
@@ -109,58 +163,59 @@ struct WidePacket {
       return done;
     }
 
-    // The leaf for each ray of `mask`, by the single-ray kernels; true when all rays are done.
+    // Ray i's answer from a leaf or a lone ray's subtree; true when all rays are done.
+    auto record = [&](int i, bool occluded, bool found) {
+      if constexpr (Any) {
+        done |= uint32_t(occluded) << i;
+      } else if (found) {
+        done |= 1u << i;
+        p.tfar[i] = best[i].t;
+      }
+      return Any && done == active;
+    };
+    // The leaf for each ray of `mask`, by the single-ray kernels.
     auto leaf = [&](uint32_t first, uint32_t count, uint32_t mask) {
       for (; mask; mask &= mask - 1) {
         const int i = std::countr_zero(mask);
         bool found = false;
         const bool occluded =
             tree.template leaf<Any>(first, count, pr[i], lr[i], best[i], stats, found);
-        if constexpr (Any) {
-          done |= uint32_t(occluded) << i;
-        } else if (found) {
-          done |= 1u << i;
-          p.tfar[i] = best[i].t;
-        }
+        if (record(i, occluded, found)) return true;
       }
-      return Any && done == active;
+      return false;
     };
+    // A lone ray goes on through the subtree by the single-ray traversal (a packet of one,
+    // without the packet's bookkeeping); true when all rays are done.
+    auto lone = [&](uint32_t child, uint32_t mask) {
+      const int i = std::countr_zero(mask);
+      bool found = false;
+      const bool occluded =
+          tree.template subtree<Any>(child, pr[i], lr[i], best[i], stats, found);
+      return record(i, occluded, found);
+    };
+
+    // Direction signs shared by all rays (the usual case for a packet of neighbours): the
+    // near and far planes are then the same for all lanes, without the per-lane selection.
+    int common_sign[3];
+    bool uniform = true;
+    for (int a = 0; a < 3; ++a) {
+      common_sign[a] = pr[std::countr_zero(active)].sign[a];
+      for (uint32_t r = active; r; r &= r - 1) uniform &= pr[std::countr_zero(r)].sign[a] == common_sign[a];
+    }
 
     Entry stack[Tree::kStackSize];
     int sp = 0;
     uint32_t index = 0, live = active;
-    const V near_scale = L::splat(kSlabNearScale), far_scale = L::splat(kSlabFarScale);
     for (;;) {
       const WideNode<W>& n = tree.bvh_.nodes[index];
       alignas(32) float tnear[W][K];
       uint32_t enter[W];  // per child: the live rays entering it
-      uint32_t hit_children = 0;
-      int children = 0;
-      for (; children < W && n.lo[0][children] <= n.hi[0][children]; ++children) {
-        const int c = children;  // empty slots come last (collapse_to_wide)
-        const V lo[3] = {L::splat(n.lo[0][c]), L::splat(n.lo[1][c]), L::splat(n.lo[2][c])};
-        const V hi[3] = {L::splat(n.hi[0][c]), L::splat(n.hi[1][c]), L::splat(n.hi[2][c])};
-        uint32_t mask = 0;
-        for (int g = 0; g < kGroups; ++g) {
-          const int o = g * W;
-          V t0 = L::load(p.tmin + o), t1 = L::load(p.tfar + o);
-          for (int a = 0; a < 3; ++a) {
-            const V sign = L::load(p.dir[a] + o);
-            const V org = L::load(p.org[a] + o), inv = L::load(p.inv[a] + o);
-            const V tn = L::mul(L::sub(L::select_sign(lo[a], hi[a], sign), org), inv);
-            const V tf = L::mul(L::sub(L::select_sign(hi[a], lo[a], sign), org), inv);
-            t0 = L::max_keep(L::mul(tn, near_scale), t0);
-            t1 = L::min_keep(L::mul(tf, far_scale), t1);
-          }
-          L::store(tnear[c] + o, t0);
-          mask |= L::le_mask(t0, t1) << o;
-        }
-        enter[c] = mask & live;
-        hit_children |= uint32_t(enter[c] != 0) << c;
-      }
+      const uint32_t hit_children =
+          uniform ? test_children<true>(n, p, common_sign, live, tnear, enter)
+                  : test_children<false>(n, p, common_sign, live, tnear, enter);
       if constexpr (Stats::counting) {
         stats.add(Counter::node);
-        stats.add(Counter::bound_box, uint64_t(children) * uint32_t(std::popcount(live)));
+        stats.add(Counter::bound_box, uint64_t(n.child_count()) * uint32_t(std::popcount(live)));
       }
       if (hit_children != 0) {
         auto push = [&](int c) {
@@ -180,11 +235,11 @@ struct WidePacket {
             push(c);
           }
         } else if (rest != 0) {
-          // Sort keys as in the single-ray traversal, from the smallest entry distance of the
-          // child's rays (+0.0f turns -0 into +0), ties by slot.
+          // Sort keys as in the single-ray traversal, from the entry distance of the child's
+          // first ray (+0.0f turns -0 into +0), ties by slot: for neighbouring rays nearly the
+          // order by their smallest distance, without a pass over the rays.
           auto key = [&](int c) {
-            float t = kInf;
-            for (uint32_t r = enter[c]; r; r &= r - 1) t = std::min(t, tnear[c][std::countr_zero(r)]);
+            const float t = tnear[c][std::countr_zero(enter[c])];
             return uint64_t(std::bit_cast<uint32_t>(t + 0.0f)) << 32 | uint32_t(c);
           };
           uint64_t keys[W];
@@ -204,11 +259,15 @@ struct WidePacket {
         }
         // Visited now: its rays entered within their current best.t, which has not changed.
         if (n.count[nearest] == 0) {
-          index = n.child[nearest];
-          live = enter[nearest];
-          continue;
+          if (std::popcount(enter[nearest]) > 1) {
+            index = n.child[nearest];
+            live = enter[nearest];
+            continue;
+          }
+          if (lone(n.child[nearest], enter[nearest])) return done;
+        } else if (leaf(n.child[nearest], n.count[nearest], enter[nearest])) {
+          return done;
         }
-        if (leaf(n.child[nearest], n.count[nearest], enter[nearest])) return done;
       }
       // Pop until an interior node with rays is found, testing leaves on the way.
       for (;;) {
@@ -225,11 +284,15 @@ struct WidePacket {
         }
         if (mask == 0) continue;
         if (e.count == 0) {
-          index = e.child;
-          live = mask;
-          break;
+          if (std::popcount(mask) > 1) {
+            index = e.child;
+            live = mask;
+            break;
+          }
+          if (lone(e.child, mask)) return done;
+        } else if (leaf(e.child, e.count, mask)) {
+          return done;
         }
-        if (leaf(e.child, e.count, mask)) return done;
       }
     }
   }

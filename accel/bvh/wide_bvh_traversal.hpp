@@ -226,9 +226,17 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
       if (leaf<Any>(bvh_.root_first, bvh_.root_count, r, lr, best, stats, found)) return true;
       return found;
     }
+    return subtree<Any>(0, r, lr, best, stats, found) || found;
+  }
+
+  // The traversal below interior node `index` (0: the whole tree), for the packets' lone rays
+  // too; true when occluded (Any), `found` when a closest hit was found.
+  template <bool Any, class Stats>
+  [[gnu::always_inline]] inline bool subtree(uint32_t index, const PreparedRay& r,
+                                             const LeafRay<V4>& lr, Hit& best, Stats& stats,
+                                             bool& found) const {
     Entry stack[kStackSize];
     int sp = 0;
-    uint32_t index = 0;
     for (;;) {
       const WideNode<W>& n = bvh_.nodes[index];
       if constexpr (Stats::counting) {
@@ -285,7 +293,7 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
       }
       // Pop until an interior node is found, testing leaves on the way.
       for (;;) {
-        if (sp == 0) return found;
+        if (sp == 0) return false;
         const Entry e = stack[--sp];
         if (e.tnear > best.t) continue;
         if (e.count == 0) {
