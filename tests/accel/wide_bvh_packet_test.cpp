@@ -10,9 +10,11 @@
 #include <vector>
 
 #include "bvh/wide_lanes.hpp"
+#include "io/scene_io.hpp"
 #include "parity.hpp"
 #include "registry.hpp"
 #include "same_answers.hpp"
+#include "test_support.hpp"
 #include "scene/primitive_set.hpp"
 
 namespace cb::test {
@@ -141,6 +143,37 @@ TEST(WideBvhPacket, AnInvalidRayThrowsAfterTheRaysBeforeItAreAnswered) {
   }
   EXPECT_EQ(blocked[12], 7);  // not reached
   EXPECT_GT(std::count_if(hits.begin(), hits.begin() + 11, [](const Hit& h) { return h.found(); }), 0);
+}
+
+// The SPD scenes (polygons, cones, spheres) at moderate size: eye rays in scanline order and
+// shadow rays from their hits towards the first light, in that order, as the harness traces
+// them; packets answer as brute force.
+TEST(WideBvhPacket, EyeAndShadowPacketsAnswerAsBruteForceOnTheSpdScenes) {
+  CB_REQUIRE_SPD(spd);
+  for (const char* name : {"balls-s3", "gears-s2", "mount-s4", "rings-s3", "teapot-s6", "tetra-s5"}) {
+    const Scene scene = load_scene(spd / (std::string(name) + ".nff"));
+    const PrimitiveSet prims(scene);
+    const auto brute = make_strategy("brute", nullptr, prims);
+    std::vector<Ray> rays = camera_rays(scene, 40, 40);
+    const Answers eye = trace(*brute, rays);
+    ASSERT_FALSE(scene.lights.empty()) << name;
+    for (std::size_t i = 0, n = rays.size(); i < n; ++i) {
+      if (!eye.hits[i].found()) continue;
+      Ray s;
+      s.org = rays[i].org + rays[i].dir * (eye.hits[i].t * 0.999f);
+      s.dir = scene.lights[0].position - s.org;
+      s.tmin = 0.0f;
+      s.tmax = 1.0f;
+      rays.push_back(s);
+    }
+    const Answers want = trace(*brute, rays);
+    for (const char* leaf : {"simd", "by-id"}) {
+      const nlohmann::json p = {{"width", 8}, {"leaf_triangles", leaf}, {"packet", 8}};
+      const auto s = make_strategy("bvh", p, prims);
+      expect_same_hits(trace(*s, rays), want, std::string(name) + " " + p.dump());
+      expect_same_hits(trace_timed(*s, rays), want, std::string(name) + " timed " + p.dump());
+    }
+  }
 }
 
 TEST(WideBvhPacket, PacketsOnABinaryBvhOrOfAnUnlistedSizeAreAnError) {

@@ -30,11 +30,11 @@ inline std::vector<StrategyVariant> strategy_variants() {
       for (const nlohmann::json& c : p.choices)
         if (c != p.default_value) {
           nlohmann::json params = {{p.name, c}};
-          // bvh's SIMD lane set, leaf triangle layout and any-hit order exist on wide nodes
-          // only (width 2 with them is a usage error), so those choices are tried on width 8
-          // (SSE lanes: 4).
-          if (e.name == "bvh" &&
-              (p.name == "lanes" || p.name == "leaf_triangles" || p.name == "any_hit_order"))
+          // bvh's SIMD lane set, leaf triangle layout, any-hit order and ray packets exist on
+          // wide nodes only (width 2 with them is a usage error), so those choices are tried on
+          // width 8 (SSE lanes: 4).
+          if (e.name == "bvh" && (p.name == "lanes" || p.name == "leaf_triangles" ||
+                                  p.name == "any_hit_order" || p.name == "packet"))
             params["width"] = c == "sse" ? 4 : 8;
           out.push_back({e.name, params});
         }
