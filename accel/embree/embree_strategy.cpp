@@ -3,6 +3,7 @@
 #include <embree3/rtcore.h>
 
 #include <chrono>
+#include <span>
 
 namespace cb {
 namespace {
@@ -64,31 +65,43 @@ bool cone_test(const SceneData* d, unsigned prim, const Vec3& org, const Vec3& d
   return intersect_cone(d->prims->cone(d->cones[prim]), r, tnear, tfar, t);
 }
 
+// The cone callbacks take any packet width N (1 for single rays, 8 for the `packet` option):
+// each valid lane is tested on its own.
 void cone_intersect(const RTCIntersectFunctionNArguments* a) {
-  if (a->N != 1 || !a->valid[0]) return;
   const auto* d = static_cast<const SceneData*>(a->geometryUserPtr);
-  auto* rh = reinterpret_cast<RTCRayHit*>(a->rayhit);
-  float t;
-  if (!cone_test(d, a->primID, {rh->ray.org_x, rh->ray.org_y, rh->ray.org_z},
-                 {rh->ray.dir_x, rh->ray.dir_y, rh->ray.dir_z}, rh->ray.tnear, rh->ray.tfar, t))
-    return;
-  rh->ray.tfar = t;
-  rh->hit.geomID = a->geomID;
-  rh->hit.primID = a->primID;
-  rh->hit.u = rh->hit.v = 0.0f;
-  rh->hit.Ng_x = rh->hit.Ng_y = 0.0f;
-  rh->hit.Ng_z = 1.0f;
-  rh->hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  RTCRayN* ray = RTCRayHitN_RayN(a->rayhit, a->N);
+  RTCHitN* hit = RTCRayHitN_HitN(a->rayhit, a->N);
+  for (unsigned i = 0; i < a->N; ++i) {
+    if (!a->valid[i]) continue;
+    float t;
+    if (!cone_test(d, a->primID,
+                   {RTCRayN_org_x(ray, a->N, i), RTCRayN_org_y(ray, a->N, i), RTCRayN_org_z(ray, a->N, i)},
+                   {RTCRayN_dir_x(ray, a->N, i), RTCRayN_dir_y(ray, a->N, i), RTCRayN_dir_z(ray, a->N, i)},
+                   RTCRayN_tnear(ray, a->N, i), RTCRayN_tfar(ray, a->N, i), t))
+      continue;
+    RTCRayN_tfar(ray, a->N, i) = t;
+    RTCHitN_geomID(hit, a->N, i) = a->geomID;
+    RTCHitN_primID(hit, a->N, i) = a->primID;
+    RTCHitN_u(hit, a->N, i) = RTCHitN_v(hit, a->N, i) = 0.0f;
+    RTCHitN_Ng_x(hit, a->N, i) = RTCHitN_Ng_y(hit, a->N, i) = 0.0f;
+    RTCHitN_Ng_z(hit, a->N, i) = 1.0f;
+    RTCHitN_instID(hit, a->N, i, 0) = RTC_INVALID_GEOMETRY_ID;
+  }
 }
 
 void cone_occluded(const RTCOccludedFunctionNArguments* a) {
-  if (a->N != 1 || !a->valid[0]) return;
   const auto* d = static_cast<const SceneData*>(a->geometryUserPtr);
-  auto* ray = reinterpret_cast<RTCRay*>(a->ray);
-  float t;
-  if (cone_test(d, a->primID, {ray->org_x, ray->org_y, ray->org_z},
-                {ray->dir_x, ray->dir_y, ray->dir_z}, ray->tnear, ray->tfar, t))
-    ray->tfar = -kInf;  // Embree's "occluded" mark
+  for (unsigned i = 0; i < a->N; ++i) {
+    if (!a->valid[i]) continue;
+    float t;
+    if (cone_test(d, a->primID,
+                  {RTCRayN_org_x(a->ray, a->N, i), RTCRayN_org_y(a->ray, a->N, i),
+                   RTCRayN_org_z(a->ray, a->N, i)},
+                  {RTCRayN_dir_x(a->ray, a->N, i), RTCRayN_dir_y(a->ray, a->N, i),
+                   RTCRayN_dir_z(a->ray, a->N, i)},
+                  RTCRayN_tnear(a->ray, a->N, i), RTCRayN_tfar(a->ray, a->N, i), t))
+      RTCRayN_tfar(a->ray, a->N, i) = -kInf;  // Embree's "occluded" mark
+  }
 }
 
 class EmbreeStrategy final : public StrategyBase<EmbreeStrategy> {
@@ -100,6 +113,7 @@ class EmbreeStrategy final : public StrategyBase<EmbreeStrategy> {
     if (!device_) throw InputError("embree: rtcNewDevice failed");
     scene_ = rtcNewScene(device_);
     const bool robust = p.get<bool>("robust");
+    packet_ = uint32_t(p.get<int>("packet"));
     const std::string quality = p.get<std::string>("quality");
     rtcSetSceneFlags(scene_, robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE);
     rtcSetSceneBuildQuality(scene_, quality == "high" ? RTC_BUILD_QUALITY_HIGH
@@ -135,22 +149,7 @@ class EmbreeStrategy final : public StrategyBase<EmbreeStrategy> {
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(scene_, &ctx, &rh);
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
-    hit.t = rh.ray.tfar;
-    hit.u = rh.hit.u;
-    hit.v = rh.hit.v;
-    hit.sub = 0;
-    switch (rh.hit.geomID) {
-      case kTriangles: {
-        const TriangleRef& t = data_.triangles[rh.hit.primID];
-        hit.prim = t.prim;
-        hit.sub = t.sub;
-        break;
-      }
-      case kSpheres: hit.prim = data_.spheres[rh.hit.primID]; break;
-      default: hit.prim = data_.cones[rh.hit.primID]; break;
-    }
-    return true;
+    return to_hit(rh.hit.geomID, rh.hit.primID, rh.ray.tfar, rh.hit.u, rh.hit.v, hit);
   }
   template <class Stats>
   bool any(const PreparedRay& r, Stats&) const {
@@ -161,9 +160,80 @@ class EmbreeStrategy final : public StrategyBase<EmbreeStrategy> {
     rtcOccluded1(scene_, &ctx, &ray);
     return ray.tfar == -kInf;
   }
+
+  // packet=8: the batches through rtcIntersect8 / rtcOccluded8 on 8 consecutive rays, the
+  // invalid lanes masked off (StrategyBase's packet hook).
+  uint32_t packet_size() const { return packet_; }
+  template <class Stats>
+  uint32_t closest_packet(std::span<const Ray> rays, Hit* hits, uint32_t active, Stats&) const {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    alignas(32) int valid[8];
+    RTCRayHit8 rh;
+    for (unsigned i = 0; i < 8; ++i) {
+      valid[i] = i < rays.size() && (active >> i & 1) ? -1 : 0;
+      const Ray r = valid[i] ? rays[i] : Ray{};
+      set_lane(rh.ray, i, r, valid[i] ? hits[i].t : r.tmax);
+      rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect8(valid, scene_, &ctx, &rh);
+    uint32_t found = 0;
+    for (unsigned i = 0; i < 8; ++i)
+      if (valid[i] && to_hit(rh.hit.geomID[i], rh.hit.primID[i], rh.ray.tfar[i], rh.hit.u[i],
+                             rh.hit.v[i], hits[i]))
+        found |= 1u << i;
+    return found;
+  }
+  template <class Stats>
+  uint32_t any_packet(std::span<const Ray> rays, uint32_t active, Stats&) const {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    alignas(32) int valid[8];
+    RTCRay8 ray;
+    for (unsigned i = 0; i < 8; ++i) {
+      valid[i] = i < rays.size() && (active >> i & 1) ? -1 : 0;
+      const Ray r = valid[i] ? rays[i] : Ray{};
+      set_lane(ray, i, r, r.tmax);
+    }
+    rtcOccluded8(valid, scene_, &ctx, &ray);
+    uint32_t occluded = 0;
+    for (unsigned i = 0; i < 8; ++i) occluded |= uint32_t(valid[i] && ray.tfar[i] == -kInf) << i;
+    return occluded;
+  }
   nlohmann::json info() const override { return info_; }
 
  private:
+  // The hit Embree reported (geomID invalid: none) as cullbench's.
+  bool to_hit(unsigned geom, unsigned prim, float t, float u, float v, Hit& hit) const {
+    if (geom == RTC_INVALID_GEOMETRY_ID) return false;
+    hit.t = t;
+    hit.u = u;
+    hit.v = v;
+    hit.sub = 0;
+    switch (geom) {
+      case kTriangles: {
+        const TriangleRef& tri = data_.triangles[prim];
+        hit.prim = tri.prim;
+        hit.sub = tri.sub;
+        break;
+      }
+      case kSpheres: hit.prim = data_.spheres[prim]; break;
+      default: hit.prim = data_.cones[prim]; break;
+    }
+    return true;
+  }
+  static void set_lane(RTCRay8& ray, unsigned i, const Ray& r, float tfar) {
+    ray.org_x[i] = r.org.x, ray.org_y[i] = r.org.y, ray.org_z[i] = r.org.z;
+    ray.dir_x[i] = r.dir.x, ray.dir_y[i] = r.dir.y, ray.dir_z[i] = r.dir.z;
+    ray.tnear[i] = r.tmin;
+    ray.tfar[i] = tfar;
+    ray.time[i] = 0.0f;
+    ray.mask[i] = 0xffffffffu;
+    ray.id[i] = 0;
+    ray.flags[i] = 0;
+  }
+
   static void set_ray(RTCRay& ray, const PreparedRay& r, float tfar) {
     ray.org_x = r.org.x, ray.org_y = r.org.y, ray.org_z = r.org.z;
     ray.dir_x = r.dir.x, ray.dir_y = r.dir.y, ray.dir_z = r.dir.z;
@@ -239,6 +309,7 @@ class EmbreeStrategy final : public StrategyBase<EmbreeStrategy> {
     rtcReleaseGeometry(g);
   }
 
+  uint32_t packet_ = 1;
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;
   SceneData data_;
@@ -252,7 +323,11 @@ StrategyEntry embree_entry() {
           "Intel Embree 3 (the industrial time reference; counts nothing, not exact)",
           {{"quality", "medium", "BVH build quality: medium = binned SAH, high = spatial splits",
             {"medium", "high"}},
-           {"robust", false, "Embree's robust traversal mode"}},
+           {"robust", false, "Embree's robust traversal mode"},
+           {"packet", 1,
+            "batch queries (the harness) through rtcIntersect8/rtcOccluded8 on 8 consecutive "
+            "rays (8), or ray by ray (1)",
+            {1, 8}}},
           [](const PrimitiveSet& prims, const Params& p) -> std::unique_ptr<Strategy> {
             return std::make_unique<EmbreeStrategy>(prims, p);
           },

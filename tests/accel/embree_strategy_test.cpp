@@ -3,6 +3,8 @@
 // or a grazing hit that a double-precision recheck shows to be within rounding of the surface.
 #include <gtest/gtest.h>
 
+#include <span>
+
 #include "parity.hpp"
 #include "registry.hpp"
 
@@ -74,6 +76,43 @@ TEST(Embree, RespectsSidednessAndPolygonIds) {
   ASSERT_TRUE(e->intersect(Ray{{0.2f, 0.1f, 5}, 0, {0, 0, -1}, kInf}, h));
   EXPECT_EQ(h.prim, 0u);
   EXPECT_NEAR(h.t, 2.0f, 1e-5f);
+}
+// packet=8: the batches through rtcIntersect8 / rtcOccluded8 (cones through the N-wide user
+// callbacks) answer as Embree's single rays on almost every ray, and as brute force up to
+// Embree's inexactness, with a partial last packet.
+TEST(Embree, PacketsAnswerAsSingleRays) {
+  uint64_t rays_total = 0, same_closest = 0, same_occluded = 0, cone_hits = 0;
+  for (uint32_t seed : {24u, 25u}) {
+    const Scene s = random_scene(seed, 400);
+    const PrimitiveSet prims(s);
+    std::vector<Ray> rays = random_rays(s, seed, 3001);
+    const auto eye = camera_rays(s, 30, 30);
+    rays.insert(rays.end(), eye.begin(), eye.end());
+    auto batch = [&](const nlohmann::json& p, std::vector<Hit>& hits, std::vector<uint8_t>& blocked) {
+      const auto e = make_strategy("embree", p, prims);
+      hits.resize(rays.size());
+      blocked.resize(rays.size());
+      e->intersect(std::span<const Ray>(rays), std::span<Hit>(hits));
+      e->occluded(std::span<const Ray>(rays), std::span<uint8_t>(blocked));
+    };
+    std::vector<Hit> h1, h8, hb;
+    std::vector<uint8_t> b1, b8, bb;
+    batch(nullptr, h1, b1);
+    batch({{"packet", 8}}, h8, b8);
+    const auto brute = make_strategy("brute", nullptr, prims);
+    hb.resize(rays.size());
+    brute->intersect(std::span<const Ray>(rays), std::span<Hit>(hb));
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      ++rays_total;
+      same_closest += h1[i].prim == h8[i].prim;
+      same_occluded += b1[i] == b8[i];
+      cone_hits += h8[i].found() && h8[i].prim == hb[i].prim &&
+                   s.prims[h8[i].prim].type == PrimType::cone;
+    }
+  }
+  EXPECT_GE(same_closest, rays_total * 998 / 1000);
+  EXPECT_GE(same_occluded, rays_total * 998 / 1000);
+  EXPECT_GT(cone_hits, 10u);  // the cone callbacks answered packet lanes
 }
 #else
 TEST(Embree, NotBuilt) { GTEST_SKIP() << "Embree not found at configure time: strategy absent"; }
