@@ -116,11 +116,11 @@ class StrategyBase : public Strategy {
  private:
   const Impl& impl() const { return static_cast<const Impl&>(*this); }
 
-  // What a closest-hit query does around the traversal, for single rays and packets alike:
-  // the ray is checked, the hit starts empty at t = tmax, an empty interval (tmin > tmax, or
-  // tmax = NaN ruled out by check_ray) hits nothing, and a miss leaves Hit{}.
+  // What a query does around the traversal of a checked ray (check_ray; for_packets checks
+  // the packets' rays), for single rays and packets alike: the hit starts empty at t = tmax,
+  // an empty interval (tmin > tmax; tmax = NaN is ruled out by the check) hits nothing, and a
+  // miss leaves Hit{}.
   static bool start_closest(const Ray& ray, Hit& hit) {
-    check_ray(ray);
     hit = Hit{};
     hit.t = ray.tmax;
     return ray.tmin <= ray.tmax;
@@ -129,19 +129,18 @@ class StrategyBase : public Strategy {
     if (!found) hit = Hit{};
     return found;
   }
-  static bool start_any(const Ray& ray) {
-    check_ray(ray);
-    return ray.tmin <= ray.tmax;
-  }
+  static bool start_any(const Ray& ray) { return ray.tmin <= ray.tmax; }
 
   template <class Stats>
   bool run_closest(const Ray& ray, Hit& hit, Stats& s) const {
+    check_ray(ray);
     if (!start_closest(ray, hit)) return finish_closest(hit, false);
     const PreparedRay r(ray);
     return finish_closest(hit, impl().closest(r, hit, s));
   }
   template <class Stats>
   bool run_any(const Ray& ray, Stats& s) const {
+    check_ray(ray);
     if (!start_any(ray)) return false;
     const PreparedRay r(ray);
     return impl().any(r, s);
