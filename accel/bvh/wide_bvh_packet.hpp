@@ -10,9 +10,9 @@
 // is visited first. On a pop, a ray whose best.t has dropped below its entry distance leaves
 // the entry, as the single-ray traversal skips such an entry. Leaves run the single-ray leaf
 // kernels ray by ray, so hits and primitive counts come from the same code; an occluded ray
-// leaves the packet, which ends when all its rays are done. A child entered by one ray only is
-// left to that ray's single-ray traversal of the subtree (no packet bookkeeping for a packet of
-// one). When all rays of a packet share their direction signs (neighbouring eye rays mostly
+// leaves the packet, which ends when all its rays are done. A child entered by one ray only
+// (any-hit queries: up to four) is left to the single-ray traversal of the subtree, ray by ray
+// (no packet bookkeeping for a packet of one). When all rays of a packet share their direction signs (neighbouring eye rays mostly
 // do), the near and far planes are the same for every lane and the per-lane selection is
 // skipped; the lanes' operations are the same either way.
 //
@@ -131,6 +131,11 @@ struct WidePacket {
   static uint32_t run(const Tree& tree, std::span<const Ray> rays, Hit* hits, uint32_t active,
                       Stats& stats) {
     using LR = typename Tree::LeafRayType;
+    // A child entered by this many rays or fewer is left to their single-ray traversals.
+    // Measured (shadow rays, SPD scenes, packets of 16 against Embree): 1 ray 0.97x, 2 0.98x,
+    // 4 0.99-1.00x, 8 0.96x; for closest-hit rays 1 is best (eye rays: 1 ray 1.35x, fewer
+    // than 3 1.33x, fewer than 5 1.28x).
+    constexpr int lone_rays = Any ? 4 : 1;
     const int m = int(rays.size());
     LateArray<PreparedRay, K> pr;
     LateArray<LR, K> lr;
@@ -184,14 +189,17 @@ struct WidePacket {
       }
       return false;
     };
-    // A lone ray goes on through the subtree by the single-ray traversal (a packet of one,
-    // without the packet's bookkeeping); true when all rays are done.
+    // Lone rays (lone_rays or fewer) go on through the subtree one by one by the single-ray
+    // traversal (packets of one, without the packet's bookkeeping); true when all rays are done.
     auto lone = [&](uint32_t child, uint32_t mask) {
-      const int i = std::countr_zero(mask);
-      bool found = false;
-      const bool occluded =
-          tree.template subtree<Any>(child, pr[i], lr[i], best[i], stats, found);
-      return record(i, occluded, found);
+      for (; mask; mask &= mask - 1) {
+        const int i = std::countr_zero(mask);
+        bool found = false;
+        const bool occluded =
+            tree.template subtree<Any>(child, pr[i], lr[i], best[i], stats, found);
+        if (record(i, occluded, found)) return true;
+      }
+      return false;
     };
 
     // Direction signs shared by all rays (the usual case for a packet of neighbours): the
@@ -259,7 +267,7 @@ struct WidePacket {
         }
         // Visited now: its rays entered within their current best.t, which has not changed.
         if (n.count[nearest] == 0) {
-          if (std::popcount(enter[nearest]) > 1) {
+          if (std::popcount(enter[nearest]) > lone_rays) {
             index = n.child[nearest];
             live = enter[nearest];
             continue;
@@ -284,7 +292,7 @@ struct WidePacket {
         }
         if (mask == 0) continue;
         if (e.count == 0) {
-          if (std::popcount(mask) > 1) {
+          if (std::popcount(mask) > lone_rays) {
             index = e.child;
             live = mask;
             break;
