@@ -1,4 +1,4 @@
-// BVH parity with brute force: every builder × bound kind × width × leaf size, on random mixed
+// BVH parity with brute force: every builder × bound kind × width × leaf size (and ray packets), on random mixed
 // scenes with random rays (inside, outside, axis-parallel with ±0 components, on the boundary,
 // finite segments) and eye rays.
 #include <gtest/gtest.h>
@@ -46,6 +46,13 @@ std::vector<Config> configs() {
   for (const char* leaf_tris : {"inline", "simd"})
     for (int width : {4, 8})
       out.push_back({"bvh", {{"width", width}, {"leaf_triangles", leaf_tris}, {"polygons", "triangles"}}});
+  // Ray packets (check_parity's batch queries go through them), on both leaf layouts.
+  for (int packet : {8, 16})
+    for (int width : {4, 8})
+      for (const char* leaf_tris : {"by-id", "simd"})
+        out.push_back({"bvh", {{"width", width}, {"packet", packet}, {"leaf_triangles", leaf_tris}}});
+  out.push_back({"bvh", {{"builder", "sbvh"}, {"width", 8}, {"packet", 16}, {"leaf_triangles", "simd"},
+                         {"polygons", "triangles"}}});
   // Spatial splits everywhere (alpha 0) and the largest duplication: the most clipped boxes.
   out.push_back({"bvh", {{"builder", "sbvh"}, {"split_alpha", 0.0}, {"max_duplication", 8.0}}});
   return out;

@@ -146,7 +146,18 @@ ParityReport check_parity(const Scene& scene, const std::vector<Ray>& rays,
   auto fail = [&](uint64_t& counter, const std::string& what) {
     if (counter++ == 0 && rep.first_failure.empty()) rep.first_failure = what;
   };
-  for (const Ray& r : rays) {
+  // The per-ray answers (those agreeing with brute force), for the batch queries below.
+  std::vector<Hit> single_hits(rays.size());
+  std::vector<uint8_t> single_blocked(rays.size());
+  // The whole hit, bit for bit: which triangle of a polygon (sub) and where on it (u, v)
+  // follow from the primitive test alone, so every exact strategy must agree on them too.
+  const auto same_hit = [](const Hit& a, const Hit& b) {
+    return a.prim == b.prim && a.t == b.t && a.sub == b.sub &&
+           std::bit_cast<uint32_t>(a.u) == std::bit_cast<uint32_t>(b.u) &&
+           std::bit_cast<uint32_t>(a.v) == std::bit_cast<uint32_t>(b.v);
+  };
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const Ray& r = rays[i];
     ++rep.rays;
     Hit want, got, got_counted;
     Counters c1, c2;
@@ -154,13 +165,7 @@ ParityReport check_parity(const Scene& scene, const std::vector<Ray>& rays,
     rep.hits += w;
     const bool g = tested->intersect(r, got);
     const bool gc = tested->intersect(r, got_counted, c1);
-    // The whole hit, bit for bit: which triangle of a polygon (sub) and where on it (u, v)
-    // follow from the primitive test alone, so every exact strategy must agree on them too.
-    const auto same_hit = [](const Hit& a, const Hit& b) {
-      return a.prim == b.prim && a.t == b.t && a.sub == b.sub &&
-             std::bit_cast<uint32_t>(a.u) == std::bit_cast<uint32_t>(b.u) &&
-             std::bit_cast<uint32_t>(a.v) == std::bit_cast<uint32_t>(b.v);
-    };
+    single_hits[i] = got;
     if (w != g || (w && !same_hit(want, got))) {
       std::ostringstream s;
       s.precision(9);
@@ -179,10 +184,28 @@ ParityReport check_parity(const Scene& scene, const std::vector<Ray>& rays,
     const bool go = tested->occluded(r);
     Counters c3;
     const bool goc = tested->occluded(r, c3);
+    single_blocked[i] = go;
     if (wo != go || go != goc)
       fail(rep.occluded_mismatch, describe(r) + ": occluded brute " + std::to_string(wo) + ", " +
                                       strategy + " " + std::to_string(go) + "/" +
                                       std::to_string(goc));
+  }
+  // The batch queries (the harness's; the wide BVH answers them in packets with `packet`),
+  // timing and counting variants, answer every ray as the single-ray queries did.
+  std::vector<Hit> batch_hits(rays.size()), counted_hits(rays.size());
+  std::vector<uint8_t> batch_blocked(rays.size()), counted_blocked(rays.size());
+  Counters batch_counts;
+  tested->intersect(rays, batch_hits);
+  tested->intersect(rays, counted_hits, batch_counts);
+  tested->occluded(rays, batch_blocked);
+  tested->occluded(rays, counted_blocked, batch_counts);
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const bool single = single_hits[i].found();
+    if (batch_hits[i].found() != single || (single && !same_hit(batch_hits[i], single_hits[i])) ||
+        !same_hit(batch_hits[i], counted_hits[i]))
+      fail(rep.closest_mismatch, describe(rays[i]) + ": the batch query's hit differs from the single ray's");
+    if (batch_blocked[i] != single_blocked[i] || counted_blocked[i] != single_blocked[i])
+      fail(rep.occluded_mismatch, describe(rays[i]) + ": the batch query's occlusion differs from the single ray's");
   }
   return rep;
 }

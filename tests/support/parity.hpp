@@ -31,7 +31,7 @@ struct ParityReport {
 };
 
 // Compares `strategy` (with `params`) against brute force on `rays`, for both the counting and
-// the timing variant (which must agree with each other, too).
+// the timing variant (which must agree with each other, too), ray by ray and in one batch.
 ParityReport check_parity(const Scene& scene, const std::vector<Ray>& rays,
                           const std::string& strategy, const nlohmann::json& params);
 
