@@ -146,7 +146,8 @@ ParityReport check_parity(const Scene& scene, const std::vector<Ray>& rays,
   auto fail = [&](uint64_t& counter, const std::string& what) {
     if (counter++ == 0 && rep.first_failure.empty()) rep.first_failure = what;
   };
-  // The per-ray answers (those agreeing with brute force), for the batch queries below.
+  // The tested strategy's single-ray answers (each checked against brute force below), which
+  // its batch queries must repeat.
   std::vector<Hit> single_hits(rays.size());
   std::vector<uint8_t> single_blocked(rays.size());
   // The whole hit, bit for bit: which triangle of a polygon (sub) and where on it (u, v)
