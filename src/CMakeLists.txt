@@ -13,10 +13,22 @@ add_library(cullbench_lib STATIC ${CB_LIB_SOURCES})
 find_package(benchmark REQUIRED)
 target_include_directories(cullbench_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/accel)
 target_link_libraries(cullbench_lib PUBLIC
-  glm::glm nlohmann_json::nlohmann_json PkgConfig::OIIO TBB::tbb
-  tinyobjloader::tinyobjloader Threads::Threads CLI11::CLI11 benchmark::benchmark)
+  glm::glm nlohmann_json::nlohmann_json TBB::tbb
+  tinyobjloader::tinyobjloader Threads::Threads CLI11::CLI11 benchmark::benchmark ${CMAKE_DL_LIBS})
 target_compile_definitions(cullbench_lib PUBLIC GLM_FORCE_XYZW_ONLY
   CB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# OpenImageIO lives in a module of its own that render/image.cpp loads on the first image read
+# or written: linked into every binary, its few hundred libraries cost each process 0.3-0.4 s
+# in the dynamic loader, also the many that never touch an image (sweeps, checks, tests).
+add_library(cullbench_image_io MODULE ${CMAKE_CURRENT_SOURCE_DIR}/image_io/oiio_codec.cpp)
+target_include_directories(cullbench_image_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cullbench_image_io PRIVATE PkgConfig::OIIO)
+set_target_properties(cullbench_image_io PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
+  CXX_VISIBILITY_PRESET hidden)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/render/image.cpp PROPERTIES
+  COMPILE_DEFINITIONS "CB_IMAGE_MODULE=\"$<TARGET_FILE:cullbench_image_io>\"")
+add_dependencies(cullbench_lib cullbench_image_io)
 
 file(GLOB CB_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(cullbench ${CB_CLI_SOURCES})

@@ -26,6 +26,8 @@ cb_test_dir(scene smoke)
 cb_test_dir(io smoke)
 cb_test_dir(gen smoke)
 cb_test_dir(render smoke)
+# The image tests read the written files back with OpenImageIO itself, not through the module.
+target_link_libraries(test_render PRIVATE PkgConfig::OIIO)
 cb_test_dir(accel smoke)
 cb_test_dir(cli smoke)
 cb_test_dir(harness smoke)

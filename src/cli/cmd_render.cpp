@@ -96,6 +96,8 @@ CommandRunner setup_render(CLI::App& sub) {
     s.reflection_map_width = o->map_width;
     std::optional<Image> reference;
     if (!o->reference.empty()) reference = read_image(o->reference);  // fail before rendering
+    for (const std::string* out : {&o->output, &o->depth, &o->prim_id, &o->heat})
+      if (!out->empty()) check_image_output(*out);  // so does an output no writer can write
     if (s.threads < 0) throw UsageError("--threads must be >= 0");
     std::unique_ptr<tbb::global_control> limit;
     if (s.threads > 0)

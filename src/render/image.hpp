@@ -29,6 +29,11 @@ struct Image {
 // An unknown extension or an unwritable path throws InputError naming the path.
 void write_image(const Image& image, const std::filesystem::path& path);
 
+// Throws what write_image would for the path alone (no extension, a format no writer knows,
+// the image module missing) without creating a file: called before long work, so that a
+// render does not run only to fail at its end.
+void check_image_output(const std::filesystem::path& path);
+
 // Reads any image OpenImageIO reads, as float linear RGB (grey images fill all three channels).
 // A missing or unreadable file, or a NaN / infinite pixel, throws InputError naming the path.
 Image read_image(const std::filesystem::path& path);

@@ -2,6 +2,7 @@
 // that name the file and line or the parameter, and the stats file's stable keys.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -117,6 +118,34 @@ TEST(Cli, MonteCarloIntegratorsAndErrorAgainstAReference) {
   EXPECT_EQ(run_cli(base + "--spd").exit_code, 2);
   EXPECT_EQ(run_cli("render " + scene + " --integrator magic").exit_code, 2);
   EXPECT_EQ(run_cli(base + "--spp 0").exit_code, 2);
+}
+
+// OpenImageIO is a module loaded on the first image read or written: commands without images
+// run without it, and a missing module or an unknown format is a one-line input error.
+TEST(Cli, ImageOutputsNeedTheImageModuleOnly) {
+  const std::string scene = temp("module_balls.json").string();
+  ASSERT_EQ(run_cli("gen balls --size 1 -o " + scene).exit_code, 0);
+  const std::string render = "render " + scene + " --res 8 8 -o ";
+  const CliResult unknown = run_cli(render + temp("out.nosuchformat").string());
+  EXPECT_EQ(unknown.exit_code, 1);
+  EXPECT_NE(unknown.err.find("out.nosuchformat: cannot write image: unknown image format"),
+            std::string::npos)
+      << unknown.err;
+
+  ::setenv("CULLBENCH_IMAGE_MODULE", "/nonexistent/cb_image_module.so", 1);
+  const CliResult missing = run_cli(render + temp("module.png").string());
+  const CliResult accels = run_cli("accels");
+  const CliResult info = run_cli("info " + scene);
+  ::unsetenv("CULLBENCH_IMAGE_MODULE");
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.err.find("module.png: cannot write image: cannot load the image module"),
+            std::string::npos)
+      << missing.err;
+  EXPECT_NE(missing.err.find("/nonexistent/cb_image_module.so"), std::string::npos) << missing.err;
+  EXPECT_EQ(std::count(missing.err.begin(), missing.err.end(), '\n'), 1) << missing.err;
+  EXPECT_FALSE(std::filesystem::exists(temp("module.png")));
+  EXPECT_EQ(accels.exit_code, 0) << accels.err;
+  EXPECT_EQ(info.exit_code, 0) << info.err;
 }
 
 TEST(Cli, AccelsListsTheRegistry) {

@@ -111,5 +111,14 @@ TEST(WriteImage, BadPathsAndFormatsAreInputErrors) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator{}), 0);
 }
 
+TEST(CheckImageOutput, RefusesWhatWriteImageWouldWithoutCreatingAFile) {
+  TempDir dir;
+  EXPECT_NO_THROW(check_image_output(dir.path / "out.png"));
+  EXPECT_NO_THROW(check_image_output(dir.path / "out.exr"));
+  EXPECT_THROW(check_image_output(dir.path / "out.nosuchformat"), InputError);
+  EXPECT_THROW(check_image_output(dir.path / "noextension"), InputError);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator{}), 0);
+}
+
 }  // namespace
 }  // namespace cb
