@@ -24,6 +24,7 @@ const std::vector<Config>& configs() {
       {"bvh", {{"width", 4}, {"leaf_triangles", "inline"}, {"polygons", "triangles"}, {"any_hit_order", "nearest"}}},
       {"bvh", {{"width", 8}, {"leaf_triangles", "simd"}, {"leaf_size", 7}, {"packet", 8}}},
       {"bvh", {{"builder", "sbvh"}, {"width", 8}, {"leaf_triangles", "simd"}, {"split_alpha", 0}, {"packet", 16}}},
+      {"bvh", {{"width", 8}, {"leaf_triangles", "simd"}, {"packet", 16}, {"packet_leaves", "simd"}}},
       {"bvh-sphere", nlohmann::json::object()},
       {"grid", nlohmann::json::object()},
       {"grid", {{"assign", "bbox"}, {"mailbox", true}}},

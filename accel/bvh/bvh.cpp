@@ -131,6 +131,7 @@ std::unique_ptr<Strategy> make_box_bvh(const PrimitiveSet& prims, const Params& 
   const std::string leaf_tris = p.get<std::string>("leaf_triangles");
   const std::string any_hit_order = p.get<std::string>("any_hit_order");
   const int packet = p.get<int>("packet");
+  const std::string packet_leaves = p.get<std::string>("packet_leaves");
   if (width == 4 || width == 8) {
     auto make = [&](auto wide) -> std::unique_ptr<Strategy> {
       using Node = typename decltype(wide.nodes)::value_type;
@@ -145,7 +146,7 @@ std::unique_ptr<Strategy> make_box_bvh(const PrimitiveSet& prims, const Params& 
         b.info["build_ms"] = ms_since(t0);
         return std::make_unique<WideBvhStrategy<W, L>>(prims, std::move(wide), std::move(b.items), source,
                                                        any_hit_order == "nearest", uint32_t(packet),
-                                                       std::move(b.info));
+                                                       std::move(b.info), packet_leaves == "simd");
       });
     };
     return width == 4 ? make(collapse_to_wide<4>(b.flat)) : make(collapse_to_wide<8>(b.flat));
@@ -154,6 +155,7 @@ std::unique_ptr<Strategy> make_box_bvh(const PrimitiveSet& prims, const Params& 
   if (leaf_tris != "by-id") throw UsageError("bvh: leaf_triangles applies to width 4 and 8 only");
   if (any_hit_order != "slot") throw UsageError("bvh: any_hit_order applies to width 4 and 8 only");
   if (packet != 1) throw UsageError("bvh: packet applies to width 4 and 8 only");
+  if (packet_leaves != "rays") throw UsageError("bvh: packet_leaves applies to width 4 and 8 only");
   layout_info<BvhNode>(b.info, b.flat.nodes.size(), b.flat.prims.size(), b.items);
   b.info["build_ms"] = ms_since(t0);
   return std::make_unique<BinaryBvh<BoxBounds>>(prims, std::move(b.flat), std::move(b.items),
@@ -207,6 +209,13 @@ StrategyEntry bvh_entry() {
                     "(1: no packets). Same answers; counts: node once per packet visit, bound_box "
                     "per child box and active ray, leaf and primitive tests per ray",
                     {1, 8, 16}});
+  params.push_back({"packet_leaves", "rays",
+                    "width 4/8 with packets and leaf_triangles=simd: a packet's leaves in blocks "
+                    "tested ray by ray, each ray's pass over 4 triangles (rays), or triangle by "
+                    "triangle, each pass over the entering rays that share an axis permutation, "
+                    "8 at a time (simd; classes of fewer than 3 rays ray by ray). Same answers "
+                    "and counts",
+                    {"rays", "simd"}});
   return {"bvh", "bounding-volume hierarchy of axis-aligned boxes (binary, or 4/8-wide)",
           params, make_box_bvh};
 }

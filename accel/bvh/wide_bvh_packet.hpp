@@ -9,7 +9,9 @@
 // of its first ray, ties by slot; slot order for any-hit queries with any_hit_order=slot)
 // is visited first. On a pop, a ray whose best.t has dropped below its entry distance leaves
 // the entry, as the single-ray traversal skips such an entry. Leaves run the single-ray leaf
-// kernels ray by ray, so hits and primitive counts come from the same code; an occluded ray
+// kernels ray by ray, so hits and primitive counts come from the same code (or, with
+// packet_leaves=simd, leaves in blocks run triangle by triangle over the entering rays:
+// bvh/wide_packet_leaves.hpp, the same kernels and counts per ray); an occluded ray
 // leaves the packet, which ends when all its rays are done. A child entered by one ray only
 // (any-hit queries: up to four) is left to the single-ray traversal of the subtree, ray by ray
 // (no packet bookkeeping for a packet of one). When all rays of a packet share their direction signs (neighbouring eye rays mostly
@@ -35,6 +37,7 @@
 
 #include "bvh/wide_bvh.hpp"
 #include "bvh/wide_lanes.hpp"
+#include "bvh/wide_packet_leaves.hpp"
 #include "core/prepared_ray.hpp"
 #include "core/ray_box.hpp"
 #include "core/stats.hpp"
@@ -142,6 +145,9 @@ struct WidePacket {
     Rays p;
     Hit any_hits[Any ? K : 1];
     Hit* best = Any ? any_hits : hits;
+    using Leaves = PacketLeaves<W, L, K>;
+    const bool simd_leaves = tree.packet_simd_leaves_ && tree.block_slots_ > 0;
+    typename Leaves::Rays q;  // filled for simd_leaves only
     for (int i = 0; i < K; ++i) {
       const bool on = i < m && (active >> i & 1);
       if (on) {
@@ -149,6 +155,7 @@ struct WidePacket {
         lr.emplace(i, pr[i]);
         if constexpr (Any) any_hits[i].t = pr[i].tmax;
       }
+      if (simd_leaves) on ? q.set(i, pr[i]) : q.clear(i);
       for (int a = 0; a < 3; ++a) {  // absent rays: harmless lanes, masked off anyway
         p.org[a][i] = on ? pr[i].org[a] : 0.0f;
         p.inv[a][i] = on ? pr[i].inv_dir[a] : 1.0f;
@@ -178,8 +185,36 @@ struct WidePacket {
       }
       return Any && done == active;
     };
-    // The leaf for each ray of `mask`, by the single-ray kernels.
+    // The leaf for each ray of `mask`: SIMD over the rays of each axis permutation that has
+    // enough of them (packet_leaves=simd, leaves in blocks), the others by the single-ray kernels.
     auto leaf = [&](uint32_t first, uint32_t count, uint32_t mask) {
+      if (simd_leaves && first < tree.block_slots_ && std::popcount(mask) >= Leaves::kMinRays) {
+        if constexpr (Stats::counting) stats.add(Counter::leaf, uint32_t(std::popcount(mask)));
+        uint32_t alone = 0;  // rays of classes too small for a pass
+        for (int c = 0; c < Leaves::kPermutations; ++c) {
+          const uint32_t rays_c = mask & q.class_rays[c];
+          if (rays_c == 0) continue;
+          if (std::popcount(rays_c) < Leaves::kMinRays) {
+            alone |= rays_c;
+            continue;
+          }
+          uint32_t found = 0;
+          const uint32_t occluded = Leaves::template run<Any>(tree, first, count, rays_c, q, c,
+                                                              pr, lr, best, stats, found);
+          for (uint32_t r = rays_c; r; r &= r - 1) {
+            const int i = std::countr_zero(r);
+            if (record(i, occluded >> i & 1, found >> i & 1)) return true;
+          }
+        }
+        for (; alone; alone &= alone - 1) {
+          const int i = std::countr_zero(alone);
+          bool found = false;
+          const bool occluded =
+              tree.template block_leaf<Any>(first, count, pr[i], lr[i], best[i], stats, found);
+          if (record(i, occluded, found)) return true;
+        }
+        return false;
+      }
       for (; mask; mask &= mask - 1) {
         const int i = std::countr_zero(mask);
         bool found = false;

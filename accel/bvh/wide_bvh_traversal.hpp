@@ -14,6 +14,7 @@
 #include "bvh/wide_leaf_spheres.hpp"
 #include "bvh/wide_leaf_triangles.hpp"
 #include "bvh/wide_node_test.hpp"
+#include "bvh/wide_packet_leaves.hpp"
 #include "strategy.hpp"
 
 namespace cb {
@@ -33,9 +34,10 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
   // (any_hit_order=nearest), rather than in slot order. packet: rays per packet of the batch
   // queries (1: ray by ray; 8 or 16: bvh/wide_bvh_packet.hpp).
   WideBvhStrategy(const PrimitiveSet& prims, WideBvh<W> bvh, LeafItems items,
-                  LeafTriangleSource source, bool sort_any_hit, uint32_t packet, nlohmann::json info)
+                  LeafTriangleSource source, bool sort_any_hit, uint32_t packet, nlohmann::json info,
+                  bool packet_simd_leaves = false)
       : prims_(prims), bvh_(std::move(bvh)), items_(std::move(items)), sort_any_hit_(sort_any_hit),
-        packet_(packet), info_(std::move(info)) {
+        packet_(packet), packet_simd_leaves_(packet_simd_leaves), info_(std::move(info)) {
     if (source == LeafTriangleSource::by_id) return;
     const std::size_t refs = bvh_.prims.size();
     if (source == LeafTriangleSource::inline_copy) leaf_tris_ = leaf_triangles(prims, bvh_.prims);
@@ -86,6 +88,8 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
  private:
   template <int, class, int>
   friend struct WidePacket;
+  template <int, class, int>
+  friend struct PacketLeaves;
   static constexpr int kStackSize = 128 * W;
   using V4 = LeafLanes<W, L>;  // the lanes of the leaf blocks' pass
   using D4 = DoubleLanesOf<V4>;  // ... and of its cone pass
@@ -334,6 +338,7 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
   LeafItems items_;
   bool sort_any_hit_;
   uint32_t packet_;
+  bool packet_simd_leaves_;  // packet_leaves=simd: packet leaves SIMD over the rays
   // Leaves starting below block_slots_ are in blocks_ (slot / kLeafBlock; none: no SIMD pass,
   // block_slots_ = 0); the others are tested by the scalar loop, from leaf_tris_ (the copies of
   // bvh_.prims[block_slots_, end); empty: by id).

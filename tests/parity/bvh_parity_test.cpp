@@ -53,6 +53,12 @@ std::vector<Config> configs() {
         out.push_back({"bvh", {{"width", width}, {"packet", packet}, {"leaf_triangles", leaf_tris}}});
   out.push_back({"bvh", {{"builder", "sbvh"}, {"width", 8}, {"packet", 16}, {"leaf_triangles", "simd"},
                          {"polygons", "triangles"}}});
+  // Packet leaves SIMD over the rays (packet_leaves=simd), on both widths and with sbvh.
+  for (int width : {4, 8})
+    out.push_back({"bvh", {{"width", width}, {"packet", 16}, {"leaf_triangles", "simd"},
+                           {"packet_leaves", "simd"}}});
+  out.push_back({"bvh", {{"builder", "sbvh"}, {"width", 8}, {"packet", 8}, {"leaf_triangles", "simd"},
+                         {"packet_leaves", "simd"}, {"polygons", "triangles"}}});
   // Spatial splits everywhere (alpha 0) and the largest duplication: the most clipped boxes.
   out.push_back({"bvh", {{"builder", "sbvh"}, {"split_alpha", 0.0}, {"max_duplication", 8.0}}});
   return out;

@@ -30,12 +30,16 @@ inline std::vector<StrategyVariant> strategy_variants() {
       for (const nlohmann::json& c : p.choices)
         if (c != p.default_value) {
           nlohmann::json params = {{p.name, c}};
-          // bvh's SIMD lane set, leaf triangle layout, any-hit order and ray packets exist on
-          // wide nodes only (width 2 with them is a usage error), so those choices are tried on
-          // width 8 (SSE lanes: 4).
+          // bvh's SIMD lane set, leaf triangle layout, any-hit order, ray packets and their
+          // leaves exist on wide nodes only (width 2 with them is a usage error), so those
+          // choices are tried on width 8 (SSE lanes: 4).
           if (e.name == "bvh" && (p.name == "lanes" || p.name == "leaf_triangles" ||
-                                  p.name == "any_hit_order" || p.name == "packet"))
+                                  p.name == "any_hit_order" || p.name == "packet" ||
+                                  p.name == "packet_leaves"))
             params["width"] = c == "sse" ? 4 : 8;
+          // Packet leaves over the rays act on packets of leaves in blocks only.
+          if (e.name == "bvh" && p.name == "packet_leaves")
+            params["packet"] = 16, params["leaf_triangles"] = "simd";
           out.push_back({e.name, params});
         }
   }

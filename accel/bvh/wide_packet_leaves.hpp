@@ -1,0 +1,197 @@
+// Packet leaves SIMD over the rays (packet_leaves=simd): when a packet reaches a leaf in SIMD
+// blocks (leaf_triangles=simd, bvh/wide_leaf_blocks.hpp), each triangle of the leaf is tested
+// against the packet's entering rays at once, W rays per lane group, by the first half of the
+// watertight kernel (triangle_edges: sheared vertices, edge functions), and only the (ray,
+// triangle) pairs it cannot reject run the kernel's scalar second half. Ray by ray
+// (packet_leaves=rays) each ray runs the block pass over 4 triangles instead; here a ray's
+// lane is the ray, the triangle is splatted.
+//
+// Exact for the same reasons as the block pass: lane r performs, for triangle j, the IEEE
+// single operations of intersect_triangle up to u, v, w for ray r (separate mul and sub, no
+// FMA), so its values are bit-identical to the kernel's, and it rejects exactly what the block
+// pass rejects (certain_misses: nonzero, non-NaN edge functions of mixed signs, or of the
+// invisible side's sign). The vertices are splatted in the ray's axis order (kx, ky, kz), so
+// the rays of one pass must share it: the leaf's rays are split by their axis permutation
+// (six of them), and each class with enough rays runs its own passes; the others, and leaves
+// that are not in blocks, go ray by ray.
+//
+// Per ray nothing changes: its items are tested in leaf order, each with the ray's current
+// best.t, by the same kernels (a survivor's second half from the pass's edge values, as the
+// block pass does; a sphere, cone, or polygon tested by id runs its whole kernel, which
+// computes what the sphere and cone passes compute, bit for bit), so hits, ties and the first
+// occluder are the ray-by-ray leaf's. Since a ray's tests do not depend on the other rays,
+// interleaving rays per item does not change them. Counting is per ray as ray by ray: `leaf`
+// once per ray entering; a rejected (ray, triangle) pair counted as the kernel counts a miss
+// (prim_triangle, prim_polygon for a one-triangle polygon or a quad, both of whose lanes must
+// be rejected); an occluded ray leaves the pass, so nothing after its occluder is counted,
+// exactly where the ray-by-ray loop stops. A block with spheres or cones runs block_leaf for
+// that block, ray by ray (their own passes are over the block's lanes).
+#pragma once
+
+#include <bit>
+#include <cstdint>
+
+#include "bvh/wide_leaf_blocks.hpp"
+#include "bvh/wide_leaf_triangles.hpp"
+#include "core/prepared_ray.hpp"
+#include "core/stats.hpp"
+
+namespace cb {
+
+// Tree: WideBvhStrategy<W, L> (a friend). K: rays per packet, a multiple of W.
+template <int W, class L, int K>
+struct PacketLeaves {
+  using V = typename L::V;
+  static constexpr int kGroups = K / W;
+  static constexpr int kPermutations = 6;  // dominant axis kz, and whether kx, ky swap
+  // A class with fewer rays than this goes ray by ray (each ray's block pass tests 4
+  // triangles per operation; a lane group of fewer rays tests fewer pairs).
+  static constexpr int kMinRays = 3;
+
+  // The packet's rays in structure-of-arrays form, in each ray's own axis order.
+  struct Rays {
+    alignas(64) float ox[K], oy[K], oz[K], sx[K], sy[K];
+    uint32_t class_rays[kPermutations] = {};  // the rays of each axis permutation
+    int axes[kPermutations][3] = {};           // its kx, ky, kz
+
+    void set(int i, const PreparedRay& r) {
+      ox[i] = r.org[r.kx], oy[i] = r.org[r.ky], oz[i] = r.org[r.kz];
+      sx[i] = r.sx, sy[i] = r.sy;
+      const int c = r.kz * 2 + (r.kx == (r.kz + 1) % 3 ? 0 : 1);
+      class_rays[c] |= 1u << i;
+      axes[c][0] = r.kx, axes[c][1] = r.ky, axes[c][2] = r.kz;
+    }
+    void clear(int i) { ox[i] = oy[i] = oz[i] = sx[i] = sy[i] = 0.0f; }
+  };
+
+  // The first half of the kernel for block lane `lane` and the rays of lane group `o`.
+  struct GroupEdges {
+    V ax, ay, bx, by, cx, cy, az, bz, cz, u, v, w;
+
+    [[gnu::always_inline]] GroupEdges(const TriangleBlock& b, uint32_t lane, const Rays& q,
+                                      const int* k, int o) {
+      const V ox = L::load(q.ox + o), oy = L::load(q.oy + o), oz = L::load(q.oz + o);
+      const V sx = L::load(q.sx + o), sy = L::load(q.sy + o);
+      auto sheared = [&](int vertex, V& x, V& y, V& z) {
+        const V dx = L::sub(L::splat(b.v[vertex][k[0]][lane]), ox);
+        const V dy = L::sub(L::splat(b.v[vertex][k[1]][lane]), oy);
+        z = L::sub(L::splat(b.v[vertex][k[2]][lane]), oz);
+        x = L::sub(dx, L::mul(sx, z));  // a[kx] - sx * a[kz], as the block pass
+        y = L::sub(dy, L::mul(sy, z));
+      };
+      sheared(0, ax, ay, az);
+      sheared(1, bx, by, bz);
+      sheared(2, cx, cy, cz);
+      u = L::sub(L::mul(cx, by), L::mul(cy, bx));
+      v = L::sub(L::mul(ax, cy), L::mul(ay, cx));
+      w = L::sub(L::mul(bx, ay), L::mul(by, ax));
+    }
+
+    // The rays whose kernel rejects lane `lane` by its edge functions alone
+    // (BlockEdges::certain_misses, per ray instead of per triangle).
+    [[gnu::always_inline]] uint32_t certain_misses(const TriangleBlock& b, uint32_t lane) const {
+      const V zero = L::splat(0.0f);
+      const uint32_t ordinary = L::ne_mask(u, zero) & L::ne_mask(v, zero) & L::ne_mask(w, zero);
+      const uint32_t su = L::sign_mask(u), sv = L::sign_mask(v), sw = L::sign_mask(w);
+      const uint32_t all_neg = su & sv & sw, all_pos = ~(su | sv | sw);
+      const uint32_t neg_visible = (b.front_only >> lane & 1) ? 0u : ~0u;
+      const uint32_t pos_visible = (b.back_only >> lane & 1) ? 0u : ~0u;
+      return ordinary & ~((all_neg & neg_visible) | (all_pos & pos_visible));
+    }
+
+    void store(float (*f)[K], int o) const {
+      const V* all[12] = {&ax, &ay, &bx, &by, &cx, &cy, &az, &bz, &cz, &u, &v, &w};
+      for (int j = 0; j < 12; ++j) L::store(f[j] + o, *all[j]);
+    }
+  };
+
+  // The leaf [first, first + count) of the blocks for `rays`, all of axis permutation `perm`.
+  // Returns the rays occluded (Any); `found` gets the rays whose best hit changed (closest).
+  template <bool Any, class Tree, class PR, class LR, class Stats>
+  static uint32_t run(const Tree& tree, uint32_t first, uint32_t count, uint32_t rays,
+                      const Rays& q, int perm, const PR& pr, const LR& lr, Hit* best,
+                      Stats& stats, uint32_t& found) {
+    const int* k = q.axes[perm];
+    uint32_t alive = rays, occluded = 0;
+    alignas(64) float edges[12][K];  // the pass's values, for the survivors' second halves
+    const uint32_t end = first + count;
+    for (uint32_t p = first; p < end && alive;) {
+      const uint32_t lo = p % kLeafBlock, hi = std::min(kLeafBlock, lo + (end - p));
+      const uint32_t base = p - lo;
+      p += hi - lo;
+      const TriangleBlock& block = tree.blocks_[base / kLeafBlock];
+      const uint32_t valid = ((1u << hi) - 1) & ~((1u << lo) - 1);
+      if ((block.sphere_mask | block.cone_mask) & valid) {
+        // Spheres and cones: their passes are over the block's lanes, ray by ray.
+        for (uint32_t a = alive; a; a &= a - 1) {
+          const int i = std::countr_zero(a);
+          bool f = false;
+          if (tree.template block_leaf<Any>(base + lo, hi - lo, pr[i], lr[i], best[i], stats, f)) {
+            occluded |= 1u << i;
+            alive &= ~(1u << i);
+          }
+          found |= uint32_t(f) << i;
+        }
+        continue;
+      }
+      const uint32_t pass = block.pass_mask() & valid;
+      const uint32_t polygons = block.polygon_mask | block.quad_mask;
+      for (uint32_t items = valid & block.item_mask; items && alive; items &= items - 1) {
+        const uint32_t lane = uint32_t(std::countr_zero(items));
+        const uint32_t ref = tree.bvh_.prims[base + lane];
+        const bool triangle = block.triangle_mask >> lane & 1;
+        uint32_t survivors = alive;
+        if (pass >> lane & 1) {
+          const bool quad = block.quad_mask >> lane & 1;
+          uint32_t rejected = 0;
+          for (int g = 0; g < kGroups; ++g) {
+            const int o = g * W;
+            const uint32_t group = alive >> o & ((1u << W) - 1);
+            if (group == 0) continue;
+            const GroupEdges e(block, lane, q, k, o);
+            uint32_t miss = e.certain_misses(block, lane) & group;
+            // A quad is a miss when both its triangles are.
+            if (quad && miss) miss &= GroupEdges(block, lane + 1, q, k, o).certain_misses(block, lane + 1);
+            if (triangle && (group & ~miss)) e.store(edges, o);
+            rejected |= miss << o;
+          }
+          if constexpr (Stats::counting) {
+            const Counter c = polygons >> lane & 1 ? Counter::prim_polygon : Counter::prim_triangle;
+            stats.add(c, uint32_t(std::popcount(rejected)));
+          }
+          survivors &= ~rejected;
+        }
+        for (; survivors; survivors &= survivors - 1) {
+          const int i = std::countr_zero(survivors);
+          bool hit;
+          if (triangle) {
+            const LeafTriangle l = block.lane(lane);
+            const TriangleEdges te{edges[0][i], edges[1][i], edges[2][i],  edges[3][i],
+                                   edges[4][i], edges[5][i], edges[6][i],  edges[7][i],
+                                   edges[8][i], edges[9][i], edges[10][i], edges[11][i]};
+            const LaneTriangle t{l.v0, l.v1, l.v2, l.side, l.is_polygon, te};
+            if constexpr (Any) {
+              hit = occludes_counted_triangle(t, pr[i], stats);
+            } else {
+              hit = intersect_leaf_triangle(t, ref, pr[i], best[i], stats);
+            }
+          } else {
+            // A split polygon's triangle, a quad the pass could not reject, or a polygon
+            // tested by id: the whole test, by reference.
+            bool f = false;
+            hit = tree.template item<Any>(ref, pr[i], best[i], stats, f);
+            if constexpr (!Any) hit = f;
+          }
+          if constexpr (Any) {
+            if (hit) occluded |= 1u << i, alive &= ~(1u << i);
+          } else {
+            found |= uint32_t(hit) << i;
+          }
+        }
+      }
+    }
+    return occluded;
+  }
+};
+
+}  // namespace cb
