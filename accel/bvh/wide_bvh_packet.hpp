@@ -147,7 +147,10 @@ struct WidePacket {
     Hit* best = Any ? any_hits : hits;
     using Leaves = PacketLeaves<W, L, K>;
     const bool simd_leaves = tree.packet_simd_leaves_ && tree.block_slots_ > 0;
-    typename Leaves::Rays q;  // filled for simd_leaves only
+    // Filled on the first leaf that uses it (not at all in scenes of spheres and cones, whose
+    // cheap packets measured the fill).
+    typename Leaves::Rays q;
+    bool q_filled = false;
     for (int i = 0; i < K; ++i) {
       const bool on = i < m && (active >> i & 1);
       if (on) {
@@ -155,7 +158,6 @@ struct WidePacket {
         lr.emplace(i, pr[i]);
         if constexpr (Any) any_hits[i].t = pr[i].tmax;
       }
-      if (simd_leaves) on ? q.set(i, pr[i]) : q.clear(i);
       for (int a = 0; a < 3; ++a) {  // absent rays: harmless lanes, masked off anyway
         p.org[a][i] = on ? pr[i].org[a] : 0.0f;
         p.inv[a][i] = on ? pr[i].inv_dir[a] : 1.0f;
@@ -188,7 +190,12 @@ struct WidePacket {
     // The leaf for each ray of `mask`: SIMD over the rays of each axis permutation that has
     // enough of them (packet_leaves=simd, leaves in blocks), the others by the single-ray kernels.
     auto leaf = [&](uint32_t first, uint32_t count, uint32_t mask) {
-      if (simd_leaves && first < tree.block_slots_ && std::popcount(mask) >= Leaves::kMinRays) {
+      if (simd_leaves && first < tree.block_slots_ && std::popcount(mask) >= Leaves::kMinRays &&
+          !Leaves::has_spheres_or_cones(tree, first, count)) {
+        if (!q_filled) {
+          for (int i = 0; i < K; ++i) (i < m && (active >> i & 1)) ? q.set(i, pr[i]) : q.clear(i);
+          q_filled = true;
+        }
         if constexpr (Stats::counting) stats.add(Counter::leaf, uint32_t(std::popcount(mask)));
         uint32_t alone = 0;  // rays of classes too small for a pass
         for (int c = 0; c < Leaves::kPermutations; ++c) {

@@ -17,15 +17,16 @@
 //
 // Per ray nothing changes: its items are tested in leaf order, each with the ray's current
 // best.t, by the same kernels (a survivor's second half from the pass's edge values, as the
-// block pass does; a sphere, cone, or polygon tested by id runs its whole kernel, which
-// computes what the sphere and cone passes compute, bit for bit), so hits, ties and the first
+// block pass does; a split polygon's triangle, a quad the pass keeps, or a polygon tested by
+// id runs its whole test by reference, as the block loop does), so hits, ties and the first
 // occluder are the ray-by-ray leaf's. Since a ray's tests do not depend on the other rays,
 // interleaving rays per item does not change them. Counting is per ray as ray by ray: `leaf`
 // once per ray entering; a rejected (ray, triangle) pair counted as the kernel counts a miss
 // (prim_triangle, prim_polygon for a one-triangle polygon or a quad, both of whose lanes must
 // be rejected); an occluded ray leaves the pass, so nothing after its occluder is counted,
-// exactly where the ray-by-ray loop stops. A block with spheres or cones runs block_leaf for
-// that block, ray by ray (their own passes are over the block's lanes).
+// exactly where the ray-by-ray loop stops. Leaves with a sphere or a cone lane go ray by ray
+// (has_spheres_or_cones: their passes are over the block's lanes), so `run` sees triangles,
+// quads, split polygons' triangles and polygons tested by id only.
 #pragma once
 
 #include <bit>
@@ -47,6 +48,20 @@ struct PacketLeaves {
   // A class with fewer rays than this goes ray by ray (each ray's block pass tests 4
   // triangles per operation; a lane group of fewer rays tests fewer pairs).
   static constexpr int kMinRays = 3;
+
+  // Whether the leaf has a sphere or a cone lane: such leaves (the sphere and cone scenes'
+  // many) go ray by ray as a whole, their sphere and cone passes being over a block's lanes.
+  template <class Tree>
+  static bool has_spheres_or_cones(const Tree& tree, uint32_t first, uint32_t count) {
+    for (uint32_t p = first, end = first + count; p < end;) {
+      const uint32_t lo = p % kLeafBlock, hi = std::min(kLeafBlock, lo + (end - p));
+      const TriangleBlock& b = tree.blocks_[p / kLeafBlock];
+      p += hi - lo;
+      // The leaf's lanes only: a block may also hold a neighbouring leaf.
+      if ((b.sphere_mask | b.cone_mask) & ((1u << hi) - 1) & ~((1u << lo) - 1)) return true;
+    }
+    return false;
+  }
 
   // The packet's rays in structure-of-arrays form, in each ray's own axis order.
   struct Rays {
@@ -121,19 +136,6 @@ struct PacketLeaves {
       p += hi - lo;
       const TriangleBlock& block = tree.blocks_[base / kLeafBlock];
       const uint32_t valid = ((1u << hi) - 1) & ~((1u << lo) - 1);
-      if ((block.sphere_mask | block.cone_mask) & valid) {
-        // Spheres and cones: their passes are over the block's lanes, ray by ray.
-        for (uint32_t a = alive; a; a &= a - 1) {
-          const int i = std::countr_zero(a);
-          bool f = false;
-          if (tree.template block_leaf<Any>(base + lo, hi - lo, pr[i], lr[i], best[i], stats, f)) {
-            occluded |= 1u << i;
-            alive &= ~(1u << i);
-          }
-          found |= uint32_t(f) << i;
-        }
-        continue;
-      }
       const uint32_t pass = block.pass_mask() & valid;
       const uint32_t polygons = block.polygon_mask | block.quad_mask;
       for (uint32_t items = valid & block.item_mask; items && alive; items &= items - 1) {
