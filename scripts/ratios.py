@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Throughput ratios against a reference strategy: `scripts/ratios.py RESULTS [RESULTS...]
-[--against embree] [--subset balls,rings,tree] [-o FILE]`.
+[--against embree|STRATEGY:VARIANT] [--subset balls,rings,tree] [-o FILE]`.
 
 For every variant of every other strategy, its throughput over each variant of the reference
 strategy (reference time / time, medians of the repetitions, same scene, workload and threads:
@@ -35,24 +35,29 @@ def fmt(x):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("results", nargs="+", help="results/<experiment>/ or its CSV; several: runs of one experiment")
-    ap.add_argument("--against", default="embree", help="reference strategy (default embree)")
+    ap.add_argument("--against", default="embree",
+                    help="reference strategy (default embree), or one variant of a strategy by its "
+                         "label (e.g. bvh:optimize=none), to compare variants of one strategy")
     ap.add_argument("--subset", default="", help="comma-separated scene families for a separate mean")
     ap.add_argument("--paired", action="store_true",
                     help="per run, the median over rounds of the per-round ratio (needs the JSON)")
     ap.add_argument("-o", "--output", default="-", help="write here (default stdout)")
     args = ap.parse_args()
+    def is_ref(r):
+        return r["strategy"] == args.against or rc.label(r) == args.against
+
     runs, rounds = [], []
     for results in args.results:
         path, rows = rc.load(results)
         rows = [r for r in rc.ok(rows) if r["time_ms"]]
-        if not any(r["strategy"] == args.against for r in rows):
+        if not any(is_ref(r) for r in rows):
             sys.exit(f"{path}: no timed cells of '{args.against}'")
         runs.append(rows)
         rounds.append(rc.repetition_times(path) if args.paired else None)
     rows = runs[0]  # the first run names the variants, scenes and builds
-    refs = [r for r in rows if r["strategy"] == args.against]
+    refs = [r for r in rows if is_ref(r)]
     ref_labels = rc.unique(rc.label(r) for r in refs)
-    others = [r for r in rows if r["strategy"] != args.against]
+    others = [r for r in rows if not is_ref(r)]
     labels = rc.unique(rc.label(r) for r in others)
     workloads = rc.unique(r["workload"] for r in rows)
     threads = rc.unique(r["threads"] for r in rows)
@@ -71,9 +76,9 @@ def main():
     per_run = {}
     for run, times in zip(runs, rounds):
         ref_row = {(rc.label(r), r["scene"], r["workload"], r["threads"]): r
-                   for r in run if r["strategy"] == args.against}
+                   for r in run if is_ref(r)}
         for r in run:
-            if r["strategy"] == args.against:
+            if is_ref(r):
                 continue
             for ref in ref_labels:
                 ref_r = ref_row.get((ref, r["scene"], r["workload"], r["threads"]))

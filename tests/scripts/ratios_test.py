@@ -81,6 +81,24 @@ class RatiosTest(unittest.TestCase):
         self.assertIn("run2.json", out.stderr)
         self.assertEqual(len(out.stderr.strip().splitlines()), 1, out.stderr)
 
+    def test_against_a_variant_of_the_same_strategy(self):
+        # Two variants of one strategy: relabel the embree row as bvh:width=4; the reference is
+        # then picked by its label, and the other variant is compared with it.
+        path = os.path.join(self.folder, "sweep.csv")
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+        rows[0].update(strategy="bvh", variant="width=4", cell=cell("bvh:width=4"))
+        with open(path, "w", newline="") as f:
+            w = csv.DictWriter(f, COLUMNS)
+            w.writeheader()
+            w.writerows(rows)
+        out = ratios("--against", "bvh:width=4", path)
+        self.assertEqual(out.returncode, 0, out.stderr)
+        row = next(line for line in out.stdout.splitlines()
+                   if line.startswith("| bvh:width=8 | bvh:width=4 |"))
+        self.assertIn("| 1.67× |", row)
+        self.assertNotIn("| bvh:width=4 | bvh:width=4 |", out.stdout)
+
 
 if __name__ == "__main__":
     unittest.main()
