@@ -48,6 +48,10 @@ struct BuildSettings {
   // Polygons of more triangles than this are built as their triangles (0: all; UINT32_MAX:
   // none).
   uint32_t split_polygons_over = UINT32_MAX;
+  // Post-build optimisation of the binary tree (bvh/reinsert.hpp): none | reinsert, and at
+  // most this many reinsertion passes. Applied by the strategies, not by build_tree.
+  std::string optimize = "none";
+  uint32_t optimize_passes = 100;
 };
 
 // Per-primitive input of the builders.

@@ -4,6 +4,7 @@
 
 #include "bvh/binary_bvh.hpp"
 #include "bvh/build_tree.hpp"
+#include "bvh/reinsert.hpp"
 #include "bvh/wide_bvh_traversal.hpp"
 
 namespace cb {
@@ -33,6 +34,15 @@ std::vector<ParamSpec> builder_params() {
        "prim_triangle/hit_triangle, one per triangle tested, plus one prim_polygon when a hit "
        "on a shared edge is settled",
        {"whole", "triangles", "large"}},
+      {"optimize", "none",
+       "post-build optimisation of the binary tree, for any builder: reinsert dissolves the "
+       "nodes of largest surface area for their children (Bittner et al. 2013) and puts their "
+       "children back where the SAH cost rises least, pass by pass while the cost falls; "
+       "leaves move whole, so their references are unchanged. Serial, deterministic",
+       {"none", "reinsert"}},
+      {"optimize_passes", 100,
+       "reinsert: at most this many passes, each over 2% of the nodes, fewer once three passes "
+       "in a row gain less than 0.01% each (1..1000)"},
   };
 }
 
@@ -60,6 +70,10 @@ BuildSettings settings_from(const std::string& name, const Params& p) {
   s.split_polygons_over = polygons == "triangles" ? 0
                           : polygons == "large"   ? kPolygonBvhMinTriangles
                                                   : UINT32_MAX;
+  s.optimize = p.get<std::string>("optimize");
+  const int passes = p.get<int>("optimize_passes");
+  if (passes < 1 || passes > 1000) throw UsageError(name + ": optimize_passes must be in [1, 1000]");
+  s.optimize_passes = uint32_t(passes);
   return s;
 }
 
@@ -79,6 +93,17 @@ Built build(const std::string& name, const PrimitiveSet& prims, const Params& p)
   const BuildSettings s = settings_from(name, p);
   Built b;
   b.tree = build_tree(prims, s);
+  nlohmann::json optimized;
+  if (s.optimize == "reinsert") {
+    const auto t0 = Clock::now();
+    ReinsertSettings rs;
+    rs.max_passes = s.optimize_passes;
+    const ReinsertReport r = optimize_by_reinsertion(b.tree, s, rs);
+    optimized = {{"sah_cost_before", r.sah_before},
+                 {"passes", r.passes},
+                 {"moves", r.moves},
+                 {"ms", ms_since(t0)}};
+  }
   b.flat = flatten(b.tree);
   b.items = LeafItems(prims, b.tree.items, b.flat.prims);
   b.info = {{"name", name},
@@ -89,6 +114,7 @@ Built build(const std::string& name, const PrimitiveSet& prims, const Params& p)
             {"depth", b.flat.depth},
             {"sah_cost", sah_cost(b.tree, s.traversal_cost, s.intersection_cost)},
             {"bytes_per_primitive", sizeof(uint32_t)}};
+  if (!optimized.is_null()) b.info["optimize"] = optimized;
   return b;
 }
 

@@ -1,4 +1,5 @@
-// BVH parity with brute force: every builder × bound kind × width × leaf size (and ray packets), on random mixed
+// BVH parity with brute force: every builder × bound kind × width × leaf size (and ray packets,
+// and the reinsertion optimiser), on random mixed
 // scenes with random rays (inside, outside, axis-parallel with ±0 components, on the boundary,
 // finite segments) and eye rays.
 #include <gtest/gtest.h>
@@ -55,6 +56,19 @@ std::vector<Config> configs() {
                          {"polygons", "triangles"}}});
   // Spatial splits everywhere (alpha 0) and the largest duplication: the most clipped boxes.
   out.push_back({"bvh", {{"builder", "sbvh"}, {"split_alpha", 0.0}, {"max_duplication", 8.0}}});
+  // The reinsertion optimiser on every builder's tree (leaves of one and of several
+  // primitives, binary and wide), on the sphere BVH, and on sbvh's most clipped boxes.
+  for (const char* b : kBuilders)
+    for (int leaf : {1, 4}) {
+      for (int width : {2, 8})
+        out.push_back({"bvh", {{"builder", b}, {"leaf_size", leaf}, {"width", width},
+                               {"optimize", "reinsert"}}});
+      out.push_back({"bvh-sphere", {{"builder", b}, {"leaf_size", leaf}, {"optimize", "reinsert"}}});
+    }
+  out.push_back({"bvh", {{"builder", "sbvh"}, {"split_alpha", 0.0}, {"max_duplication", 8.0},
+                         {"width", 4}, {"optimize", "reinsert"}}});
+  out.push_back({"bvh", {{"builder", "lbvh"}, {"width", 8}, {"packet", 16}, {"leaf_triangles", "simd"},
+                         {"polygons", "triangles"}, {"optimize", "reinsert"}}});
   return out;
 }
 
