@@ -96,8 +96,8 @@ struct alignas(16) TriangleBlock {
   uint8_t item_mask;      // lanes where a leaf item starts: not padding, not a quad's second
   uint8_t front_only;     // lanes whose triangle is visible from the front only
   uint8_t back_only;
-  uint8_t sphere_mask;    // lanes holding a sphere
-  uint8_t cone_mask;      // lanes holding a cone
+  uint8_t sphere_mask;  // lanes holding a sphere
+  uint8_t cone_mask;    // lanes holding a cone
 
   void set_sphere_lane(uint32_t i, const PrimitiveSet::SphereData& s) {
     for (int a = 0; a < 3; ++a) v[0][a][i] = s.center[a];
@@ -310,42 +310,68 @@ struct LeafRay {
   float a;
   int kx, ky, kz;
   explicit LeafRay(const PreparedRay& r)
-      : ox(V4::splat(r.org[r.kx])), oy(V4::splat(r.org[r.ky])), oz(V4::splat(r.org[r.kz])),
-        sx(V4::splat(r.sx)), sy(V4::splat(r.sy)), a(glm::dot(r.dir, r.dir)), kx(r.kx), ky(r.ky),
+      : ox(V4::splat(r.org[r.kx])),
+        oy(V4::splat(r.org[r.ky])),
+        oz(V4::splat(r.org[r.kz])),
+        sx(V4::splat(r.sx)),
+        sy(V4::splat(r.sy)),
+        a(glm::dot(r.dir, r.dir)),
+        kx(r.kx),
+        ky(r.ky),
         kz(r.kz) {}
 };
 
-// The kernel's first half (triangle_edges in scene/ray_triangle.hpp) for the 4 lanes of a block.
-template <class V4>
-struct BlockEdges {
-  using V = typename V4::V;
+// The kernel's first half (triangle_edges in scene/ray_triangle.hpp) on SIMD lanes, whatever a
+// lane is: one of a block's triangles against one ray (BlockEdges, below), or one triangle
+// against one of a packet's rays (PacketLeaves::GroupEdges). vertex(k, j) gives vertex k's
+// coordinate on the ray's j-th axis (kx, ky, kz) per lane; o* and s* are the rays' origin on
+// those axes and shear, per lane. The operations are the kernel's, in its order, either way.
+template <class Ops>
+struct ShearedEdges {
+  using V = typename Ops::V;
   V ax, ay, bx, by, cx, cy, az, bz, cz, u, v, w;
 
-  [[gnu::always_inline]] BlockEdges(const TriangleBlock& b, const LeafRay<V4>& r) {
+  template <class Vertex>
+  [[gnu::always_inline]] ShearedEdges(Vertex vertex, V ox, V oy, V oz, V sx, V sy) {
     auto sheared = [&](int k, V& x, V& y, V& z) {
-      const V dx = V4::sub(V4::load(b.v[k][r.kx]), r.ox);
-      const V dy = V4::sub(V4::load(b.v[k][r.ky]), r.oy);
-      z = V4::sub(V4::load(b.v[k][r.kz]), r.oz);
-      x = V4::sub(dx, V4::mul(r.sx, z));  // a[kx] - sx * a[kz]: the kernel's product commuted
-      y = V4::sub(dy, V4::mul(r.sy, z));
+      const V dx = Ops::sub(vertex(k, 0), ox);
+      const V dy = Ops::sub(vertex(k, 1), oy);
+      z = Ops::sub(vertex(k, 2), oz);
+      x = Ops::sub(dx, Ops::mul(sx, z));  // a[kx] - sx * a[kz]: the kernel's product commuted
+      y = Ops::sub(dy, Ops::mul(sy, z));
     };
     sheared(0, ax, ay, az);
     sheared(1, bx, by, bz);
     sheared(2, cx, cy, cz);
-    u = V4::sub(V4::mul(cx, by), V4::mul(cy, bx));
-    v = V4::sub(V4::mul(ax, cy), V4::mul(ay, cx));
-    w = V4::sub(V4::mul(bx, ay), V4::mul(by, ax));
+    u = Ops::sub(Ops::mul(cx, by), Ops::mul(cy, bx));
+    v = Ops::sub(Ops::mul(ax, cy), Ops::mul(ay, cx));
+    w = Ops::sub(Ops::mul(bx, ay), Ops::mul(by, ax));
   }
 
-  // The lanes that intersect_triangle rejects by their edge functions alone (above).
-  [[gnu::always_inline]] uint32_t certain_misses(const TriangleBlock& b) const {
-    const V zero = V4::splat(0.0f);
-    const uint32_t ordinary = V4::ne_mask(u, zero) & V4::ne_mask(v, zero) & V4::ne_mask(w, zero);
-    const uint32_t su = V4::sign_mask(u), sv = V4::sign_mask(v), sw = V4::sign_mask(w);
+  // The lanes that intersect_triangle rejects by their edge functions alone: all three nonzero
+  // and not NaN, and of mixed signs or all of a sign the lane's triangle hides (neg_hidden:
+  // front-only triangles, pos_hidden: back-only ones, as lane masks).
+  [[gnu::always_inline]] uint32_t certain_misses(uint32_t neg_hidden, uint32_t pos_hidden) const {
+    const V zero = Ops::splat(0.0f);
+    const uint32_t ordinary = Ops::ne_mask(u, zero) & Ops::ne_mask(v, zero) & Ops::ne_mask(w, zero);
+    const uint32_t su = Ops::sign_mask(u), sv = Ops::sign_mask(v), sw = Ops::sign_mask(w);
     const uint32_t all_neg = su & sv & sw, all_pos = ~(su | sv | sw);
-    const uint32_t visible =
-        (all_neg & ~uint32_t(b.front_only)) | (all_pos & ~uint32_t(b.back_only));
-    return ordinary & ~visible & 0xfu;
+    return ordinary & ~((all_neg & ~neg_hidden) | (all_pos & ~pos_hidden));
+  }
+};
+
+// The kernel's first half for the 4 lanes of a block against one ray.
+template <class V4>
+struct BlockEdges : ShearedEdges<V4> {
+  [[gnu::always_inline]] BlockEdges(const TriangleBlock& b, const LeafRay<V4>& r)
+      : ShearedEdges<V4>(
+            [&](int k, int j) {
+              return V4::load(b.v[k][j == 0 ? r.kx : j == 1 ? r.ky : r.kz]);
+            },
+            r.ox, r.oy, r.oz, r.sx, r.sy) {}
+
+  [[gnu::always_inline]] uint32_t certain_misses(const TriangleBlock& b) const {
+    return ShearedEdges<V4>::certain_misses(b.front_only, b.back_only) & 0xfu;
   }
 };
 

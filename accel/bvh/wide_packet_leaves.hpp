@@ -67,7 +67,7 @@ struct PacketLeaves {
   struct Rays {
     alignas(64) float ox[K], oy[K], oz[K], sx[K], sy[K];
     uint32_t class_rays[kPermutations] = {};  // the rays of each axis permutation
-    int axes[kPermutations][3] = {};           // its kx, ky, kz
+    int axes[kPermutations][3] = {};          // its kx, ky, kz
 
     void set(int i, const PreparedRay& r) {
       ox[i] = r.org[r.kx], oy[i] = r.org[r.ky], oz[i] = r.org[r.kz];
@@ -80,42 +80,24 @@ struct PacketLeaves {
   };
 
   // The first half of the kernel for block lane `lane` and the rays of lane group `o`.
-  struct GroupEdges {
-    V ax, ay, bx, by, cx, cy, az, bz, cz, u, v, w;
-
+  struct GroupEdges : ShearedEdges<L> {
     [[gnu::always_inline]] GroupEdges(const TriangleBlock& b, uint32_t lane, const Rays& q,
-                                      const int* k, int o) {
-      const V ox = L::load(q.ox + o), oy = L::load(q.oy + o), oz = L::load(q.oz + o);
-      const V sx = L::load(q.sx + o), sy = L::load(q.sy + o);
-      auto sheared = [&](int vertex, V& x, V& y, V& z) {
-        const V dx = L::sub(L::splat(b.v[vertex][k[0]][lane]), ox);
-        const V dy = L::sub(L::splat(b.v[vertex][k[1]][lane]), oy);
-        z = L::sub(L::splat(b.v[vertex][k[2]][lane]), oz);
-        x = L::sub(dx, L::mul(sx, z));  // a[kx] - sx * a[kz], as the block pass
-        y = L::sub(dy, L::mul(sy, z));
-      };
-      sheared(0, ax, ay, az);
-      sheared(1, bx, by, bz);
-      sheared(2, cx, cy, cz);
-      u = L::sub(L::mul(cx, by), L::mul(cy, bx));
-      v = L::sub(L::mul(ax, cy), L::mul(ay, cx));
-      w = L::sub(L::mul(bx, ay), L::mul(by, ax));
-    }
+                                      const int* k, int o)
+        : ShearedEdges<L>([&](int vertex, int j) { return L::splat(b.v[vertex][k[j]][lane]); },
+                          L::load(q.ox + o), L::load(q.oy + o), L::load(q.oz + o),
+                          L::load(q.sx + o), L::load(q.sy + o)) {}
 
-    // The rays whose kernel rejects lane `lane` by its edge functions alone
-    // (BlockEdges::certain_misses, per ray instead of per triangle).
+    // The rays whose kernel rejects lane `lane` by its edge functions alone (the block pass's
+    // test, per ray instead of per triangle).
     [[gnu::always_inline]] uint32_t certain_misses(const TriangleBlock& b, uint32_t lane) const {
-      const V zero = L::splat(0.0f);
-      const uint32_t ordinary = L::ne_mask(u, zero) & L::ne_mask(v, zero) & L::ne_mask(w, zero);
-      const uint32_t su = L::sign_mask(u), sv = L::sign_mask(v), sw = L::sign_mask(w);
-      const uint32_t all_neg = su & sv & sw, all_pos = ~(su | sv | sw);
-      const uint32_t neg_visible = (b.front_only >> lane & 1) ? 0u : ~0u;
-      const uint32_t pos_visible = (b.back_only >> lane & 1) ? 0u : ~0u;
-      return ordinary & ~((all_neg & neg_visible) | (all_pos & pos_visible));
+      const uint32_t neg_hidden = (b.front_only >> lane & 1) ? ~0u : 0u;
+      const uint32_t pos_hidden = (b.back_only >> lane & 1) ? ~0u : 0u;
+      return ShearedEdges<L>::certain_misses(neg_hidden, pos_hidden);
     }
 
     void store(float (*f)[K], int o) const {
-      const V* all[12] = {&ax, &ay, &bx, &by, &cx, &cy, &az, &bz, &cz, &u, &v, &w};
+      const V* all[12] = {&this->ax, &this->ay, &this->bx, &this->by, &this->cx, &this->cy,
+                          &this->az, &this->bz, &this->cz, &this->u,  &this->v,  &this->w};
       for (int j = 0; j < 12; ++j) L::store(f[j] + o, *all[j]);
     }
   };
@@ -124,8 +106,8 @@ struct PacketLeaves {
   // Returns the rays occluded (Any); `found` gets the rays whose best hit changed (closest).
   template <bool Any, class Tree, class PR, class LR, class Stats>
   static uint32_t run(const Tree& tree, uint32_t first, uint32_t count, uint32_t rays,
-                      const Rays& q, int perm, const PR& pr, const LR& lr, Hit* best,
-                      Stats& stats, uint32_t& found) {
+                      const Rays& q, int perm, const PR& pr, const LR& lr, Hit* best, Stats& stats,
+                      uint32_t& found) {
     const int* k = q.axes[perm];
     uint32_t alive = rays, occluded = 0;
     alignas(64) float edges[12][K];  // the pass's values, for the survivors' second halves
@@ -153,7 +135,8 @@ struct PacketLeaves {
             const GroupEdges e(block, lane, q, k, o);
             uint32_t miss = e.certain_misses(block, lane) & group;
             // A quad is a miss when both its triangles are.
-            if (quad && miss) miss &= GroupEdges(block, lane + 1, q, k, o).certain_misses(block, lane + 1);
+            if (quad && miss)
+              miss &= GroupEdges(block, lane + 1, q, k, o).certain_misses(block, lane + 1);
             if (triangle && (group & ~miss)) e.store(edges, o);
             rejected |= miss << o;
           }
