@@ -4,7 +4,7 @@
 
 namespace cb {
 
-BuildTree build_median(std::vector<BuildPrim> input, const BuildSettings& s) {
+BuildTree build_median(std::span<const BuildPrim> input, const BuildSettings& s) {
   const PrimArrays prims(input);
   return build_top_down(prims, s,
                         [&](std::span<uint32_t> range, uint32_t, const RangeBounds& b) -> uint32_t {

@@ -5,6 +5,10 @@
 #include <algorithm>
 #include <array>
 
+#if defined(__SSE4_1__)
+#include <immintrin.h>
+#endif
+
 #include "bvh/top_down.hpp"
 
 namespace cb {
@@ -21,6 +25,26 @@ template <uint32_t Cap>
 struct AxisBins {
   std::array<std::array<Bin, Cap>, 3> bin;
 };
+
+#if defined(__SSE4_1__)
+// The binning pass in vector registers: one primitive's box corners and centroid as three
+// 4-float rows (the 4th lane padding), so that one load, one division for the three axes' bin
+// numbers and one min/max per corner replace three scalar passes over the range. Every value
+// is the one the scalar pass computed: the bin number is the same division-then-scale per lane
+// (IEEE, no contraction), and _mm_min_ps(p, acc) / _mm_max_ps(p, acc) pick exactly what
+// glm::min(acc, p) / glm::max(acc, p) pick, signed zeros included. So the tree is unchanged.
+struct alignas(16) SimdBox {
+  float lo[4] = {kInf, kInf, kInf, kInf};
+  float hi[4] = {-kInf, -kInf, -kInf, -kInf};
+  Box3 box3() const { return Box3{Vec3(lo[0], lo[1], lo[2]), Vec3(hi[0], hi[1], hi[2])}; }
+};
+
+template <uint32_t Cap>
+struct SimdAxisBins {
+  std::array<std::array<SimdBox, Cap>, 3> box;
+  std::array<std::array<uint32_t, Cap>, 3> count{};
+};
+#endif
 
 class BinnedSplit {
  public:
@@ -44,13 +68,17 @@ class BinnedSplit {
     for (int a = 0; a < 3; ++a) live[a] = ext[a] > 0.0f;
     if (!live[0] && !live[1] && !live[2]) return 0;  // no axis separates the centroids
 
+#if defined(__SSE4_1__)
+    const SimdAxisBins<Cap> bins = simd_bins<Cap>(range, lo, ext, live);
+    const auto bin_count = [&bins](int a, uint32_t i) { return bins.count[a][i]; };
+    const auto bin_box = [&bins](int a, uint32_t i) { return bins.box[a][i].box3(); };
+#else
     const auto scan = [&](std::span<const uint32_t> r, AxisBins<Cap>& acc) {
       for (int a = 0; a < 3; ++a) {
         if (!live[a]) continue;
-        const float* c = p_.centroid[a].data();
         for (uint32_t i : r) {
-          Bin& b = acc.bin[a][bin_of(c[i], lo[a], ext[a])];
-          b.box.extend(p_.box[i]);
+          Bin& b = acc.bin[a][bin_of(p_.centroid(a, i), lo[a], ext[a])];
+          b.box.extend(p_.box_of(i));
           b.count++;
         }
       }
@@ -65,6 +93,10 @@ class BinnedSplit {
     };
     const AxisBins<Cap> bins = reduce_range<AxisBins<Cap>>(range, scan, merge);
 
+    const auto bin_count = [&bins](int a, uint32_t i) { return bins.bin[a][i].count; };
+    const auto bin_box = [&bins](int a, uint32_t i) { return bins.bin[a][i].box; };
+#endif
+
     double best_cost = kInf;
     int best_axis = -1;
     uint32_t best_plane = 0;
@@ -73,7 +105,6 @@ class BinnedSplit {
     std::array<uint32_t, Cap> right_count;
     for (int axis = 0; axis < 3; ++axis) {
       if (!live[axis]) continue;
-      const auto& bin = bins.bin[axis];
       // Empty bins are skipped in both sweeps (most are, in the many small nodes near the
       // leaves, where this evaluation used to cost more than the binning): past an empty bin
       // the right side's area and count are those of the plane after it, and the plane after
@@ -83,9 +114,9 @@ class BinnedSplit {
       uint32_t count = 0;
       float area = 0.0f;  // the empty box's
       for (uint32_t i = nb - 1; i > 0; --i) {
-        if (bin[i].count != 0) {
-          acc.extend(bin[i].box);
-          count += bin[i].count;
+        if (bin_count(axis, i) != 0) {
+          acc.extend(bin_box(axis, i));
+          count += bin_count(axis, i);
           area = acc.surface_area();
         }
         right_area[i] = area;
@@ -94,9 +125,9 @@ class BinnedSplit {
       acc = Box3{};
       count = 0;
       for (uint32_t i = 0; i + 1 < nb; ++i) {  // plane between bins i and i+1
-        if (bin[i].count == 0) continue;
-        acc.extend(bin[i].box);
-        count += bin[i].count;
+        if (bin_count(axis, i) == 0) continue;
+        acc.extend(bin_box(axis, i));
+        count += bin_count(axis, i);
         if (count == 0 || count == n) continue;
         const double cost = s_.traversal_cost + s_.intersection_cost * inv_area *
                                                     (double(acc.surface_area()) * count +
@@ -110,13 +141,56 @@ class BinnedSplit {
     }
     if (best_axis < 0) return 0;  // every centroid in one bin: the builder decides
     if (n <= s_.leaf_size && best_cost >= double(s_.intersection_cost) * n) return 0;
-    const float* c = p_.centroid[best_axis].data();
+    const PackedPrim* row = p_.row.data();
     const float blo = lo[best_axis], bext = ext[best_axis];
     auto mid = std::partition(range.begin(), range.end(), [&](uint32_t i) {
-      return bin_of(c[i], blo, bext) <= best_plane;
+      return bin_of(row[i].c[best_axis], blo, bext) <= best_plane;
     });
     return uint32_t(mid - range.begin());
   }
+
+#if defined(__SSE4_1__)
+  template <uint32_t Cap>
+  SimdAxisBins<Cap> simd_bins(std::span<const uint32_t> range, Vec3 lo, Vec3 ext,
+                              const bool live[3]) const {
+    // A dead axis (all centroids equal) divides by 1 into bin 0 and is never evaluated.
+    const __m128 vlo = _mm_setr_ps(lo.x, lo.y, lo.z, 0.0f);
+    const __m128 vext = _mm_setr_ps(live[0] ? ext.x : 1.0f, live[1] ? ext.y : 1.0f,
+                                    live[2] ? ext.z : 1.0f, 1.0f);
+    const __m128 vbins = _mm_set1_ps(float(s_.bins));
+    const __m128i vlast = _mm_set1_epi32(int(s_.bins - 1));
+    const PackedPrim* packed = p_.row.data();
+    const auto scan = [&](std::span<const uint32_t> r, SimdAxisBins<Cap>& acc) {
+      alignas(16) uint32_t k[4];
+      for (uint32_t i : r) {
+        const PackedPrim& q = packed[i];
+        const __m128 plo = _mm_load_ps(q.lo), phi = _mm_load_ps(q.hi);
+        // bin_of per lane: max(f, 0) maps -0 and negatives to 0 as the scalar clamp does.
+        const __m128 f = _mm_mul_ps(_mm_div_ps(_mm_sub_ps(_mm_load_ps(q.c), vlo), vext), vbins);
+        _mm_store_si128(reinterpret_cast<__m128i*>(k),
+                        _mm_min_epi32(_mm_cvttps_epi32(_mm_max_ps(f, _mm_setzero_ps())), vlast));
+        for (int a = 0; a < 3; ++a) {
+          SimdBox& b = acc.box[a][k[a]];
+          _mm_store_ps(b.lo, _mm_min_ps(plo, _mm_load_ps(b.lo)));
+          _mm_store_ps(b.hi, _mm_max_ps(phi, _mm_load_ps(b.hi)));
+          acc.count[a][k[a]]++;
+        }
+      }
+    };
+    const uint32_t nb = s_.bins;
+    const auto merge = [nb](SimdAxisBins<Cap> x, const SimdAxisBins<Cap>& y) {
+      for (int a = 0; a < 3; ++a)
+        for (uint32_t i = 0; i < nb; ++i) {
+          // Same operand order as Box3::extend (glm::min(x, y) picks y only when y < x).
+          _mm_store_ps(x.box[a][i].lo, _mm_min_ps(_mm_load_ps(y.box[a][i].lo), _mm_load_ps(x.box[a][i].lo)));
+          _mm_store_ps(x.box[a][i].hi, _mm_max_ps(_mm_load_ps(y.box[a][i].hi), _mm_load_ps(x.box[a][i].hi)));
+          x.count[a][i] += y.count[a][i];
+        }
+      return x;
+    };
+    return reduce_range<SimdAxisBins<Cap>>(range, scan, merge);
+  }
+#endif
 
   // The bin of a centroid; the arithmetic must stay exactly this (division, then scale), since
   // the tree and with it the golden counts depend on it.
@@ -130,7 +204,7 @@ class BinnedSplit {
 
 }  // namespace
 
-BuildTree build_sah_binned(std::vector<BuildPrim> input, const BuildSettings& s) {
+BuildTree build_sah_binned(std::span<const BuildPrim> input, const BuildSettings& s) {
   const PrimArrays prims(input);
   return build_top_down(prims, s, BinnedSplit(prims, s));
 }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -62,8 +63,8 @@ struct BuildPrim {
 };
 std::vector<BuildPrim> build_prims(const PrimitiveSet& prims);
 
-BuildTree build_median(std::vector<BuildPrim> prims, const BuildSettings& s);
-BuildTree build_sah_binned(std::vector<BuildPrim> prims, const BuildSettings& s);
+BuildTree build_median(std::span<const BuildPrim> prims, const BuildSettings& s);
+BuildTree build_sah_binned(std::span<const BuildPrim> prims, const BuildSettings& s);
 BuildTree build_sah_sweep(std::vector<BuildPrim> prims, const BuildSettings& s);
 BuildTree build_goldsmith_salmon(std::vector<BuildPrim> prims, const BuildSettings& s);
 BuildTree build_lbvh(std::vector<BuildPrim> prims, const BuildSettings& s);

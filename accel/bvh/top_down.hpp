@@ -1,7 +1,7 @@
 // The top-down recursion shared by the median, binned-SAH and LBVH builders: one array of
 // primitive positions is partitioned in place by a pluggable split rule and both halves
-// recurse — in parallel for large ranges (oneTBB). Boxes and centroids are read from SoA
-// arrays; no node allocates. Node slots come from an atomic counter, so their numbering varies
+// recurse — in parallel for large ranges (oneTBB). Each primitive's box and centroid are one
+// 48-byte row of 4-float vectors (one gather per primitive, SIMD min/max); no node allocates. Node slots come from an atomic counter, so their numbering varies
 // between runs, but the tree's shape does not: each range is partitioned by the same
 // deterministic rule, and the bounds of large ranges are reduced over a fixed chunking
 // (exact min/max), so the tree is the same for any thread count.
@@ -15,26 +15,41 @@
 #include <tbb/parallel_reduce.h>
 #include <tbb/task_group.h>
 
+#if defined(__SSE4_1__)
+#include <immintrin.h>
+#endif
+
 #include "bvh/build_tree.hpp"
 
 namespace cb {
 
+// One primitive's box corners and centroid as three 4-float rows (the 4th lane 0), so that a
+// pass over a range loads each with one aligned load per row.
+struct alignas(16) PackedPrim {
+  float lo[4], hi[4], c[4];
+};
+
 // The builders' input by position (the order of the BuildPrim vector they were given).
 struct PrimArrays {
-  std::vector<Box3> box;
-  std::vector<float> centroid[3];
+  std::vector<PackedPrim> row;
   std::vector<uint32_t> id;
 
-  explicit PrimArrays(std::span<const BuildPrim> prims) : box(prims.size()), id(prims.size()) {
-    for (auto& c : centroid) c.resize(prims.size());
+  explicit PrimArrays(std::span<const BuildPrim> prims) : row(prims.size()), id(prims.size()) {
     for (std::size_t i = 0; i < prims.size(); ++i) {
-      box[i] = prims[i].box;
-      for (int a = 0; a < 3; ++a) centroid[a][i] = prims[i].centroid[a];
-      id[i] = prims[i].id;
+      const BuildPrim& p = prims[i];
+      row[i] = {{p.box.lo.x, p.box.lo.y, p.box.lo.z, 0.0f},
+                {p.box.hi.x, p.box.hi.y, p.box.hi.z, 0.0f},
+                {p.centroid.x, p.centroid.y, p.centroid.z, 0.0f}};
+      id[i] = p.id;
     }
   }
   uint32_t size() const { return uint32_t(id.size()); }
-  Vec3 centroid_of(uint32_t i) const { return Vec3(centroid[0][i], centroid[1][i], centroid[2][i]); }
+  float centroid(int axis, uint32_t i) const { return row[i].c[axis]; }
+  Vec3 centroid_of(uint32_t i) const { return Vec3(row[i].c[0], row[i].c[1], row[i].c[2]); }
+  Box3 box_of(uint32_t i) const {
+    const PackedPrim& r = row[i];
+    return Box3{Vec3(r.lo[0], r.lo[1], r.lo[2]), Vec3(r.hi[0], r.hi[1], r.hi[2])};
+  }
 };
 
 inline Box3 centroid_bounds_of(std::span<const BuildPrim> prims) {
@@ -71,14 +86,43 @@ struct RangeBounds {
   Box3 box, centroids;
 };
 
+#if defined(__SSE4_1__)
+// _mm_min_ps(p, acc) / _mm_max_ps(p, acc) pick exactly what glm::min(acc, p) / glm::max(acc, p)
+// pick (the second operand unless the first is strictly smaller / larger), signed zeros
+// included, so bounds reduced in vector registers are bit for bit Box3::extend's.
+inline __m128 lo_of(const Box3& b) { return _mm_setr_ps(b.lo.x, b.lo.y, b.lo.z, 0.0f); }
+inline __m128 hi_of(const Box3& b) { return _mm_setr_ps(b.hi.x, b.hi.y, b.hi.z, 0.0f); }
+inline Box3 box_from(__m128 lo, __m128 hi) {
+  alignas(16) float l[4], h[4];
+  _mm_store_ps(l, lo);
+  _mm_store_ps(h, hi);
+  return Box3{Vec3(l[0], l[1], l[2]), Vec3(h[0], h[1], h[2])};
+}
+#endif
+
 inline RangeBounds bounds_of(const PrimArrays& p, std::span<const uint32_t> range) {
   return reduce_range<RangeBounds>(
       range,
       [&p](std::span<const uint32_t> r, RangeBounds& acc) {
+#if defined(__SSE4_1__)
+        __m128 blo = lo_of(acc.box), bhi = hi_of(acc.box);
+        __m128 clo = lo_of(acc.centroids), chi = hi_of(acc.centroids);
+        const PackedPrim* row = p.row.data();
         for (uint32_t i : r) {
-          acc.box.extend(p.box[i]);
+          const __m128 c = _mm_load_ps(row[i].c);
+          blo = _mm_min_ps(_mm_load_ps(row[i].lo), blo);
+          bhi = _mm_max_ps(_mm_load_ps(row[i].hi), bhi);
+          clo = _mm_min_ps(c, clo);
+          chi = _mm_max_ps(c, chi);
+        }
+        acc.box = box_from(blo, bhi);
+        acc.centroids = box_from(clo, chi);
+#else
+        for (uint32_t i : r) {
+          acc.box.extend(p.box_of(i));
           acc.centroids.extend(p.centroid_of(i));
         }
+#endif
       },
       [](RangeBounds a, const RangeBounds& b) {
         a.box.extend(b.box);
@@ -89,7 +133,7 @@ inline RangeBounds bounds_of(const PrimArrays& p, std::span<const uint32_t> rang
 
 // Strict total order along an axis: centroid, then id, so that sorting is deterministic.
 inline bool centroid_less(const PrimArrays& p, uint32_t a, uint32_t b, int axis) {
-  const float ca = p.centroid[axis][a], cb = p.centroid[axis][b];
+  const float ca = p.centroid(axis, a), cb = p.centroid(axis, b);
   return ca < cb || (ca == cb && p.id[a] < p.id[b]);
 }
 
