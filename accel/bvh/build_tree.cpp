@@ -3,12 +3,15 @@
 #include <algorithm>
 
 #include "bvh/build_items.hpp"
+#include "core/huge_pages.hpp"
 #include "core/error.hpp"
 
 namespace cb {
 
 std::vector<BuildPrim> build_prims(const PrimitiveSet& prims) {
-  std::vector<BuildPrim> out(prims.size());
+  std::vector<BuildPrim> out;
+  reserve_huge(out, prims.size());
+  out.resize(prims.size());
   for (uint32_t i = 0; i < prims.size(); ++i) out[i] = {prims.bounds(i), prims.centroid(i), i};
   return out;
 }
@@ -36,7 +39,9 @@ BuildTree build_tree(const PrimitiveSet& prims, const BuildSettings& s) {
 void bound_depth(BuildTree& t, const std::vector<BuildPrim>& by_id, const BuildSettings& s) {
   // Heights bottom-up (children were allocated after their parent by every builder except
   // the incremental one, so compute them with an explicit post-order walk).
-  std::vector<uint32_t> height(t.nodes.size(), 0);
+  std::vector<uint32_t> height;
+  reserve_huge(height, t.nodes.size());
+  height.resize(t.nodes.size(), 0);
   {
     std::vector<std::pair<uint32_t, bool>> stack = {{t.root, false}};
     while (!stack.empty()) {

@@ -2,12 +2,14 @@
 
 #include <algorithm>
 
+#include "core/huge_pages.hpp"
+
 namespace cb {
 
 FlatBvh flatten(const BuildTree& tree) {
   FlatBvh out;
-  out.nodes.reserve(tree.nodes.size());
-  out.prims.reserve(tree.prim_order.size());
+  reserve_huge(out.nodes, tree.nodes.size());
+  reserve_huge(out.prims, tree.prim_order.size());
   struct Item {
     uint32_t build_index, parent_slot, depth;  // parent_slot: flat node whose offset to patch
   };

@@ -20,6 +20,7 @@
 #endif
 
 #include "bvh/build_tree.hpp"
+#include "core/huge_pages.hpp"
 
 namespace cb {
 
@@ -34,7 +35,11 @@ struct PrimArrays {
   std::vector<PackedPrim> row;
   std::vector<uint32_t> id;
 
-  explicit PrimArrays(std::span<const BuildPrim> prims) : row(prims.size()), id(prims.size()) {
+  explicit PrimArrays(std::span<const BuildPrim> prims) {
+    reserve_huge(row, prims.size());
+    reserve_huge(id, prims.size());
+    row.resize(prims.size());
+    id.resize(prims.size());
     for (std::size_t i = 0; i < prims.size(); ++i) {
       const BuildPrim& p = prims[i];
       row[i] = {{p.box.lo.x, p.box.lo.y, p.box.lo.z, 0.0f},
@@ -164,8 +169,11 @@ template <class SplitRule>
 class TopDownBuilder {
  public:
   TopDownBuilder(const PrimArrays& prims, const BuildSettings& s, SplitRule& split)
-      : prims_(prims), settings_(s), split_(split), order_(prims.size()) {
+      : prims_(prims), settings_(s), split_(split) {
+    reserve_huge(order_, prims.size());
+    order_.resize(prims.size());
     for (uint32_t i = 0; i < prims.size(); ++i) order_[i] = i;
+    reserve_huge(tree_.nodes, 2 * std::size_t(prims.size()));
     tree_.nodes.resize(2 * std::size_t(prims.size()));
   }
 
@@ -175,6 +183,7 @@ class TopDownBuilder {
     build(tree_.root, 0, prims_.size(), 0, group);
     group.wait();
     tree_.nodes.resize(next_.load());
+    reserve_huge(tree_.prim_order, order_.size());
     tree_.prim_order.resize(order_.size());
     for (std::size_t i = 0; i < order_.size(); ++i) tree_.prim_order[i] = prims_.id[order_[i]];
     return std::move(tree_);

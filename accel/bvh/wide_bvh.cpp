@@ -1,12 +1,17 @@
 #include "bvh/wide_bvh.hpp"
 
 #include <algorithm>
+#include <array>
+#include <tuple>
+
+#include "core/huge_pages.hpp"
 
 namespace cb {
 
 template <int W>
 WideBvh<W> collapse_to_wide(const FlatBvh& bvh) {
   WideBvh<W> out;
+  reserve_huge(out.prims, bvh.prims.size());
   out.prims = bvh.prims;
   out.leaves = bvh.leaves;
   out.root_box = bvh.nodes[0].box;
@@ -23,18 +28,21 @@ WideBvh<W> collapse_to_wide(const FlatBvh& bvh) {
     uint32_t binary, wide, depth;
   };
   std::vector<Item> work = {{0, 0, 0}};
+  // One wide node per binary interior node at most: reserved once, so that the array is not
+  // copied as it grows.
+  reserve_huge(out.nodes, bvh.nodes.size() - bvh.leaves);
   out.nodes.emplace_back();
   while (!work.empty()) {
     const Item it = work.back();
     work.pop_back();
     out.depth = std::max(out.depth, it.depth);
-    std::vector<uint32_t> kids;
-    const auto [l, r] = children_of(it.binary);
-    kids = {l, r};
-    while (int(kids.size()) < W) {
+    std::array<uint32_t, W> kids;  // in order; no allocation per node
+    int nk = 2;
+    std::tie(kids[0], kids[1]) = children_of(it.binary);
+    while (nk < W) {
       int best = -1;
       float best_area = -1.0f;
-      for (int i = 0; i < int(kids.size()); ++i) {
+      for (int i = 0; i < nk; ++i) {
         const BvhNode& k = bvh.nodes[kids[i]];
         if (k.count == 0 && k.box.surface_area() > best_area) {
           best_area = k.box.surface_area();
@@ -43,8 +51,10 @@ WideBvh<W> collapse_to_wide(const FlatBvh& bvh) {
       }
       if (best < 0) break;
       const auto [a, b] = children_of(kids[best]);
+      for (int i = nk; i > best + 1; --i) kids[i] = kids[i - 1];
       kids[best] = a;
-      kids.insert(kids.begin() + best + 1, b);
+      kids[best + 1] = b;
+      ++nk;
     }
     WideNode<W> node{};
     for (int a = 0; a < 3; ++a)
@@ -52,7 +62,7 @@ WideBvh<W> collapse_to_wide(const FlatBvh& bvh) {
         node.lo[a][i] = kInf;  // empty slots never pass the slab test
         node.hi[a][i] = -kInf;
       }
-    for (int i = 0; i < int(kids.size()); ++i) {
+    for (int i = 0; i < nk; ++i) {
       const BvhNode& k = bvh.nodes[kids[i]];
       for (int a = 0; a < 3; ++a) {
         node.lo[a][i] = k.box.lo[a];

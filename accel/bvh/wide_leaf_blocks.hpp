@@ -72,6 +72,7 @@
 #include "bvh/leaf_items.hpp"
 #include "bvh/wide_bvh.hpp"
 #include "bvh/wide_lanes.hpp"
+#include "core/huge_pages.hpp"
 #include "bvh/wide_leaf_triangles.hpp"
 #include "core/stats.hpp"
 #include "scene/primitive_set.hpp"
@@ -236,7 +237,8 @@ LeafBlocks block_leaves(const PrimitiveSet& prims, const LeafItems& items, WideB
   std::vector<uint32_t> padded, rest;
   std::vector<Slot> slot;
   std::vector<uint32_t*> rest_firsts;  // the leaves in `rest`: offset there, until it is placed
-  padded.reserve(bvh.prims.size() + bvh.prims.size() / 4);
+  reserve_huge(padded, bvh.prims.size() + bvh.prims.size() / 4);
+  reserve_huge(slot, bvh.prims.size() + bvh.prims.size() / 4);
   auto pad_to_block = [&] {
     while (padded.size() % kLeafBlock != 0) padded.push_back(0u), slot.push_back(Slot::padding);
   };
@@ -274,6 +276,7 @@ LeafBlocks block_leaves(const PrimitiveSet& prims, const LeafItems& items, WideB
   }
   pad_to_block();
   const std::vector<LeafTriangle> tris = leaf_triangles(prims, padded);
+  reserve_huge(out.blocks, padded.size() / kLeafBlock);
   out.blocks.resize(padded.size() / kLeafBlock);
   for (std::size_t p = 0; p < padded.size(); ++p) {
     // A padding lane stays zero: never valid, it is never tested.

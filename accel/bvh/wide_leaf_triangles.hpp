@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "bvh/leaf_items.hpp"
+#include "core/huge_pages.hpp"
 #include "core/stats.hpp"
 #include "scene/polygon_triangle.hpp"
 #include "scene/primitive_set.hpp"
@@ -50,7 +51,9 @@ inline bool is_sphere_ref(const PrimitiveSet& prims, uint32_t ref) {
 
 inline std::vector<LeafTriangle> leaf_triangles(const PrimitiveSet& prims,
                                                 const std::vector<uint32_t>& leaf_order) {
-  std::vector<LeafTriangle> out(leaf_order.size());
+  std::vector<LeafTriangle> out;
+  reserve_huge(out, leaf_order.size());
+  out.resize(leaf_order.size());
   for (std::size_t i = 0; i < leaf_order.size(); ++i) {
     const uint32_t id = leaf_order[i];
     if (const PrimitiveSet::TriangleData* t = copyable_triangle(prims, id)) {

@@ -1,0 +1,44 @@
+// Transparent huge pages for the builders' large arrays. A build writes each of its arrays once
+// into fresh memory, and on a virtual machine every first touch of a 4 KiB page is a costly
+// fault: at 10^6 triangles a bvh build touches a few hundred MB, and page faults were a fifth of
+// its profile (the build ran 1.3-1.9x faster with glibc's hugetlb tunable on). Where the kernel
+// grants huge pages only on request (THP "madvise", as here), this asks for them on the part of
+// a new allocation that 2 MiB pages can cover, before it is touched. It is advice only: the
+// memory, its contents and so every result are the same whether the kernel follows it or not.
+// Embree's builder asks the same for its own allocations.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
+namespace cb {
+
+inline constexpr std::size_t kHugePage = std::size_t(2) << 20;
+
+// Advises [p, p + bytes) for huge pages where whole 2 MiB pages fit; small ranges are left be.
+inline void advise_huge_pages(void* p, std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  if (bytes < 2 * kHugePage) return;
+  const auto begin = (reinterpret_cast<std::uintptr_t>(p) + kHugePage - 1) & ~(kHugePage - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(kHugePage - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)p, (void)bytes;
+#endif
+}
+
+// Reserves room for `n` elements in an empty vector and advises it as above, so that the
+// resize or push_backs that follow fault the memory in 2 MiB at a time.
+template <class T>
+void reserve_huge(std::vector<T>& v, std::size_t n) {
+  if (!v.empty() || v.capacity() >= n) return;  // memory already touched: too late to advise
+  v.reserve(n);
+  advise_huge_pages(v.data(), n * sizeof(T));
+}
+
+}  // namespace cb
