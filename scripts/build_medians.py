@@ -1,0 +1,49 @@
+#!/usr/bin/env python3
+"""Build time of bvh over Embree at the matching quality, from sweep CSVs (any number of runs).
+
+    scripts/build_medians.py RUN1/build_time.csv RUN2/build_time.csv ...
+
+Per scene, the median build_ms of each strategy over every row of every run (the seed and
+packet parameters, which do not change a build, are dropped from the label, so their variants
+count as more builds), then the ratio of medians and its geometric mean over the scenes: binned
+SAH over Embree medium, sbvh over Embree high."""
+import collections
+import csv
+import math
+import statistics
+import sys
+
+NEUTRAL = ("seed=", "packet=")
+PAIRS = [("bvh:builder=sah-binned,leaf_triangles=simd,width=8", "embree:"),
+         ("bvh:builder=sbvh,leaf_triangles=simd,width=8", "embree:quality=high")]
+
+
+def label(row):
+    kept = [x for x in row["variant"].split(",") if x and not x.startswith(NEUTRAL)]
+    return row["strategy"] + ":" + ",".join(kept)
+
+
+def main(paths):
+    builds = collections.defaultdict(list)
+    for path in paths:
+        for row in csv.DictReader(open(path)):
+            if row["build_ms"]:
+                builds[(row["scene"], label(row))].append(float(row["build_ms"]))
+    median = {k: statistics.median(v) for k, v in builds.items()}
+    scenes = sorted({scene for scene, _ in median})
+    for ours, ref in PAIRS:
+        ratios, cells = [], []
+        for s in scenes:
+            if (s, ours) in median and (s, ref) in median:
+                r = median[(s, ours)] / median[(s, ref)]
+                ratios.append(r)
+                cells.append(f"{s} {median[(s, ours)]:.1f}/{median[(s, ref)]:.1f} ms = {r:.2f}x")
+        if ratios:
+            g = math.exp(sum(map(math.log, ratios)) / len(ratios))
+            print(f"{ours} over {ref}: geometric mean {g:.2f}x over {len(ratios)} scenes, "
+                  f"{len(builds[(scenes[0], ours)])} builds each")
+            print("    " + "; ".join(cells))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
