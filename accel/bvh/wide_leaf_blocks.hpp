@@ -309,10 +309,18 @@ struct LeafRay {
   typename V4::V ox, oy, oz, sx, sy;
   float a;
   int kx, ky, kz;
-  explicit LeafRay(const PreparedRay& r)
-      : ox(V4::splat(r.org[r.kx])),
-        oy(V4::splat(r.org[r.ky])),
-        oz(V4::splat(r.org[r.kz])),
+  // The origin indexed through a plain array (glm's operator[] is a switch, compiled to
+  // branches that incoherent rays mispredict).
+  explicit LeafRay(const PreparedRay& r) : LeafRay(r, {r.org.x, r.org.y, r.org.z}) {}
+
+ private:
+  struct Origin {
+    float f[3];
+  };
+  LeafRay(const PreparedRay& r, Origin o)
+      : ox(V4::splat(o.f[r.kx])),
+        oy(V4::splat(o.f[r.ky])),
+        oz(V4::splat(o.f[r.kz])),
         sx(V4::splat(r.sx)),
         sy(V4::splat(r.sy)),
         a(glm::dot(r.dir, r.dir)),
@@ -333,7 +341,9 @@ struct ShearedEdges {
 
   template <class Vertex>
   [[gnu::always_inline]] ShearedEdges(Vertex vertex, V ox, V oy, V oz, V sx, V sy) {
-    auto sheared = [&](int k, V& x, V& y, V& z) {
+    // Inlined by force: left to itself GCC made this an out-of-line call per vertex, its
+    // vectors passed through memory (7% of tetra-s6's diffuse time in the call alone).
+    auto sheared = [&](int k, V& x, V& y, V& z) __attribute__((always_inline)) {
       const V dx = Ops::sub(vertex(k, 0), ox);
       const V dy = Ops::sub(vertex(k, 1), oy);
       z = Ops::sub(vertex(k, 2), oz);
@@ -365,7 +375,7 @@ template <class V4>
 struct BlockEdges : ShearedEdges<V4> {
   [[gnu::always_inline]] BlockEdges(const TriangleBlock& b, const LeafRay<V4>& r)
       : ShearedEdges<V4>(
-            [&](int k, int j) {
+            [&](int k, int j) __attribute__((always_inline)) {
               return V4::load(b.v[k][j == 0 ? r.kx : j == 1 ? r.ky : r.kz]);
             },
             r.ox, r.oy, r.oz, r.sx, r.sy) {}

@@ -70,7 +70,8 @@ struct PacketLeaves {
     int axes[kPermutations][3] = {};          // its kx, ky, kz
 
     void set(int i, const PreparedRay& r) {
-      ox[i] = r.org[r.kx], oy[i] = r.org[r.ky], oz[i] = r.org[r.kz];
+      const float o[3] = {r.org.x, r.org.y, r.org.z};  // not glm's operator[]: a switch
+      ox[i] = o[r.kx], oy[i] = o[r.ky], oz[i] = o[r.kz];
       sx[i] = r.sx, sy[i] = r.sy;
       const int c = r.kz * 2 + (r.kx == (r.kz + 1) % 3 ? 0 : 1);
       class_rays[c] |= 1u << i;
@@ -83,7 +84,9 @@ struct PacketLeaves {
   struct GroupEdges : ShearedEdges<L> {
     [[gnu::always_inline]] GroupEdges(const TriangleBlock& b, uint32_t lane, const Rays& q,
                                       const int* k, int o)
-        : ShearedEdges<L>([&](int vertex, int j) { return L::splat(b.v[vertex][k[j]][lane]); },
+        : ShearedEdges<L>([&](int vertex, int j) __attribute__((always_inline)) {
+                            return L::splat(b.v[vertex][k[j]][lane]);
+                          },
                           L::load(q.ox + o), L::load(q.oy + o), L::load(q.oz + o),
                           L::load(q.sx + o), L::load(q.sy + o)) {}
 

@@ -56,7 +56,11 @@ struct TriangleEdges {
 
 [[gnu::always_inline]] inline TriangleEdges triangle_edges(const Vec3& v0, const Vec3& v1, const Vec3& v2,
                                     const PreparedRay& r) {
-  const Vec3 a = v0 - r.org, b = v1 - r.org, c = v2 - r.org;
+  // Plain arrays, indexed by the ray's axes: glm's operator[] is a switch, which GCC compiles
+  // to branches that incoherent rays mispredict. The same subtractions.
+  const float a[3] = {v0.x - r.org.x, v0.y - r.org.y, v0.z - r.org.z};
+  const float b[3] = {v1.x - r.org.x, v1.y - r.org.y, v1.z - r.org.z};
+  const float c[3] = {v2.x - r.org.x, v2.y - r.org.y, v2.z - r.org.z};
   TriangleEdges e;
   e.ax = a[r.kx] - r.sx * a[r.kz], e.ay = a[r.ky] - r.sy * a[r.kz];
   e.bx = b[r.kx] - r.sx * b[r.kz], e.by = b[r.ky] - r.sy * b[r.kz];
