@@ -2,7 +2,8 @@
 // (eye rays in scanline order, shadow rays in their eye rays' order: coherent) go down the
 // tree together, so that a node's boxes are loaded once for K rays. Per node each child box is
 // slab-tested against all rays of the packet at once, SIMD over the rays: every lane performs
-// the operations of the scalar slab_test (core/ray_box.hpp) in its order, with the ray's own
+// the operations of the scalar slab_test (core/ray_box.hpp), scaled once after the axes as in
+// intersect_children (bvh/wide_node_test.hpp), with the ray's own
 // interval [tmin, best.t], so each ray's decision and entry distance are bit-identical to what
 // the single-ray node test would give it on every lane set. Hit children are pushed with the
 // mask of the rays entering them and their entry distances; the nearest (by the entry distance
@@ -105,7 +106,9 @@ struct WidePacket {
       uint32_t mask = 0;
       for (int g = 0; g < kGroups; ++g) {
         const int o = g * W;
-        V t0 = L::load(p.tmin + o), t1 = L::load(p.tfar + o);
+        // Scaled once after the axes, as in intersect_children (bvh/wide_node_test.hpp says
+        // why that is slab_test's t0 bit for bit).
+        V m0 = L::splat(-kInf), m1 = L::splat(kInf);
         for (int a = 0; a < 3; ++a) {
           V np = near_plane[a], fp = far_plane[a];
           if constexpr (!Uniform) {
@@ -116,9 +119,11 @@ struct WidePacket {
           const V org = L::load(p.org[a] + o), inv = L::load(p.inv[a] + o);
           const V tn = L::mul(L::sub(np, org), inv);
           const V tf = L::mul(L::sub(fp, org), inv);
-          t0 = L::max_keep(L::mul(tn, near_scale), t0);
-          t1 = L::min_keep(L::mul(tf, far_scale), t1);
+          m0 = L::max_keep(tn, m0);
+          m1 = L::min_keep(tf, m1);
         }
+        const V t0 = L::max_keep(L::mul(m0, near_scale), L::load(p.tmin + o));
+        const V t1 = L::min_keep(L::mul(m1, far_scale), L::load(p.tfar + o));
         L::store(tnear[c] + o, t0);
         mask |= L::le_mask(t0, t1) << o;
       }
