@@ -176,7 +176,9 @@ struct WidePacket {
     if (std::popcount(active) <= 1 || tree.bvh_.root_is_leaf) {
       for (uint32_t a = active; a; a &= a - 1) {
         const int i = std::countr_zero(a);
-        const bool yes = Any ? tree.any(pr[i], stats) : tree.closest(pr[i], hits[i], stats);
+        // tree.any / tree.closest, with the ray's LeafRay made above (best[i].t is tmax for
+        // any-hit rays, as tree.any starts).
+        const bool yes = tree.template traverse<Any>(pr[i], lr[i], best[i], stats);
         done |= uint32_t(yes) << i;
       }
       return done;

@@ -245,8 +245,12 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
 
   template <bool Any, class Stats>
   bool traverse(const PreparedRay& r, Hit& best, Stats& stats) const {
+    return traverse<Any>(r, LeafRay<V4>(r), best, stats);
+  }
+  // ... with the ray's leaf constants already made (the packets' rays have theirs).
+  template <bool Any, class Stats>
+  bool traverse(const PreparedRay& r, const LeafRay<V4>& lr, Hit& best, Stats& stats) const {
     bool found = false;
-    const LeafRay<V4> lr(r);
     if (bvh_.root_is_leaf) {
       float t;
       if constexpr (Stats::counting) stats.add(Counter::bound_box);
