@@ -308,7 +308,11 @@ template <class V4>
 struct LeafRay {
   typename V4::V ox, oy, oz, sx, sy;
   float a;
-  int kx, ky, kz;
+  // Bytes, so that they are copied from the PreparedRay one by one: as two adjacent ints GCC
+  // copied kx and ky with one 8-byte load, which spans the two 4-byte stores PreparedRay has
+  // just made and so cannot be forwarded from them (a stall per ray: LeafRay's samples in
+  // tetra-s6's eye-ray packets rose from 5% to 18% with the branch-free PreparedRay).
+  uint8_t kx, ky, kz;
   // The origin indexed through a plain array (glm's operator[] is a switch, compiled to
   // branches that incoherent rays mispredict).
   explicit LeafRay(const PreparedRay& r) : LeafRay(r, {r.org.x, r.org.y, r.org.z}) {}
