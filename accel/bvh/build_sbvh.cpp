@@ -25,12 +25,14 @@
 // the bins of large nodes are reduced over a fixed chunking, so the tree is the same for any
 // thread count.
 #include <algorithm>
+#include <cstddef>
 #include <cstring>
 #include <vector>
 
 #include <tbb/concurrent_vector.h>
 #include <tbb/parallel_invoke.h>
 
+#include "bvh/sah_bins.hpp"
 #include "bvh/sbvh_chop.hpp"
 #include "bvh/top_down.hpp"
 
@@ -44,6 +46,20 @@ struct Ref {
   Vec3 centre;   // binning key: the primitive's centroid while whole, else the box centre
   uint32_t pos;  // position in the builder's input; the top bits mark unsplitting decisions
 };
+
+#if defined(__SSE4_1__)
+// A reference's box corners and binning key as the shared binning (sah_bins.hpp) loads them:
+// unaligned 4-float loads from the Ref, whose 4th lanes (the next field) are ignored; the
+// key's 4th lane would be `pos`, a denormal as a float, so it is zeroed before the division.
+static_assert(offsetof(Ref, box) == 0 && offsetof(Ref, centre) == 24 && offsetof(Ref, pos) == 36);
+struct LoadRef {
+  sah::Rows operator()(const Ref& r) const {
+    const float* f = reinterpret_cast<const float*>(&r);
+    return {_mm_loadu_ps(f), _mm_loadu_ps(f + 3),
+            _mm_blend_ps(_mm_loadu_ps(f + 6), _mm_setzero_ps(), 0x8)};
+  }
+};
+#endif
 
 constexpr uint32_t kPosMask = 0x3fffffffu;
 constexpr uint32_t kToLeft = 1u << 30, kToRight = 2u << 30;
@@ -241,10 +257,25 @@ class SpatialSplitBuilder {
     return reduce_refs<Bounds>(
         refs,
         [](std::span<const Ref> part, Bounds& acc) {
+#if defined(__SSE4_1__)
+          // In vector registers: _mm_min_ps(p, acc) picks what glm::min(acc, p) picks (top_down.hpp).
+          __m128 blo = lo_of(acc.box), bhi = hi_of(acc.box);
+          __m128 clo = lo_of(acc.centres), chi = hi_of(acc.centres);
+          for (const Ref& r : part) {
+            const sah::Rows q = LoadRef{}(r);
+            blo = _mm_min_ps(q.lo, blo);
+            bhi = _mm_max_ps(q.hi, bhi);
+            clo = _mm_min_ps(q.c, clo);
+            chi = _mm_max_ps(q.c, chi);
+          }
+          acc.box = box_from(blo, bhi);
+          acc.centres = box_from(clo, chi);
+#else
           for (const Ref& r : part) {
             acc.box.extend(r.box);
             acc.centres.extend(r.centre);
           }
+#endif
         },
         [](Bounds x, const Bounds& y) {
           x.box.extend(y.box);
@@ -266,6 +297,16 @@ class SpatialSplitBuilder {
   }
 
   Split object_split(std::span<const Ref> refs, const Bounds& b) const {
+#if defined(__SSE4_1__)
+    // The binned builder's search (same code, same plane, same children's boxes).
+    if constexpr (Cap <= 64) {
+      const sah::Choice c = sah::object_split<Cap>(refs, b.centres, b.box.surface_area(), s_, LoadRef{});
+      Split best;
+      if (c.axis < 0) return best;
+      const float lo = b.centres.lo[c.axis], ext = b.centres.hi[c.axis] - b.centres.lo[c.axis];
+      return {c.cost, c.axis, false, 0.0f, c.plane, lo, ext, c.left, c.right, c.nl, c.nr};
+    }
+#endif
     const uint32_t nb = nb_, n = uint32_t(refs.size());
     const double inv_area = 1.0 / std::max(b.box.surface_area(), 1e-30f);
     Split best;

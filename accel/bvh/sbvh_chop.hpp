@@ -8,6 +8,7 @@
 // a part of a part may be smaller still).
 #pragma once
 
+#include <array>
 #include <bit>
 #include <cmath>
 #include <limits>
@@ -44,8 +45,9 @@ inline float step_up(float x) { return -step_down(-x); }
 // the largest part of the spatial-split search.
 class BinSlabs {
  public:
+  static constexpr uint32_t kMaxSlabs = 256;  // the registry's upper bound on `bins`
   BinSlabs(float lo, float ext, uint32_t count)
-      : lo_(lo), per_unit_(float(count) / ext), count_(count), planes_(count + 1) {
+      : lo_(lo), per_unit_(float(count) / ext), count_(count) {
     for (uint32_t k = 0; k <= count; ++k) planes_[k] = lo + ext * float(k) / float(count);
   }
   float plane(uint32_t k) const { return planes_[k]; }
@@ -65,7 +67,8 @@ class BinSlabs {
  private:
   float lo_, per_unit_;
   uint32_t count_;
-  std::vector<float> planes_;
+  // In place, not a vector: a node builds three of these, and their allocations showed.
+  std::array<float, kMaxSlabs + 1> planes_;
 };
 
 // Two slabs either side of one plane.
@@ -90,15 +93,19 @@ void chop_triangle(const Vec3* v, int axis, const Slabs& s, uint32_t first, uint
     if (k[a] > k[b]) std::swap(a, b);
     const Vec3 &p = v[a], &q = v[b];
     const uint32_t from = std::max(k[a] + 1, first + 1), to = std::min(k[b], last);
+    // The two other axes (the crossing lies exactly on the plane along `axis`).
+    const int d1 = axis == 0 ? 1 : 0, d2 = axis == 2 ? 1 : 2;
+    const double pa = p[axis], den = double(q[axis]) - pa;
+    const double p1 = p[d1], e1 = double(q[d1]) - p1, p2 = p[d2], e2 = double(q[d2]) - p2;
     for (uint32_t c = from; c <= to; ++c) {
       const float plane = s.plane(c);
-      const double t = (double(plane) - p[axis]) / (double(q[axis]) - p[axis]);
+      const double t = (double(plane) - pa) / den;
+      const float x1 = float(p1 + e1 * t), x2 = float(p2 + e2 * t);
       Box3 x;
-      for (int d = 0; d < 3; ++d) {
-        const double xd = double(p[d]) + (double(q[d]) - p[d]) * t;
-        x.lo[d] = step_down(float(xd));
-        x.hi[d] = step_up(float(xd));
-      }
+      x.lo[d1] = step_down(x1);
+      x.hi[d1] = step_up(x1);
+      x.lo[d2] = step_down(x2);
+      x.hi[d2] = step_up(x2);
       x.lo[axis] = x.hi[axis] = plane;  // exactly on the plane
       part[c - 1].extend(x);
       part[c].extend(x);

@@ -1,0 +1,249 @@
+// Centroid binning of the three axes in one pass in vector registers and the SAH plane choice
+// over the occupied bins: the object-split search shared by the binned SAH builder (over
+// positions into its primitive rows) and the spatial-split builder (over its references), so
+// that both choose the same plane by the same code. The element type and how its box corners
+// and centroid load as 4-float rows are the caller's (`Load`, returning Rows).
+//
+// Every value is the scalar definition's (tests/accel/bvh_binned_reference_test.cpp,
+// sbvh_object_split_reference_test.cpp): the bin number is (c - lo) / ext * bins per lane (IEEE,
+// no contraction), _mm_min_ps(p, acc) / _mm_max_ps(p, acc) pick exactly what glm::min(acc, p) /
+// glm::max(acc, p) pick, signed zeros included, and the sweeps visit the occupied bins in the
+// order, with the cost expression and the strict `<` of an all-bins sweep.
+#pragma once
+
+#if defined(__SSE4_1__)
+#include <immintrin.h>
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cstdint>
+#include <span>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
+#include "bvh/top_down.hpp"
+
+namespace cb::sah {
+
+// One element's box corners and centroid; lane 3 is ignored (it may hold anything but must
+// not slow the division down: callers zero the centroid's).
+struct Rows {
+  __m128 lo, hi, c;
+};
+
+struct alignas(16) SimdBox {
+  float lo[4] = {kInf, kInf, kInf, kInf};
+  float hi[4] = {-kInf, -kInf, -kInf, -kInf};
+  Box3 box3() const { return Box3{Vec3(lo[0], lo[1], lo[2]), Vec3(hi[0], hi[1], hi[2])}; }
+};
+template <uint32_t Cap>
+struct SimdAxisBins {
+  std::array<std::array<SimdBox, Cap>, 3> box;
+  std::array<std::array<uint32_t, Cap>, 3> count{};
+};
+
+// The same bins left uninitialised: a small range initialises only the bins it touches (their
+// bits in the occupied masks), since most of a small range's bins stay empty.
+struct alignas(16) RawBox {
+  float lo[4], hi[4];
+  Box3 box3() const { return Box3{Vec3(lo[0], lo[1], lo[2]), Vec3(hi[0], hi[1], hi[2])}; }
+};
+template <uint32_t Cap>
+struct LazyAxisBins {
+  std::array<std::array<RawBox, Cap>, 3> box;
+  std::array<std::array<uint32_t, Cap>, 3> count;
+};
+
+// The binning frame: the centroid bounds' low corner and extent (a dead axis, all centroids
+// equal, divides by 1 into bin 0 and is never evaluated).
+struct Frame {
+  __m128 lo, ext, bins;
+  __m128i last;
+  uint32_t count;
+  Frame(Vec3 l, Vec3 e, const bool live[3], uint32_t nb)
+      : lo(_mm_setr_ps(l.x, l.y, l.z, 0.0f)),
+        ext(_mm_setr_ps(live[0] ? e.x : 1.0f, live[1] ? e.y : 1.0f, live[2] ? e.z : 1.0f, 1.0f)),
+        bins(_mm_set1_ps(float(nb))),
+        last(_mm_set1_epi32(int(nb - 1))),
+        count(nb) {}
+  // bin_of per lane: max(f, 0) maps -0 and negatives to 0 as the scalar clamp does.
+  void bin(__m128 c, uint32_t k[4]) const {
+    const __m128 f = _mm_mul_ps(_mm_div_ps(_mm_sub_ps(c, lo), ext), bins);
+    _mm_store_si128(reinterpret_cast<__m128i*>(k),
+                    _mm_min_epi32(_mm_cvttps_epi32(_mm_max_ps(f, _mm_setzero_ps())), last));
+  }
+};
+
+// `scan(part, acc)` over a span, serial below the threshold, else over the fixed chunk tree of
+// reduce_range (top_down.hpp): independent of the thread count.
+template <class T, class E, class Scan, class Merge>
+T reduce_span(std::span<const E> elems, Scan scan, Merge merge) {
+  if (elems.size() < kParallelScanThreshold) {
+    T acc{};
+    scan(elems, acc);
+    return acc;
+  }
+  return tbb::parallel_deterministic_reduce(
+      tbb::blocked_range<std::size_t>(0, elems.size(), kParallelScanGrain), T{},
+      [&](const tbb::blocked_range<std::size_t>& r, T acc) {
+        scan(elems.subspan(r.begin(), r.size()), acc);
+        return acc;
+      },
+      merge, tbb::simple_partitioner());
+}
+
+template <uint32_t Cap, class E, class Load>
+SimdAxisBins<Cap> simd_bins(std::span<const E> elems, const Frame& f, Load load) {
+  const auto scan = [&](std::span<const E> part, SimdAxisBins<Cap>& acc) {
+    alignas(16) uint32_t k[4];
+    for (const E& e : part) {
+      const Rows q = load(e);
+      f.bin(q.c, k);
+      for (int a = 0; a < 3; ++a) {
+        SimdBox& b = acc.box[a][k[a]];
+        _mm_store_ps(b.lo, _mm_min_ps(q.lo, _mm_load_ps(b.lo)));
+        _mm_store_ps(b.hi, _mm_max_ps(q.hi, _mm_load_ps(b.hi)));
+        acc.count[a][k[a]]++;
+      }
+    }
+  };
+  const uint32_t nb = f.count;
+  const auto merge = [nb](SimdAxisBins<Cap> x, const SimdAxisBins<Cap>& y) {
+    for (int a = 0; a < 3; ++a)
+      for (uint32_t i = 0; i < nb; ++i) {
+        // Same operand order as Box3::extend (glm::min(x, y) picks y only when y < x).
+        _mm_store_ps(x.box[a][i].lo, _mm_min_ps(_mm_load_ps(y.box[a][i].lo), _mm_load_ps(x.box[a][i].lo)));
+        _mm_store_ps(x.box[a][i].hi, _mm_max_ps(_mm_load_ps(y.box[a][i].hi), _mm_load_ps(x.box[a][i].hi)));
+        x.count[a][i] += y.count[a][i];
+      }
+    return x;
+  };
+  return reduce_span<SimdAxisBins<Cap>>(elems, scan, merge);
+}
+
+// A bin's first element initialises it to the empty box before extending it, so every bin
+// touched holds exactly what the fully initialised pass gives it. Serial: for small ranges.
+template <uint32_t Cap, class E, class Load>
+void lazy_bins(std::span<const E> elems, const Frame& f, Load load, LazyAxisBins<Cap>& bins,
+               uint64_t mask[3]) {
+  const __m128 inf = _mm_set1_ps(kInf), neg_inf = _mm_set1_ps(-kInf);
+  alignas(16) uint32_t k[4];
+  for (const E& e : elems) {
+    const Rows q = load(e);
+    f.bin(q.c, k);
+    for (int a = 0; a < 3; ++a) {
+      RawBox& b = bins.box[a][k[a]];
+      const uint64_t bit = uint64_t(1) << k[a];
+      __m128 blo = inf, bhi = neg_inf;
+      uint32_t c = 0;
+      if (mask[a] & bit) {
+        blo = _mm_load_ps(b.lo), bhi = _mm_load_ps(b.hi);
+        c = bins.count[a][k[a]];
+      }
+      mask[a] |= bit;
+      _mm_store_ps(b.lo, _mm_min_ps(q.lo, blo));
+      _mm_store_ps(b.hi, _mm_max_ps(q.hi, bhi));
+      bins.count[a][k[a]] = c + 1;
+    }
+  }
+}
+
+// The chosen plane: after bin `plane` on `axis`, with the children's boxes and counts.
+struct Choice {
+  double cost = kInf;
+  int axis = -1;
+  uint32_t plane = 0;
+  Box3 left, right;
+  uint32_t nl = 0, nr = 0;
+};
+
+// The plane choice visiting only the occupied bins (bits of `mask`, bins < 64), in the order,
+// with the cost expression and the strict `<` of the all-bins sweeps: past an empty bin the
+// right side's area and count are those of the next occupied bin's, and an empty bin's plane
+// ties the one before it, so neither sweep's result depends on the empty bins. The winner's
+// boxes are the sweeps' accumulations (same bins, same order: same bits).
+template <class Bins>
+void choose_plane(const Bins& bins, const uint64_t mask[3], const bool live[3], double inv_area,
+                  const BuildSettings& s, Choice& best) {
+  std::array<float, 64> right_area;  // by bin: the occupied bins from it on
+  std::array<uint32_t, 64> right_count;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (!live[axis]) continue;
+    const uint64_t m = mask[axis];
+    Box3 acc;
+    uint32_t count = 0;
+    for (uint64_t r = m; r & (r - 1);) {  // down to the second lowest occupied bin
+      const int b = 63 - std::countl_zero(r);
+      r &= ~(uint64_t(1) << b);
+      acc.extend(bins.box[axis][b].box3());
+      count += bins.count[axis][b];
+      right_area[b] = acc.surface_area();
+      right_count[b] = count;
+    }
+    acc = Box3{};
+    count = 0;
+    for (uint64_t l = m; l & (l - 1);) {  // up to the second highest: the plane after each
+      const int b = std::countr_zero(l);
+      l &= l - 1;
+      const int next = std::countr_zero(l);
+      acc.extend(bins.box[axis][b].box3());
+      count += bins.count[axis][b];
+      const double cost = s.traversal_cost + s.intersection_cost * inv_area *
+                                                 (double(acc.surface_area()) * count +
+                                                  double(right_area[next]) * right_count[next]);
+      if (cost < best.cost) {
+        best.cost = cost;
+        best.axis = axis;
+        best.plane = uint32_t(b);
+        best.left = acc;
+        best.nl = count;
+        best.nr = right_count[next];
+      }
+    }
+  }
+  if (best.axis < 0) return;
+  // The right box as the right sweep accumulated it: from the highest occupied bin down.
+  Box3 acc;
+  for (uint64_t r = mask[best.axis] & ~((uint64_t(2) << best.plane) - 1); r;) {
+    const int b = 63 - std::countl_zero(r);
+    r &= ~(uint64_t(1) << b);
+    acc.extend(bins.box[best.axis][b].box3());
+  }
+  best.right = acc;
+}
+
+// Ranges up to this size bin into LazyAxisBins.
+inline constexpr std::size_t kLazyRange = 64;
+
+// The best object split of `elems` (bins <= 64) with centroid bounds `cb` and node box area
+// `area`; axis -1 when every centroid falls in one bin on every axis.
+template <uint32_t Cap, class E, class Load>
+Choice object_split(std::span<const E> elems, const Box3& cb, float area, const BuildSettings& s,
+                    Load load) {
+  static_assert(Cap <= 64, "occupied-bin masks hold 64 bins");
+  Choice best;
+  const Vec3 lo = cb.lo, ext = cb.hi - cb.lo;
+  bool live[3];
+  for (int a = 0; a < 3; ++a) live[a] = ext[a] > 0.0f;
+  if (!live[0] && !live[1] && !live[2]) return best;
+  const double inv_area = 1.0 / std::max(area, 1e-30f);
+  const Frame f(lo, ext, live, s.bins);
+  uint64_t mask[3] = {0, 0, 0};
+  if (elems.size() <= kLazyRange) {
+    LazyAxisBins<Cap> bins;
+    lazy_bins<Cap>(elems, f, load, bins, mask);
+    choose_plane(bins, mask, live, inv_area, s, best);
+  } else {
+    const SimdAxisBins<Cap> bins = simd_bins<Cap>(elems, f, load);
+    for (int a = 0; a < 3; ++a)
+      for (uint32_t i = 0; i < s.bins; ++i)
+        if (bins.count[a][i] != 0) mask[a] |= uint64_t(1) << i;
+    choose_plane(bins, mask, live, inv_area, s, best);
+  }
+  return best;
+}
+
+}  // namespace cb::sah
+#endif
