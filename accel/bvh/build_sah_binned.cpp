@@ -66,14 +66,15 @@ class BinnedSplit {
     const double inv_area = 1.0 / std::max(rb.box.surface_area(), 1e-30f);
 #if defined(__SSE4_1__)
     if constexpr (Cap <= 64) {
-      const sah::Choice c = sah::object_split<Cap>(std::span<const uint32_t>(range), rb.centroids,
-                                                   rb.box.surface_area(), s_, LoadRow{p_.row.data()});
+      const sah::Choice c =
+          sah::object_split<Cap>(std::span<const uint32_t>(range), rb.centroids,
+                                 rb.box.surface_area(), s_, LoadRow{p_.row.data()});
       best_cost = c.cost;
       best_axis = c.axis;
       best_plane = c.plane;
     } else {
-      const sah::SimdAxisBins<Cap> bins =
-          sah::simd_bins<Cap>(std::span<const uint32_t>(range), sah::Frame(lo, ext, live, nb), LoadRow{p_.row.data()});
+      const sah::SimdAxisBins<Cap> bins = sah::simd_bins<Cap>(
+          std::span<const uint32_t>(range), sah::Frame(lo, ext, live, nb), LoadRow{p_.row.data()});
       const auto bin_count = [&bins](int a, uint32_t i) { return bins.count[a][i]; };
       const auto bin_box = [&bins](int a, uint32_t i) { return bins.box[a][i].box3(); };
 #else
@@ -96,7 +97,7 @@ class BinnedSplit {
           }
         return x;
       };
-      const AxisBins<Cap> bins = reduce_range<AxisBins<Cap>>(range, scan, merge);
+      const AxisBins<Cap> bins = reduce_span<AxisBins<Cap> >(range, scan, merge);
 
       const auto bin_count = [&bins](int a, uint32_t i) { return bins.bin[a][i].count; };
       const auto bin_box = [&bins](int a, uint32_t i) { return bins.bin[a][i].box; };
@@ -130,9 +131,10 @@ class BinnedSplit {
           acc.extend(bin_box(axis, i));
           count += bin_count(axis, i);
           if (count == 0 || count == n) continue;
-          const double cost = s_.traversal_cost + s_.intersection_cost * inv_area *
-                                                      (double(acc.surface_area()) * count +
-                                                       double(right_area[i + 1]) * right_count[i + 1]);
+          const double cost =
+              s_.traversal_cost + s_.intersection_cost * inv_area *
+                                      (double(acc.surface_area()) * count +
+                                       double(right_area[i + 1]) * right_count[i + 1]);
           if (cost < best_cost) {
             best_cost = cost;
             best_axis = axis;

@@ -24,13 +24,13 @@
 // node's references that the guard needs. Subtrees of large nodes are built in parallel and
 // the bins of large nodes are reduced over a fixed chunking, so the tree is the same for any
 // thread count.
+#include <tbb/concurrent_vector.h>
+#include <tbb/parallel_invoke.h>
+
 #include <algorithm>
 #include <cstddef>
 #include <cstring>
 #include <vector>
-
-#include <tbb/concurrent_vector.h>
-#include <tbb/parallel_invoke.h>
 
 #include "bvh/sah_bins.hpp"
 #include "bvh/sbvh_chop.hpp"
@@ -84,24 +84,6 @@ struct Bounds {
   Box3 box, centres;
 };
 
-// `scan(part, acc)` over the references, serial below the threshold, else over a fixed chunk
-// tree whose results `merge` joins exactly (min/max/sum): independent of the thread count.
-template <class T, class Scan, class Merge>
-T reduce_refs(std::span<const Ref> refs, Scan scan, Merge merge) {
-  if (refs.size() < kParallelScanThreshold) {
-    T acc{};
-    scan(refs, acc);
-    return acc;
-  }
-  return tbb::parallel_deterministic_reduce(
-      tbb::blocked_range<std::size_t>(0, refs.size(), kParallelScanGrain), T{},
-      [&](const tbb::blocked_range<std::size_t>& r, T acc) {
-        scan(refs.subspan(r.begin(), r.size()), acc);
-        return acc;
-      },
-      merge, tbb::simple_partitioner());
-}
-
 // Per-axis bins with room for Cap (sized at compile time: nodes allocate nothing, and small
 // for the default bin count since every one is initialised per node).
 template <uint32_t Cap>
@@ -149,7 +131,8 @@ class SpatialSplitBuilder {
   // Builds the subtree of base[begin, begin + n), which may grow to base[begin, begin + cap),
   // into node `index` (or only prices it when index is kNoNode). Returns its SAH cost times the
   // node's area (the numerator of sah_cost).
-  double build(Ref* base, uint32_t begin, uint32_t n, uint32_t cap, uint32_t depth, uint32_t index) {
+  double build(Ref* base, uint32_t begin, uint32_t n, uint32_t cap, uint32_t depth,
+               uint32_t index) {
     const std::span<Ref> refs(base + begin, n);
     const Bounds b = bounds_of(refs);
     const double area = b.box.surface_area();
@@ -200,11 +183,14 @@ class SpatialSplitBuilder {
       if (n <= s_.leaf_size) return leaf(refs, begin, index, area);
       const int axis = max_dimension(b.centres.extent());
       nl = n / 2;
-      std::nth_element(refs.begin(), refs.begin() + nl, refs.end(), [axis](const Ref& x, const Ref& y) {
-        return x.centre[axis] < y.centre[axis] || (x.centre[axis] == y.centre[axis] && x.pos < y.pos);
-      });
+      std::nth_element(refs.begin(), refs.begin() + nl, refs.end(),
+                       [axis](const Ref& x, const Ref& y) {
+                         return x.centre[axis] < y.centre[axis] ||
+                                (x.centre[axis] == y.centre[axis] && x.pos < y.pos);
+                       });
     }
-    return area * s_.traversal_cost + children(base, begin, nl, n - nl, 0, 0, 0.0f, cap, depth, index);
+    return area * s_.traversal_cost +
+           children(base, begin, nl, n - nl, 0, 0, 0.0f, cap, depth, index);
   }
 
   double leaf(std::span<const Ref> refs, uint32_t begin, uint32_t index, double area) {
@@ -218,14 +204,16 @@ class SpatialSplitBuilder {
 
   // The children of a node whose references are partitioned as base[begin, +nl) left, then
   // `spare` spatial-split references whose right parts are still to be cut, then the rest of
-  // the right ones, cut at `plane` on `axis`. The right child's references move to the start of its share of the room.
+  // the right ones, cut at `plane` on `axis`. The right child's references move to the start of its
+  // share of the room.
   double children(Ref* base, uint32_t begin, uint32_t nl, uint32_t nr, uint32_t spare, int axis,
                   float plane, uint32_t cap, uint32_t depth, uint32_t index) {
     const uint64_t slack = cap - nl - nr;
     const uint32_t left_cap = nl + uint32_t(slack * nl / (nl + nr));
     const uint32_t right = begin + left_cap;
     const uint32_t rest = nr - spare;  // right references already in place after the left ones
-    if (right + spare != begin + nl) std::memmove(static_cast<void*>(base + right + spare), base + begin + nl, rest * sizeof(Ref));
+    if (right + spare != begin + nl)
+      std::memmove(static_cast<void*>(base + right + spare), base + begin + nl, rest * sizeof(Ref));
     for (uint32_t k = 0; k < spare; ++k) {  // cut the straddlers: left part stays, right moves
       Ref& r = base[begin + nl - spare + k];
       const auto [l, rp] = cut(r, axis, plane);
@@ -254,11 +242,12 @@ class SpatialSplitBuilder {
   }
 
   Bounds bounds_of(std::span<const Ref> refs) const {
-    return reduce_refs<Bounds>(
+    return reduce_span<Bounds>(
         refs,
         [](std::span<const Ref> part, Bounds& acc) {
 #if defined(__SSE4_1__)
-          // In vector registers: _mm_min_ps(p, acc) picks what glm::min(acc, p) picks (top_down.hpp).
+          // In vector registers: _mm_min_ps(p, acc) picks what glm::min(acc, p) picks
+          // (top_down.hpp).
           __m128 blo = lo_of(acc.box), bhi = hi_of(acc.box);
           __m128 clo = lo_of(acc.centres), chi = hi_of(acc.centres);
           for (const Ref& r : part) {
@@ -300,7 +289,8 @@ class SpatialSplitBuilder {
 #if defined(__SSE4_1__)
     // The binned builder's search (same code, same plane, same children's boxes).
     if constexpr (Cap <= 64) {
-      const sah::Choice c = sah::object_split<Cap>(refs, b.centres, b.box.surface_area(), s_, LoadRef{});
+      const sah::Choice c =
+          sah::object_split<Cap>(refs, b.centres, b.box.surface_area(), s_, LoadRef{});
       Split best;
       if (c.axis < 0) return best;
       const float lo = b.centres.lo[c.axis], ext = b.centres.hi[c.axis] - b.centres.lo[c.axis];
@@ -313,7 +303,7 @@ class SpatialSplitBuilder {
     for (int axis = 0; axis < 3; ++axis) {
       const float lo = b.centres.lo[axis], ext = b.centres.hi[axis] - b.centres.lo[axis];
       if (!(ext > 0.0f)) continue;
-      const ObjectBins<Cap> bins = reduce_refs<ObjectBins<Cap>>(
+      const ObjectBins<Cap> bins = reduce_span<ObjectBins<Cap>>(
           refs,
           [&](std::span<const Ref> part, ObjectBins<Cap>& acc) {
             for (const Ref& r : part) {
@@ -341,8 +331,10 @@ class SpatialSplitBuilder {
         acc.extend(bins.box[i]);
         count += bins.count[i];
         if (count == 0 || count == n) continue;
-        const double cost = sah(inv_area, acc.surface_area(), count, right[i + 1].surface_area(), n - count);
-        if (cost < best.cost) best = {cost, axis, false, 0.0f, i, lo, ext, acc, right[i + 1], count, n - count};
+        const double cost =
+            sah(inv_area, acc.surface_area(), count, right[i + 1].surface_area(), n - count);
+        if (cost < best.cost)
+          best = {cost, axis, false, 0.0f, i, lo, ext, acc, right[i + 1], count, n - count};
       }
     }
     return best;
@@ -356,7 +348,7 @@ class SpatialSplitBuilder {
       const float ext = box.hi[axis] - box.lo[axis];
       if (!(ext > 0.0f)) continue;
       const sbvh::BinSlabs slabs(box.lo[axis], ext, nb);
-      const SpatialBins<Cap> bins = reduce_refs<SpatialBins<Cap>>(
+      const SpatialBins<Cap> bins = reduce_span<SpatialBins<Cap>>(
           refs,
           [&](std::span<const Ref> part, SpatialBins<Cap>& acc) {
             std::array<Box3, Cap> piece;
@@ -369,7 +361,8 @@ class SpatialSplitBuilder {
                 continue;
               }
               for (uint32_t k = first; k <= last; ++k) piece[k] = Box3{};
-              sbvh::chop(set_, items_, prims_[r.pos & kPosMask].id, r.box, axis, slabs, first, last, piece.data());
+              sbvh::chop(set_, items_, prims_[r.pos & kPosMask].id, r.box, axis, slabs, first, last,
+                         piece.data());
               for (uint32_t k = first; k <= last; ++k) acc.box[k].extend(piece[k]);
             }
           },
@@ -402,7 +395,8 @@ class SpatialSplitBuilder {
         if (count == 0 || nr == 0 || (count == n && nr == n)) continue;
         const Box3 l = intersect(acc, box), r = intersect(right_box[i + 1], box);
         const double cost = sah(inv_area, l.surface_area(), count, r.surface_area(), nr);
-        if (cost < best.cost) best = {cost, axis, true, slabs.plane(i + 1), 0, 0.0f, 0.0f, l, r, count, nr};
+        if (cost < best.cost)
+          best = {cost, axis, true, slabs.plane(i + 1), 0, 0.0f, 0.0f, l, r, count, nr};
       }
     }
     return best;
@@ -420,8 +414,8 @@ class SpatialSplitBuilder {
   // ones. A straddler goes whole into one child when that costs less against the split's
   // children (Stich et al. 4.3; decided in reference order, the children updated as it goes).
   // False when the cut would exceed the node's room or leave a child empty.
-  bool plan_spatial(std::span<Ref> refs, const Split& sp, uint32_t cap, uint32_t& nl,
-                    uint32_t& nr, uint32_t& spare) {
+  bool plan_spatial(std::span<Ref> refs, const Split& sp, uint32_t cap, uint32_t& nl, uint32_t& nr,
+                    uint32_t& spare) {
     const int axis = sp.axis;
     const float plane = sp.plane;
     auto first_straddler = std::partition(refs.begin(), refs.end(),
@@ -435,8 +429,10 @@ class SpatialSplitBuilder {
       Ref& r = *it;
       const double split_cost = double(lb.surface_area()) * cl + double(rb.surface_area()) * cr;
       const Box3 l_whole = merge(lb, r.box), r_whole = merge(rb, r.box);
-      const double to_left = double(l_whole.surface_area()) * cl + double(rb.surface_area()) * (cr - 1);
-      const double to_right = double(lb.surface_area()) * (cl - 1) + double(r_whole.surface_area()) * cr;
+      const double to_left =
+          double(l_whole.surface_area()) * cl + double(rb.surface_area()) * (cr - 1);
+      const double to_right =
+          double(lb.surface_area()) * (cl - 1) + double(r_whole.surface_area()) * cr;
       if (to_left < split_cost && to_left <= to_right) {
         r.pos |= kToLeft;
         lb = l_whole;
@@ -456,8 +452,10 @@ class SpatialSplitBuilder {
         }
       }
     }
-    auto first_cut = std::partition(first_straddler, first_right, [](const Ref& r) { return (r.pos & kToLeft) != 0; });
-    auto first_unsplit_right = std::partition(first_cut, first_right, [](const Ref& r) { return (r.pos & kToRight) == 0; });
+    auto first_cut = std::partition(first_straddler, first_right,
+                                    [](const Ref& r) { return (r.pos & kToLeft) != 0; });
+    auto first_unsplit_right = std::partition(first_cut, first_right,
+                                              [](const Ref& r) { return (r.pos & kToRight) == 0; });
     for (auto it = first_straddler; it != first_right; ++it) it->pos &= kPosMask;
     nl = uint32_t(first_unsplit_right - refs.begin());
     nr = uint32_t(refs.end() - first_cut);

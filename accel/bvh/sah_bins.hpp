@@ -20,9 +20,6 @@
 #include <cstdint>
 #include <span>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_reduce.h>
-
 #include "bvh/top_down.hpp"
 
 namespace cb::sah {
@@ -76,24 +73,6 @@ struct Frame {
   }
 };
 
-// `scan(part, acc)` over a span, serial below the threshold, else over the fixed chunk tree of
-// reduce_range (top_down.hpp): independent of the thread count.
-template <class T, class E, class Scan, class Merge>
-T reduce_span(std::span<const E> elems, Scan scan, Merge merge) {
-  if (elems.size() < kParallelScanThreshold) {
-    T acc{};
-    scan(elems, acc);
-    return acc;
-  }
-  return tbb::parallel_deterministic_reduce(
-      tbb::blocked_range<std::size_t>(0, elems.size(), kParallelScanGrain), T{},
-      [&](const tbb::blocked_range<std::size_t>& r, T acc) {
-        scan(elems.subspan(r.begin(), r.size()), acc);
-        return acc;
-      },
-      merge, tbb::simple_partitioner());
-}
-
 template <uint32_t Cap, class E, class Load>
 SimdAxisBins<Cap> simd_bins(std::span<const E> elems, const Frame& f, Load load) {
   const auto scan = [&](std::span<const E> part, SimdAxisBins<Cap>& acc) {
@@ -114,8 +93,10 @@ SimdAxisBins<Cap> simd_bins(std::span<const E> elems, const Frame& f, Load load)
     for (int a = 0; a < 3; ++a)
       for (uint32_t i = 0; i < nb; ++i) {
         // Same operand order as Box3::extend (glm::min(x, y) picks y only when y < x).
-        _mm_store_ps(x.box[a][i].lo, _mm_min_ps(_mm_load_ps(y.box[a][i].lo), _mm_load_ps(x.box[a][i].lo)));
-        _mm_store_ps(x.box[a][i].hi, _mm_max_ps(_mm_load_ps(y.box[a][i].hi), _mm_load_ps(x.box[a][i].hi)));
+        _mm_store_ps(x.box[a][i].lo,
+                     _mm_min_ps(_mm_load_ps(y.box[a][i].lo), _mm_load_ps(x.box[a][i].lo)));
+        _mm_store_ps(x.box[a][i].hi,
+                     _mm_max_ps(_mm_load_ps(y.box[a][i].hi), _mm_load_ps(x.box[a][i].hi)));
         x.count[a][i] += y.count[a][i];
       }
     return x;

@@ -1,19 +1,20 @@
 // The top-down recursion shared by the median, binned-SAH and LBVH builders: one array of
 // primitive positions is partitioned in place by a pluggable split rule and both halves
 // recurse — in parallel for large ranges (oneTBB). Each primitive's box and centroid are one
-// 48-byte row of 4-float vectors (one gather per primitive, SIMD min/max); no node allocates. Node slots come from an atomic counter, so their numbering varies
-// between runs, but the tree's shape does not: each range is partitioned by the same
-// deterministic rule, and the bounds of large ranges are reduced over a fixed chunking
-// (exact min/max), so the tree is the same for any thread count.
+// 48-byte row of 4-float vectors (one gather per primitive, SIMD min/max); no node allocates. Node
+// slots come from an atomic counter, so their numbering varies between runs, but the tree's shape
+// does not: each range is partitioned by the same deterministic rule, and the bounds of large
+// ranges are reduced over a fixed chunking (exact min/max), so the tree is the same for any thread
+// count.
 #pragma once
-
-#include <algorithm>
-#include <atomic>
-#include <span>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
 #include <tbb/task_group.h>
+
+#include <algorithm>
+#include <atomic>
+#include <span>
 
 #if defined(__SSE4_1__)
 #include <immintrin.h>
@@ -68,19 +69,21 @@ inline Box3 centroid_bounds_of(std::span<const BuildPrim> prims) {
 inline constexpr std::size_t kParallelScanThreshold = 1u << 15;
 inline constexpr std::size_t kParallelScanGrain = 1u << 13;
 
-// `scan(lo, hi, acc)` folds positions range[lo, hi) into `acc`; `merge(a, b)` joins two
-// results exactly (min/max/sum). Serial below the threshold, a fixed chunk tree above it.
-template <class T, class Scan, class Merge>
-T reduce_range(std::span<const uint32_t> range, Scan scan, Merge merge) {
-  if (range.size() < kParallelScanThreshold) {
+// `scan(part, acc)` folds a part of `elems` into `acc`; `merge(a, b)` joins two results exactly
+// (min/max/sum). Serial below the threshold, else over a fixed chunk tree: the chunking, and so
+// the result, depends only on the span, never on the thread count. One function for every
+// builder's scans (positions of a range, sbvh references, primitive rows).
+template <class T, class E, class Scan, class Merge>
+T reduce_span(std::span<const E> elems, Scan scan, Merge merge) {
+  if (elems.size() < kParallelScanThreshold) {
     T acc{};
-    scan(range, acc);
+    scan(elems, acc);
     return acc;
   }
   return tbb::parallel_deterministic_reduce(
-      tbb::blocked_range<std::size_t>(0, range.size(), kParallelScanGrain), T{},
+      tbb::blocked_range<std::size_t>(0, elems.size(), kParallelScanGrain), T{},
       [&](const tbb::blocked_range<std::size_t>& r, T acc) {
-        scan(range.subspan(r.begin(), r.size()), acc);
+        scan(elems.subspan(r.begin(), r.size()), acc);
         return acc;
       },
       merge, tbb::simple_partitioner());
@@ -106,7 +109,7 @@ inline Box3 box_from(__m128 lo, __m128 hi) {
 #endif
 
 inline RangeBounds bounds_of(const PrimArrays& p, std::span<const uint32_t> range) {
-  return reduce_range<RangeBounds>(
+  return reduce_span<RangeBounds>(
       range,
       [&p](std::span<const uint32_t> r, RangeBounds& acc) {
 #if defined(__SSE4_1__)
@@ -198,7 +201,8 @@ class TopDownBuilder {
     const uint32_t n = end - begin;
     uint32_t left = 0;
     if (n > 1)
-      left = depth < kMaxBuildDepth ? split_(range, begin, b) : split_at_median(prims_, range, b.centroids);
+      left = depth < kMaxBuildDepth ? split_(range, begin, b)
+                                    : split_at_median(prims_, range, b.centroids);
     if (left == 0 || left >= n) {
       if (n <= settings_.leaf_size) {
         node.first = begin;
