@@ -3,9 +3,9 @@
 // tree together, so that a node's boxes are loaded once for K rays. Per node each child box is
 // slab-tested against all rays of the packet at once, SIMD over the rays: every lane performs
 // the operations of the scalar slab_test (core/ray_box.hpp), scaled once after the axes as in
-// intersect_children (bvh/wide_node_test.hpp), with the ray's own
-// interval [tmin, best.t], so each ray's decision and entry distance are bit-identical to what
-// the single-ray node test would give it on every lane set. Hit children are pushed with the
+// intersect_children (bvh/wide_node_test.hpp), with the ray's own interval [tmin, best.t], so
+// each ray's decision and entry distance are bit-identical to what the single-ray node test
+// would give it on every lane set. Hit children are pushed with the
 // mask of the rays entering them and their entry distances; the nearest (by the entry distance
 // of its first ray, ties by slot; slot order for any-hit queries with any_hit_order=slot)
 // is visited first. On a pop, a ray whose best.t has dropped below its entry distance leaves
