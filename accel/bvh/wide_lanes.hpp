@@ -6,7 +6,6 @@
 // max_keep/min_keep do), so all of them give bit-identical masks and distances.
 #pragma once
 
-#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -63,14 +62,8 @@ struct ScalarLanes {
   static void store(float* p, V v) {
     for (int i = 0; i < W; ++i) p[i] = v.f[i];
   }
-  // For the leaf blocks' triangle pass (bvh/wide_leaf_blocks.hpp): a != b and ordered (false
-  // when either is NaN), and the lanes' sign bits.
-  static uint32_t ne_mask(V a, V b) {
-    uint32_t m = 0;
-    for (int i = 0; i < W; ++i) m |= uint32_t(a.f[i] < b.f[i] || a.f[i] > b.f[i]) << i;
-    return m;
-  }
-  // ... and for its sphere pass: the remaining IEEE operations of intersect_sphere's first half.
+  // For the leaf blocks' sphere pass (bvh/wide_leaf_blocks.hpp): the remaining IEEE operations
+  // of intersect_sphere's first half.
   static V add(V a, V b) {
     for (int i = 0; i < W; ++i) a.f[i] += b.f[i];
     return a;
@@ -79,9 +72,14 @@ struct ScalarLanes {
     for (int i = 0; i < W; ++i) a.f[i] /= b.f[i];
     return a;
   }
-  static uint32_t sign_mask(V a) {
+  // For the triangle pass's sign margins: |a|, and a < b ordered (false on NaN).
+  static V abs(V a) {
+    for (int i = 0; i < W; ++i) a.f[i] = std::fabs(a.f[i]);
+    return a;
+  }
+  static uint32_t lt_mask(V a, V b) {
     uint32_t m = 0;
-    for (int i = 0; i < W; ++i) m |= (std::bit_cast<uint32_t>(a.f[i]) >> 31) << i;
+    for (int i = 0; i < W; ++i) m |= uint32_t(a.f[i] < b.f[i]) << i;
     return m;
   }
   // For the ray packets (bvh/wide_bvh_packet.hpp): b where sel's sign bit is set, else a — the
@@ -107,11 +105,11 @@ struct X86Lanes {
   static V min_keep(V x, V acc) { return Ops::min(x, acc); }
   static uint32_t le_mask(V a, V b) { return Ops::le_mask(a, b); }
   static void store(float* p, V v) { Ops::store(p, v); }
-  static uint32_t ne_mask(V a, V b) { return Ops::ne_mask(a, b); }  // ordered: NaN gives 0
-  static uint32_t sign_mask(V a) { return Ops::sign_mask(a); }
   static V add(V a, V b) { return Ops::add(a, b); }
   static V div(V a, V b) { return Ops::div(a, b); }
   static V select_sign(V a, V b, V sel) { return Ops::blendv(a, b, sel); }
+  static V abs(V a) { return Ops::andnot(Ops::splat(-0.0f), a); }  // the sign bit cleared
+  static uint32_t lt_mask(V a, V b) { return Ops::lt_mask(a, b); }
 };
 
 #if defined(__SSE4_1__)
@@ -129,11 +127,9 @@ struct Sse4Ops {
   static V min(V a, V b) { return _mm_min_ps(a, b); }
   static uint32_t le_mask(V a, V b) { return uint32_t(_mm_movemask_ps(_mm_cmple_ps(a, b))); }
   static void store(float* p, V v) { _mm_storeu_ps(p, v); }
-  static uint32_t ne_mask(V a, V b) {  // < or >: SSE's cmpneq is unordered (true on NaN)
-    return uint32_t(_mm_movemask_ps(_mm_or_ps(_mm_cmplt_ps(a, b), _mm_cmpgt_ps(a, b))));
-  }
-  static uint32_t sign_mask(V a) { return uint32_t(_mm_movemask_ps(a)); }
   static V blendv(V a, V b, V sel) { return _mm_blendv_ps(a, b, sel); }  // by sel's sign bit
+  static V andnot(V a, V b) { return _mm_andnot_ps(a, b); }              // ~a & b
+  static uint32_t lt_mask(V a, V b) { return uint32_t(_mm_movemask_ps(_mm_cmplt_ps(a, b))); }
 };
 using SseLanes = X86Lanes<Sse4Ops>;
 #endif
@@ -155,11 +151,11 @@ struct Avx2Ops {
     return uint32_t(_mm256_movemask_ps(_mm256_cmp_ps(a, b, _CMP_LE_OQ)));
   }
   static void store(float* p, V v) { _mm256_storeu_ps(p, v); }
-  static uint32_t ne_mask(V a, V b) {
-    return uint32_t(_mm256_movemask_ps(_mm256_cmp_ps(a, b, _CMP_NEQ_OQ)));
-  }
-  static uint32_t sign_mask(V a) { return uint32_t(_mm256_movemask_ps(a)); }
   static V blendv(V a, V b, V sel) { return _mm256_blendv_ps(a, b, sel); }
+  static V andnot(V a, V b) { return _mm256_andnot_ps(a, b); }  // ~a & b
+  static uint32_t lt_mask(V a, V b) {
+    return uint32_t(_mm256_movemask_ps(_mm256_cmp_ps(a, b, _CMP_LT_OQ)));
+  }
 };
 using Avx2Lanes = X86Lanes<Avx2Ops>;
 #endif
@@ -170,6 +166,7 @@ using Avx2Lanes = X86Lanes<Avx2Ops>;
 struct Avx512Ops : Avx2Ops {
   static constexpr const char* name = "avx512";
   static uint32_t le_mask(V a, V b) { return uint32_t(_mm256_cmp_ps_mask(a, b, _CMP_LE_OQ)); }
+  static uint32_t lt_mask(V a, V b) { return uint32_t(_mm256_cmp_ps_mask(a, b, _CMP_LT_OQ)); }
 };
 using Avx512Lanes = X86Lanes<Avx512Ops>;
 #endif
@@ -177,12 +174,12 @@ using Avx512Lanes = X86Lanes<Avx512Ops>;
 // The best lane set this build has for W lanes.
 #if defined(__AVX512F__) && defined(__AVX512VL__)
 template <int W>
-using DefaultLanes = std::conditional_t<W == 8, Avx512Lanes,
-                                        std::conditional_t<W == 4, SseLanes, ScalarLanes<W>>>;
+using DefaultLanes =
+    std::conditional_t<W == 8, Avx512Lanes, std::conditional_t<W == 4, SseLanes, ScalarLanes<W>>>;
 #elif defined(__AVX2__)
 template <int W>
-using DefaultLanes = std::conditional_t<W == 8, Avx2Lanes,
-                                        std::conditional_t<W == 4, SseLanes, ScalarLanes<W>>>;
+using DefaultLanes =
+    std::conditional_t<W == 8, Avx2Lanes, std::conditional_t<W == 4, SseLanes, ScalarLanes<W>>>;
 #elif defined(__SSE4_1__)
 template <int W>
 using DefaultLanes = std::conditional_t<W == 4, SseLanes, ScalarLanes<W>>;

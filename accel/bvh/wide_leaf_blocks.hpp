@@ -6,8 +6,8 @@
 // Exact by construction: the pass performs, per lane, the very IEEE single operations of
 // intersect_triangle up to u, v, w (separate mul and sub, no FMA; the build has
 // -ffp-contract=off), so its values are bit-identical to the kernel's. It rejects a lane only
-// where u, v, w are all nonzero and not NaN (so the kernel does not recompute them in double)
-// and the kernel rejects it by them alone:
+// where u, v, w each clear the triangle's sign margin (so the kernel keeps their float values,
+// recomputing none in double) and the kernel rejects it by them alone:
 //  * mixed signs: the kernel's first test;
 //  * all negative on a front-only triangle, all positive on a back-only one: det = u + v + w
 //    then has their sign or overflows (a sum of same-signed nonzero floats is never 0 or NaN),
@@ -365,15 +365,24 @@ struct ShearedEdges {
     w = Ops::sub(Ops::mul(bx, ay), Ops::mul(by, ax));
   }
 
-  // The lanes that intersect_triangle rejects by their edge functions alone: all three nonzero
-  // and not NaN, and of mixed signs or all of a sign the lane's triangle hides (neg_hidden:
-  // front-only triangles, pos_hidden: back-only ones, as lane masks).
+  // The lanes that intersect_triangle rejects by their edge functions alone: of mixed signs,
+  // or all of a sign the lane's triangle hides (neg_hidden: front-only triangles, pos_hidden:
+  // back-only ones, as lane masks), counting only the values that clear the triangle's sign
+  // margin. The kernel keeps exactly those as they are (a triangle's margin bounds each of its
+  // edges' margins, scene/ray_triangle.hpp), so it rejects these lanes too.
   [[gnu::always_inline]] uint32_t certain_misses(uint32_t neg_hidden, uint32_t pos_hidden) const {
-    const V zero = Ops::splat(0.0f);
-    const uint32_t ordinary = Ops::ne_mask(u, zero) & Ops::ne_mask(v, zero) & Ops::ne_mask(w, zero);
-    const uint32_t su = Ops::sign_mask(u), sv = Ops::sign_mask(v), sw = Ops::sign_mask(w);
-    const uint32_t all_neg = su & sv & sw, all_pos = ~(su | sv | sw);
-    return ordinary & ~((all_neg & ~neg_hidden) | (all_pos & ~pos_hidden));
+    const V m = Ops::max_keep(Ops::max_keep(Ops::max_keep(Ops::abs(ax), Ops::abs(ay)),
+                                            Ops::max_keep(Ops::abs(bx), Ops::abs(by))),
+                              Ops::max_keep(Ops::abs(cx), Ops::abs(cy)));
+    const V z = Ops::max_keep(Ops::max_keep(Ops::abs(az), Ops::abs(bz)), Ops::abs(cz));
+    const V margin = detail::edge_sign_margin<Ops>(m, z);
+    const V neg_margin = Ops::sub(Ops::splat(0.0f), margin);
+    const uint32_t pu = Ops::lt_mask(margin, u), pv = Ops::lt_mask(margin, v),
+                   pw = Ops::lt_mask(margin, w);
+    const uint32_t nu = Ops::lt_mask(u, neg_margin), nv = Ops::lt_mask(v, neg_margin),
+                   nw = Ops::lt_mask(w, neg_margin);
+    return ((pu | pv | pw) & (nu | nv | nw)) | (nu & nv & nw & neg_hidden) |
+           (pu & pv & pw & pos_hidden);
   }
 };
 

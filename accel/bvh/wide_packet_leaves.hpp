@@ -9,8 +9,8 @@
 // Exact for the same reasons as the block pass: lane r performs, for triangle j, the IEEE
 // single operations of intersect_triangle up to u, v, w for ray r (separate mul and sub, no
 // FMA), so its values are bit-identical to the kernel's, and it rejects exactly what the block
-// pass rejects (certain_misses: nonzero, non-NaN edge functions of mixed signs, or of the
-// invisible side's sign). The vertices are splatted in the ray's axis order (kx, ky, kz), so
+// pass rejects (certain_misses: edge functions clearing the sign margin, of mixed signs or of
+// the invisible side's sign). The vertices are splatted in the ray's axis order (kx, ky, kz), so
 // the rays of one pass must share it: the leaf's rays are split by their axis permutation
 // (six of them), and each class with enough rays runs its own passes; the others, and leaves
 // that are not in blocks, go ray by ray.

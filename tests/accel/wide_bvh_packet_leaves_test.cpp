@@ -81,16 +81,18 @@ void check_ray_pass(uint32_t seed) {
         (want ? rejected : kept) += 1;
         const LeafTriangle t = b.lane(lane);
         const TriangleEdges s = triangle_edges(t.v0, t.v1, t.v2, rays[i]);
-        const float scalar[12] = {s.ax, s.ay, s.bx, s.by, s.cx, s.cy, s.az, s.bz, s.cz, s.u, s.v, s.w};
+        const float scalar[12] = {s.ax, s.ay, s.bx, s.by, s.cx, s.cy,
+                                  s.az, s.bz, s.cz, s.u,  s.v,  s.w};
         for (int k = 0; k < 12; ++k)
           ASSERT_EQ(std::bit_cast<uint32_t>(edges[k][i]), std::bit_cast<uint32_t>(scalar[k]))
               << "value " << k << " ray " << i;
       }
     }
   }
-  // Both outcomes are common, so the comparison means something.
+  // Both outcomes are common, so the comparison means something (kept: 300-700 of the 12,800
+  // or 25,600 pairs; most random pairs are certain misses, a degenerate lane always).
   EXPECT_GT(rejected, 1000u);
-  EXPECT_GT(kept, 1000u);
+  EXPECT_GT(kept, 200u);
 }
 
 TEST(WideBvhPacketLeaves, TheRayPassRejectsWhatEachRaysBlockPassRejectsOnEveryLaneSet) {
@@ -156,8 +158,10 @@ TEST(WideBvhPacketLeaves, SimdLeavesAnswerAndCountAsRayByRayLeavesAndBruteForce)
     for (int width : {4, 8})
       for (int packet : {8, 16})
         for (const char* order : {"slot", "nearest"}) {
-          nlohmann::json p = {{"width", width},     {"leaf_triangles", "simd"},
-                              {"packet", packet},   {"any_hit_order", order},
+          nlohmann::json p = {{"width", width},
+                              {"leaf_triangles", "simd"},
+                              {"packet", packet},
+                              {"any_hit_order", order},
                               {"packet_leaves", "rays"}};
           const Answers by_rays = trace(*make_strategy("bvh", p, prims), rays);
           p["packet_leaves"] = "simd";
@@ -189,8 +193,11 @@ TEST(WideBvhPacketLeaves, EveryLaneSetCountsSimdPacketLeavesAlike) {
   const PrimitiveSet prims(scene);
   const std::vector<Ray> rays = packet_rays(scene, *make_strategy("brute", nullptr, prims));
   for (int width : {4, 8}) {
-    nlohmann::json p = {{"width", width},   {"leaf_triangles", "simd"}, {"packet", 16},
-                        {"packet_leaves", "simd"}, {"lanes", "scalar"}};
+    nlohmann::json p = {{"width", width},
+                        {"leaf_triangles", "simd"},
+                        {"packet", 16},
+                        {"packet_leaves", "simd"},
+                        {"lanes", "scalar"}};
     const Answers ref = trace(*make_strategy("bvh", p, prims), rays);
     ASSERT_GT(ref.any[Counter::prim_triangle], 0u);
     for (const std::string& lanes : lane_set_names(width)) {

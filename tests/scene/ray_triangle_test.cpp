@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -14,25 +15,25 @@ TEST(RayTriangle, FrontFaceIsCounterClockwiseSeenFromTheRay) {
   // Normal (v1-v0)x(v2-v0) = -z: front seen from a ray travelling +z, for both signs of kz.
   const Vec3 v0(0, 0, 1), v1(0, 1, 1), v2(1, 0, 1);
   TriangleHit h;
-  EXPECT_TRUE(intersect_triangle(v0, v1, v2, Side::front, ray({0.2f, 0.2f, 0}, {0, 0, 1}), 0,
-                                 kInf, h));
+  EXPECT_TRUE(
+      intersect_triangle(v0, v1, v2, Side::front, ray({0.2f, 0.2f, 0}, {0, 0, 1}), 0, kInf, h));
   EXPECT_FLOAT_EQ(h.t, 1.0f);
-  EXPECT_FALSE(intersect_triangle(v0, v1, v2, Side::back, ray({0.2f, 0.2f, 0}, {0, 0, 1}), 0,
-                                  kInf, h));
+  EXPECT_FALSE(
+      intersect_triangle(v0, v1, v2, Side::back, ray({0.2f, 0.2f, 0}, {0, 0, 1}), 0, kInf, h));
   // From the other side the same triangle shows its back.
-  EXPECT_FALSE(intersect_triangle(v0, v1, v2, Side::front, ray({0.2f, 0.2f, 2}, {0, 0, -1}), 0,
-                                  kInf, h));
-  EXPECT_TRUE(intersect_triangle(v0, v1, v2, Side::back, ray({0.2f, 0.2f, 2}, {0, 0, -1}), 0,
-                                 kInf, h));
-  EXPECT_TRUE(intersect_triangle(v0, v1, v2, Side::both, ray({0.2f, 0.2f, 2}, {0, 0, -1}), 0,
-                                 kInf, h));
+  EXPECT_FALSE(
+      intersect_triangle(v0, v1, v2, Side::front, ray({0.2f, 0.2f, 2}, {0, 0, -1}), 0, kInf, h));
+  EXPECT_TRUE(
+      intersect_triangle(v0, v1, v2, Side::back, ray({0.2f, 0.2f, 2}, {0, 0, -1}), 0, kInf, h));
+  EXPECT_TRUE(
+      intersect_triangle(v0, v1, v2, Side::both, ray({0.2f, 0.2f, 2}, {0, 0, -1}), 0, kInf, h));
 }
 
 TEST(RayTriangle, BarycentricsWeightV1AndV2) {
   const Vec3 v0(0, 0, 0), v1(1, 0, 0), v2(0, 1, 0);
   TriangleHit h;
-  ASSERT_TRUE(intersect_triangle(v0, v1, v2, Side::both, ray({0.25f, 0.5f, 1}, {0, 0, -1}), 0,
-                                 kInf, h));
+  ASSERT_TRUE(
+      intersect_triangle(v0, v1, v2, Side::both, ray({0.25f, 0.5f, 1}, {0, 0, -1}), 0, kInf, h));
   EXPECT_NEAR(h.u, 0.25f, 1e-6f);
   EXPECT_NEAR(h.v, 0.5f, 1e-6f);
   EXPECT_NEAR(h.t, 1.0f, 1e-6f);
@@ -85,6 +86,67 @@ TEST(RayTriangle, SharedEdgeIsNeverMissedByBoth) {
     misses += !(h1 || h2);
   }
   EXPECT_EQ(misses, 0);
+}
+
+// fuzz_nff's find, in general: slivers with one vertex 10^4..10^9 up and two near the ground,
+// seen from an origin far up next to them, aimed at points on and around the triangle. In
+// float the sheared coordinates of the two low vertices are off by a few tenths, the
+// triangle's whole width there; the kernel must still hit exactly where the triangle is.
+// Reference: the orientations of the ray's line against the three edges (scalar triple
+// products) in long double, where the float inputs' differences are exact; pairs closer to an
+// edge than the reference can resolve are skipped. The line is the one the kernel tests: the
+// float origin and the direction (sx, sy, 1) of the float shear constants, within 2^-23 of the
+// ray's angle (which the box tests' 2^-16 relative margin in t covers).
+TEST(RayTriangle, SliverWithAFarVertexIsHitWhereItIsFromAFarOrigin) {
+  using LD = long double;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int hits = 0, misses = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const Vec3 v0(float(unit(rng)), float(unit(rng)), float(unit(rng)));
+    const Vec3 v1(float(unit(rng)), float(unit(rng)), float(unit(rng)));
+    const float top = float(std::pow(10.0, 4.0 + 5.0 * unit(rng)));
+    const Vec3 v2(float(unit(rng)), float(unit(rng)), top);
+    // A point at weight w on v2 (height ~ w·top) and s across the two low vertices: inside
+    // for s in [0, 1], up to ~0.2 of the width outside otherwise.
+    const double w = 0.01 + 0.9 * unit(rng), s = -0.2 + 1.4 * unit(rng);
+    const DVec3 target = (1.0 - w) * ((1.0 - s) * DVec3(v0) + s * DVec3(v1)) + w * DVec3(v2);
+    const DVec3 offset(4.0 * unit(rng) - 2.0, 4.0 * unit(rng) - 2.0, 6.0 * unit(rng) - 3.0);
+    const Vec3 org(target + offset);
+    const Vec3 dir(glm::normalize(target - DVec3(org)));
+    const PreparedRay r = ray(org, dir);
+    LD line[3];
+    line[r.kx] = LD(r.sx), line[r.ky] = LD(r.sy), line[r.kz] = 1.0L;
+    // The reference: on which side of each edge the line passes, and where it meets the plane.
+    const auto sub = [](const Vec3& p, const Vec3& o) {
+      return std::array<LD, 3>{LD(p.x) - LD(o.x), LD(p.y) - LD(o.y), LD(p.z) - LD(o.z)};
+    };
+    const auto side = [&](const Vec3& p, const Vec3& q, LD& scale) {
+      const auto a = sub(p, org), b = sub(q, org);
+      const LD c[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                       a[0] * b[1] - a[1] * b[0]};
+      scale = (std::fabs(a[0]) + std::fabs(a[1]) + std::fabs(a[2])) *
+              (std::fabs(b[0]) + std::fabs(b[1]) + std::fabs(b[2]));
+      return c[0] * line[0] + c[1] * line[1] + c[2] * line[2];
+    };
+    LD s0, s1, s2;
+    const LD e0 = side(v1, v2, s0), e1 = side(v2, v0, s1), e2 = side(v0, v1, s2);
+    const LD tol = 1e-15L;
+    if (std::fabs(e0) <= tol * s0 || std::fabs(e1) <= tol * s1 || std::fabs(e2) <= tol * s2)
+      continue;
+    const bool inside = (e0 > 0) == (e1 > 0) && (e1 > 0) == (e2 > 0);
+    TriangleHit h;
+    const bool hit = intersect_triangle(v0, v1, v2, Side::both, r, 0.0f, kInf, h);
+    ASSERT_EQ(hit, inside) << "case " << i << ": top " << top << " s " << s << " w " << w;
+    if (hit) {
+      const double t_plane = detail::plane_t(v0, v1, v2, r);
+      EXPECT_NEAR(h.t, t_plane, 1e-4 * t_plane) << "case " << i;
+    }
+    (inside ? hits : misses) += 1;
+  }
+  // Both outcomes are common, so the comparison means something.
+  EXPECT_GT(hits, 5000);
+  EXPECT_GT(misses, 2000);
 }
 
 }  // namespace
