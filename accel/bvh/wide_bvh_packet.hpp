@@ -15,9 +15,9 @@
 // bvh/wide_packet_leaves.hpp, the same kernels and counts per ray); an occluded ray
 // leaves the packet, which ends when all its rays are done. A child entered by one ray only
 // (any-hit queries: up to four) is left to the single-ray traversal of the subtree, ray by ray
-// (no packet bookkeeping for a packet of one). When all rays of a packet share their direction signs (neighbouring eye rays mostly
-// do), the near and far planes are the same for every lane and the per-lane selection is
-// skipped; the lanes' operations are the same either way.
+// (no packet bookkeeping for a packet of one). When all rays of a packet share their direction
+// signs (neighbouring eye rays mostly do), the near and far planes are the same for every lane and
+// the per-lane selection is skipped; the lanes' operations are the same either way.
 //
 // Counting (DESIGN.md rule 1: the same code, instantiated with CountStats): `node` once per
 // packet visit of a node (its boxes are loaded once), `bound_box` once per child box and ray of
@@ -76,7 +76,7 @@ struct WidePacket {
     alignas(64) float tfar[K];
   };
   struct Entry {
-    alignas(32) float tnear[K];  // per ray; meaningful where `rays` has its bit
+    alignas(32) float tnear[K];   // per ray; meaningful where `rays` has its bit
     uint32_t child, count, rays;  // count > 0: a leaf
   };
 
@@ -85,9 +85,9 @@ struct WidePacket {
   // live rays entering each child in enter[child]. Uniform: all live rays have the direction
   // signs `sign`. Returns the mask of children some ray enters.
   template <bool Uniform>
-  [[gnu::always_inline]] static uint32_t test_children(
-      const WideNode<W>& n, const Rays& p, const int* sign, uint32_t live, float (*tnear)[K],
-      uint32_t* enter) {
+  [[gnu::always_inline]] static uint32_t test_children(const WideNode<W>& n, const Rays& p,
+                                                       const int* sign, uint32_t live,
+                                                       float (*tnear)[K], uint32_t* enter) {
     const V near_scale = L::splat(kSlabNearScale), far_scale = L::splat(kSlabFarScale);
     uint32_t hit_children = 0;
     // All W slots, so that the loop unrolls: an empty slot (lo = +inf > hi = -inf) is missed
@@ -213,8 +213,8 @@ struct WidePacket {
             continue;
           }
           uint32_t found = 0;
-          const uint32_t occluded = Leaves::template run<Any>(tree, first, count, rays_c, q, c,
-                                                              pr, lr, best, stats, found);
+          const uint32_t occluded =
+              Leaves::template run<Any>(tree, first, count, rays_c, q, c, pr, best, stats, found);
           for (uint32_t r = rays_c; r; r &= r - 1) {
             const int i = std::countr_zero(r);
             if (record(i, occluded >> i & 1, found >> i & 1)) return true;
@@ -257,7 +257,8 @@ struct WidePacket {
     bool uniform = true;
     for (int a = 0; a < 3; ++a) {
       common_sign[a] = pr[std::countr_zero(active)].sign[a];
-      for (uint32_t r = active; r; r &= r - 1) uniform &= pr[std::countr_zero(r)].sign[a] == common_sign[a];
+      for (uint32_t r = active; r; r &= r - 1)
+        uniform &= pr[std::countr_zero(r)].sign[a] == common_sign[a];
     }
 
     Entry stack[Tree::kStackSize];

@@ -84,11 +84,11 @@ struct PacketLeaves {
   struct GroupEdges : ShearedEdges<L> {
     [[gnu::always_inline]] GroupEdges(const TriangleBlock& b, uint32_t lane, const Rays& q,
                                       const int* k, int o)
-        : ShearedEdges<L>([&](int vertex, int j) __attribute__((always_inline)) {
-                            return L::splat(b.v[vertex][k[j]][lane]);
-                          },
-                          L::load(q.ox + o), L::load(q.oy + o), L::load(q.oz + o),
-                          L::load(q.sx + o), L::load(q.sy + o)) {}
+        : ShearedEdges<L>(
+              [&](int vertex, int j)
+                  __attribute__((always_inline)) { return L::splat(b.v[vertex][k[j]][lane]); },
+              L::load(q.ox + o), L::load(q.oy + o), L::load(q.oz + o), L::load(q.sx + o),
+              L::load(q.sy + o)) {}
 
     // The rays whose kernel rejects lane `lane` by its edge functions alone (the block pass's
     // test, per ray instead of per triangle).
@@ -107,9 +107,9 @@ struct PacketLeaves {
 
   // The leaf [first, first + count) of the blocks for `rays`, all of axis permutation `perm`.
   // Returns the rays occluded (Any); `found` gets the rays whose best hit changed (closest).
-  template <bool Any, class Tree, class PR, class LR, class Stats>
+  template <bool Any, class Tree, class PR, class Stats>
   static uint32_t run(const Tree& tree, uint32_t first, uint32_t count, uint32_t rays,
-                      const Rays& q, int perm, const PR& pr, const LR& lr, Hit* best, Stats& stats,
+                      const Rays& q, int perm, const PR& pr, Hit* best, Stats& stats,
                       uint32_t& found) {
     const int* k = q.axes[perm];
     uint32_t alive = rays, occluded = 0;
