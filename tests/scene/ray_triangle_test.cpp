@@ -11,6 +11,15 @@ namespace {
 
 PreparedRay ray(Vec3 o, Vec3 d) { return PreparedRay(Ray{o, 0.0f, d, kInf}); }
 
+// d rounded to floats through memory the optimiser cannot see through: Debian's GCC 12.2 at -O2
+// with AVX2 or AVX-512 was seen to keep using the unrounded doubles of floats narrowed in the
+// same function (its SLP vectoriser), so a test's double reference would describe other
+// vertices than the kernel gets.
+Vec3 narrowed(const DVec3& d) {
+  volatile float x = float(d.x), y = float(d.y), z = float(d.z);
+  return Vec3(x, y, z);
+}
+
 TEST(RayTriangle, FrontFaceIsCounterClockwiseSeenFromTheRay) {
   // Normal (v1-v0)x(v2-v0) = -z: front seen from a ray travelling +z, for both signs of kz.
   const Vec3 v0(0, 0, 1), v1(0, 1, 1), v2(1, 0, 1);
@@ -103,17 +112,22 @@ TEST(RayTriangle, SliverWithAFarVertexIsHitWhereItIsFromAFarOrigin) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   int hits = 0, misses = 0;
   for (int i = 0; i < 20000; ++i) {
-    const Vec3 v0(float(unit(rng)), float(unit(rng)), float(unit(rng)));
-    const Vec3 v1(float(unit(rng)), float(unit(rng)), float(unit(rng)));
-    const float top = float(std::pow(10.0, 4.0 + 5.0 * unit(rng)));
-    const Vec3 v2(float(unit(rng)), float(unit(rng)), top);
+    const auto random_point = [&] {  // one draw per statement: a fixed order on every compiler
+      const double x = unit(rng), y = unit(rng);
+      return DVec3(x, y, unit(rng));
+    };
+    const Vec3 v0 = narrowed(random_point()), v1 = narrowed(random_point());
+    const double x2 = unit(rng), y2 = unit(rng);
+    const Vec3 v2 = narrowed(DVec3(x2, y2, std::pow(10.0, 4.0 + 5.0 * unit(rng))));
+    const float top = v2.z;
     // A point at weight w on v2 (height ~ w·top) and s across the two low vertices: inside
     // for s in [0, 1], up to ~0.2 of the width outside otherwise.
     const double w = 0.01 + 0.9 * unit(rng), s = -0.2 + 1.4 * unit(rng);
     const DVec3 target = (1.0 - w) * ((1.0 - s) * DVec3(v0) + s * DVec3(v1)) + w * DVec3(v2);
-    const DVec3 offset(4.0 * unit(rng) - 2.0, 4.0 * unit(rng) - 2.0, 6.0 * unit(rng) - 3.0);
-    const Vec3 org(target + offset);
-    const Vec3 dir(glm::normalize(target - DVec3(org)));
+    const double ox = 4.0 * unit(rng) - 2.0, oy = 4.0 * unit(rng) - 2.0;
+    const DVec3 offset(ox, oy, 6.0 * unit(rng) - 3.0);
+    const Vec3 org = narrowed(target + offset);
+    const Vec3 dir = narrowed(glm::normalize(target - DVec3(org)));
     const PreparedRay r = ray(org, dir);
     LD line[3];
     line[r.kx] = LD(r.sx), line[r.ky] = LD(r.sy), line[r.kz] = 1.0L;
