@@ -196,8 +196,14 @@ struct TriangleEdges {
                                 2.0f * gamma_bound(3) * max_z + gamma_bound(3) * std::fabs(t)) +
                         gamma_bound(1) * std::fabs(t);
   // An overflowed t (inf, or NaN) passes no proof either: the plane gives it in double.
-  if (!(delta_t <= kKernelTRelError * std::fabs(t) && std::fabs(t) < kInf))
+  if (!(delta_t <= kKernelTRelError * std::fabs(t) && std::fabs(t) < kInf)) {
+    // Unless the bound already puts the plane outside the interval: a secondary ray's own
+    // triangle, just behind its offset origin (t ≈ −1e-7), lands here for every ray that
+    // leaves a surface. delta_t is twice the bound, so the plane lies at least delta_t / 2
+    // beyond the interval's end, which the double plane's few ulps cannot cross.
+    if (std::fabs(t) < kInf && (t + delta_t < tmin || t - delta_t > tmax)) return false;
     t = float(detail::plane_t(v0, v1, v2, r));
+  }
   // t < inf: a plane beyond float range is no hit, even for a ray with tmax = inf.
   if (!(t >= tmin && t <= tmax && t < kInf)) return false;
   out = {t, v * inv_det, w * inv_det};
