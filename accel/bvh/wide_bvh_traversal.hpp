@@ -291,6 +291,18 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
             m &= ~(1u << i);
             stack[sp++] = {n.child[i], n.count[i], tnear[i]};
           }
+        } else if (!Any && mask != 0 && (mask & (mask - 1)) == 0) {
+          // Two hit children, the common case: the farther pushed, without a branch on which
+          // it is (incoherent rays mispredict that one half the time). The same order as the
+          // sort below: by the distances' bits, ties to the lower slot, `nearest`. Closest hit
+          // only: in the any-hit traversal GCC then kept the node pointer in a vector register
+          // and shadow rays lost 8% (5 alternated runs).
+          const int other = __builtin_ctz(mask);
+          const bool swap = std::bit_cast<uint32_t>(tnear[other] + 0.0f) <
+                            std::bit_cast<uint32_t>(tnear[nearest] + 0.0f);
+          const int far = swap ? nearest : other;
+          nearest = swap ? other : nearest;
+          stack[sp++] = {n.child[far], n.count[far], tnear[far]};
         } else if (mask != 0) {
           // Sort keys: the entry distance's bits (non-negative floats order as integers; +0.0f
           // turns a -0 from tmin = -0 into +0) above the slot, so ties go to the lower slot.
