@@ -141,7 +141,7 @@ class WideBvhStrategy final : public StrategyBase<WideBvhStrategy<W, L>> {
       LaneEdges edges;  // filled only when a triangle lane needs the scalar second half
       if (filtered) {
         const BlockEdges<V4> e(block, lr);
-        missed = e.certain_misses(block) & filtered;
+        missed = e.misses(block, r, filtered);
         if (tri & ~missed) edges.store(e);
         // A quad is a miss when both its lanes are; it is then its first lane.
         const uint32_t quads = block.quad_mask;

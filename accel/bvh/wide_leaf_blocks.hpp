@@ -11,9 +11,12 @@
 //  * mixed signs: the kernel's first test;
 //  * all negative on a front-only triangle, all positive on a back-only one: det = u + v + w
 //    then has their sign or overflows (a sum of same-signed nonzero floats is never 0 or NaN),
-//    and the kernel rejects a non-finite det or, after that, the invisible side.
-// None of this depends on the interval, so a rejected triangle is a miss whatever best.t is by
-// then, and it is counted as the kernel counts a miss (prim_triangle only). Every other lane —
+//    and the kernel rejects a non-finite det or, after that, the invisible side;
+//  * all of one sign, with the plane before tmin by the kernel's own t bound (t + delta_t <
+//    tmin, computed with the kernel's operations, detail::kernel_t), where lanes remain after
+//    the two tests above: the triangle a secondary ray leaves, just behind its origin.
+// None of this depends on best.t (tmin is the ray's own), so a rejected triangle is a miss
+// whatever best.t is by then, and it is counted as the kernel counts a miss (prim_triangle only). Every other lane —
 // a possible hit, an exact zero, a NaN — runs the kernel's second half on the pass's
 // (bit-identical) first half, which is the whole kernel's computation, in leaf order, with the
 // current best.t: the ties, the shrinking interval and the first occluder of the scalar leaf
@@ -370,7 +373,9 @@ struct ShearedEdges {
   // back-only ones, as lane masks), counting only the values that clear the triangle's sign
   // margin. The kernel keeps exactly those as they are (a triangle's margin bounds each of its
   // edges' margins, scene/ray_triangle.hpp), so it rejects these lanes too.
-  [[gnu::always_inline]] uint32_t certain_misses(uint32_t neg_hidden, uint32_t pos_hidden) const {
+  // `one_sign` gets the lanes whose three values clear the margin with one sign.
+  [[gnu::always_inline]] uint32_t certain_misses(uint32_t neg_hidden, uint32_t pos_hidden,
+                                                 uint32_t& one_sign) const {
     const V m = Ops::max_keep(Ops::max_keep(Ops::max_keep(Ops::abs(ax), Ops::abs(ay)),
                                             Ops::max_keep(Ops::abs(bx), Ops::abs(by))),
                               Ops::max_keep(Ops::abs(cx), Ops::abs(cy)));
@@ -381,8 +386,40 @@ struct ShearedEdges {
                    pw = Ops::lt_mask(margin, w);
     const uint32_t nu = Ops::lt_mask(u, neg_margin), nv = Ops::lt_mask(v, neg_margin),
                    nw = Ops::lt_mask(w, neg_margin);
+    one_sign = (pu & pv & pw) | (nu & nv & nw);
     return ((pu | pv | pw) & (nu | nv | nw)) | (nu & nv & nw & neg_hidden) |
            (pu & pv & pw & pos_hidden);
+  }
+
+  // Of the lanes `one_sign` (their edge functions kept as they are, so the kernel goes on to
+  // t), those whose plane the kernel's own t bound puts before tmin: t + delta_t < tmin with t
+  // and det finite, the kernel's values (detail::kernel_t, the same operations) for the rays'
+  // sz and tmin per lane. The kernel rejects them: where its bound holds, t < tmin; where it
+  // does not, the same test skips the double plane and rejects. This is a secondary ray's own
+  // triangle, just behind its offset origin, on every ray that leaves a surface.
+  [[gnu::always_inline]] uint32_t certainly_before(uint32_t one_sign, V sz, V tmin) const {
+    const V det = Ops::add(Ops::add(u, v), w);
+    const auto kt = detail::kernel_t<Ops>(ax, ay, bx, by, cx, cy, Ops::mul(sz, az),
+                                          Ops::mul(sz, bz), Ops::mul(sz, cz), u, v, w, det);
+    const V inf = Ops::splat(kInf);
+    const uint32_t finite = Ops::lt_mask(Ops::abs(det), inf) & Ops::lt_mask(Ops::abs(kt.t), inf);
+    return one_sign & finite & Ops::lt_mask(Ops::add(kt.t, kt.delta_t), tmin);
+  }
+
+  // certain_misses, and certainly_before where `wanted` lanes remain with their plane behind
+  // the origin (t's sign, that of (u·az + v·bz + w·cz)·det, checked first: ten operations,
+  // against certainly_before's forty, for the lanes on their way to a hit, as on eye rays).
+  [[gnu::always_inline]] uint32_t misses(uint32_t neg_hidden, uint32_t pos_hidden, V sz, V tmin,
+                                         uint32_t wanted) const {
+    uint32_t one_sign = 0;
+    const uint32_t m = certain_misses(neg_hidden, pos_hidden, one_sign);
+    const uint32_t open = wanted & one_sign & ~m;
+    if (!open) return m;
+    const V det = Ops::add(Ops::add(u, v), w);
+    const V num = Ops::add(Ops::add(Ops::mul(u, Ops::mul(sz, az)), Ops::mul(v, Ops::mul(sz, bz))),
+                           Ops::mul(w, Ops::mul(sz, cz)));
+    if (!(open & Ops::lt_mask(Ops::mul(num, det), Ops::splat(0.0f)))) return m;
+    return m | certainly_before(open, sz, tmin);
   }
 };
 
@@ -396,8 +433,11 @@ struct BlockEdges : ShearedEdges<V4> {
             },
             r.ox, r.oy, r.oz, r.sx, r.sy) {}
 
-  [[gnu::always_inline]] uint32_t certain_misses(const TriangleBlock& b) const {
-    return ShearedEdges<V4>::certain_misses(b.front_only, b.back_only) & 0xfu;
+  // The lanes of `wanted` the kernel rejects for ray r (ShearedEdges::misses).
+  [[gnu::always_inline]] uint32_t misses(const TriangleBlock& b, const PreparedRay& r,
+                                         uint32_t wanted) const {
+    return ShearedEdges<V4>::misses(b.front_only, b.back_only, V4::splat(r.sz),
+                                    V4::splat(r.tmin), wanted) & wanted;
   }
 };
 
@@ -449,10 +489,10 @@ inline bool leaf_occlusion_step(const PreparedRay& r, Stats& stats, Test&& test)
   return true;
 }
 
-// certain_misses for tests: the block's pass on its own.
+// The block's pass on its own, for tests: the lanes it rejects for ray r.
 template <class V4>
-uint32_t certain_misses(const TriangleBlock& b, const LeafRay<V4>& r) {
-  return BlockEdges<V4>(b, r).certain_misses(b);
+uint32_t certain_misses(const TriangleBlock& b, const PreparedRay& r) {
+  return BlockEdges<V4>(b, LeafRay<V4>(r)).misses(b, r, 0xfu);
 }
 
 }  // namespace cb

@@ -9,8 +9,9 @@
 // Exact for the same reasons as the block pass: lane r performs, for triangle j, the IEEE
 // single operations of intersect_triangle up to u, v, w for ray r (separate mul and sub, no
 // FMA), so its values are bit-identical to the kernel's, and it rejects exactly what the block
-// pass rejects (certain_misses: edge functions clearing the sign margin, of mixed signs or of
-// the invisible side's sign). The vertices are splatted in the ray's axis order (kx, ky, kz), so
+// pass rejects (ShearedEdges::misses: edge functions clearing the sign margin, of mixed signs
+// or of the invisible side's sign, or of one sign with the plane before the ray's tmin by the
+// kernel's t bound). The vertices are splatted in the ray's axis order (kx, ky, kz), so
 // the rays of one pass must share it: the leaf's rays are split by their axis permutation
 // (six of them), and each class with enough rays runs its own passes; the others, and leaves
 // that are not in blocks, go ray by ray.
@@ -65,19 +66,19 @@ struct PacketLeaves {
 
   // The packet's rays in structure-of-arrays form, in each ray's own axis order.
   struct Rays {
-    alignas(64) float ox[K], oy[K], oz[K], sx[K], sy[K];
+    alignas(64) float ox[K], oy[K], oz[K], sx[K], sy[K], sz[K], tmin[K];
     uint32_t class_rays[kPermutations] = {};  // the rays of each axis permutation
     int axes[kPermutations][3] = {};          // its kx, ky, kz
 
     void set(int i, const PreparedRay& r) {
       const float o[3] = {r.org.x, r.org.y, r.org.z};  // not glm's operator[]: a switch
       ox[i] = o[r.kx], oy[i] = o[r.ky], oz[i] = o[r.kz];
-      sx[i] = r.sx, sy[i] = r.sy;
+      sx[i] = r.sx, sy[i] = r.sy, sz[i] = r.sz, tmin[i] = r.tmin;
       const int c = r.kz * 2 + (r.kx == (r.kz + 1) % 3 ? 0 : 1);
       class_rays[c] |= 1u << i;
       axes[c][0] = r.kx, axes[c][1] = r.ky, axes[c][2] = r.kz;
     }
-    void clear(int i) { ox[i] = oy[i] = oz[i] = sx[i] = sy[i] = 0.0f; }
+    void clear(int i) { ox[i] = oy[i] = oz[i] = sx[i] = sy[i] = sz[i] = tmin[i] = 0.0f; }
   };
 
   // The first half of the kernel for block lane `lane` and the rays of lane group `o`.
@@ -90,12 +91,14 @@ struct PacketLeaves {
               L::load(q.ox + o), L::load(q.oy + o), L::load(q.oz + o), L::load(q.sx + o),
               L::load(q.sy + o)) {}
 
-    // The rays whose kernel rejects lane `lane` by its edge functions alone (the block pass's
-    // test, per ray instead of per triangle).
-    [[gnu::always_inline]] uint32_t certain_misses(const TriangleBlock& b, uint32_t lane) const {
+    // The rays of `group` whose kernel rejects lane `lane` (the block pass's test, per ray
+    // instead of per triangle).
+    [[gnu::always_inline]] uint32_t misses(const TriangleBlock& b, uint32_t lane, const Rays& q,
+                                           int o, uint32_t group) const {
       const uint32_t neg_hidden = (b.front_only >> lane & 1) ? ~0u : 0u;
       const uint32_t pos_hidden = (b.back_only >> lane & 1) ? ~0u : 0u;
-      return ShearedEdges<L>::certain_misses(neg_hidden, pos_hidden);
+      return ShearedEdges<L>::misses(neg_hidden, pos_hidden, L::load(q.sz + o),
+                                     L::load(q.tmin + o), group) & group;
     }
 
     void store(float (*f)[K], int o) const {
@@ -136,10 +139,9 @@ struct PacketLeaves {
             const uint32_t group = alive >> o & ((1u << W) - 1);
             if (group == 0) continue;
             const GroupEdges e(block, lane, q, k, o);
-            uint32_t miss = e.certain_misses(block, lane) & group;
+            uint32_t miss = e.misses(block, lane, q, o, group);
             // A quad is a miss when both its triangles are.
-            if (quad && miss)
-              miss &= GroupEdges(block, lane + 1, q, k, o).certain_misses(block, lane + 1);
+            if (quad && miss) miss &= GroupEdges(block, lane + 1, q, k, o).misses(block, lane + 1, q, o, miss);
             if (triangle && (group & ~miss)) e.store(edges, o);
             rejected |= miss << o;
           }

@@ -45,9 +45,6 @@ struct TriangleHit {
 
 namespace detail {
 
-inline float max_abs3(float a, float b, float c) {
-  return std::max(std::fabs(a), std::max(std::fabs(b), std::fabs(c)));
-}
 
 // t where the ray meets the triangle's plane, in double from the float vertices: its error is
 // a few double ulps of |v0 - org| whatever the triangle's shape.
@@ -77,13 +74,57 @@ template <class Ops>
                   Ops::splat(std::numeric_limits<float>::min()));
 }
 
-// Plain floats as an Ops for edge_sign_margin.
+// Plain floats as an Ops for edge_sign_margin and kernel_t. max_keep(x, acc) is std::max(x,
+// acc); the lanes' (x86 max) differs from it only on NaN and on ±0, and kernel_t takes maxima
+// of |values| only, which is not where a lane it decides can differ.
 struct FloatOps {
   using V = float;
   static float splat(float x) { return x; }
   static float add(float a, float b) { return a + b; }
+  static float sub(float a, float b) { return a - b; }
   static float mul(float a, float b) { return a * b; }
+  static float div(float a, float b) { return a / b; }
+  static float abs(float a) { return std::fabs(a); }
+  static float max_keep(float x, float acc) { return std::max(x, acc); }
 };
+
+// The kernel's t = (u·az + v·bz + w·cz) / det and the bound delta_t on its rounding (see
+// intersect_triangle), from the first half's values with az, bz, cz scaled by the ray's sz.
+// Written once over Ops (the operations and their order are the kernel's), so that a SIMD pass
+// computes the kernel's very values for its lanes (bvh/wide_leaf_blocks.hpp).
+template <class Ops>
+struct KernelT {
+  typename Ops::V t, inv_det, delta_t;
+};
+template <class Ops, class V = typename Ops::V>
+[[gnu::always_inline]] inline KernelT<Ops> kernel_t(V ax, V ay, V bx, V by, V cx, V cy, V az,
+                                                    V bz, V cz, V u, V v, V w, V det) {
+  const auto max_abs3 = [](V a, V b, V c) __attribute__((always_inline)) {
+    return Ops::max_keep(Ops::abs(a), Ops::max_keep(Ops::abs(b), Ops::abs(c)));
+  };
+  const auto k = [](float x) __attribute__((always_inline)) { return Ops::splat(x); };
+  KernelT<Ops> r;
+  r.inv_det = Ops::div(k(1.0f), det);
+  r.t = Ops::mul(Ops::add(Ops::add(Ops::mul(u, az), Ops::mul(v, bz)), Ops::mul(w, cz)), r.inv_det);
+  // The bound: the sheared coordinates' (delta_x, delta_y), the edge functions' (delta_e), and
+  // what they do to t (moved by Σ δe_i (z_i − t) / det), doubled for the rounding of the bound
+  // itself.
+  const V max_x = max_abs3(ax, bx, cx), max_y = max_abs3(ay, by, cy), max_z = max_abs3(az, bz, cz);
+  const V delta_x = Ops::mul(k(gamma_bound(5)), Ops::add(max_x, max_z)),
+          delta_y = Ops::mul(k(gamma_bound(5)), Ops::add(max_y, max_z));
+  const V delta_e = Ops::mul(k(2.0f), Ops::add(Ops::add(Ops::mul(Ops::mul(k(gamma_bound(2)), max_x), max_y),
+                                                         Ops::mul(delta_y, max_x)),
+                                                Ops::mul(delta_x, max_y)));
+  const V spread = Ops::add(Ops::add(Ops::abs(Ops::sub(az, r.t)), Ops::abs(Ops::sub(bz, r.t))),
+                            Ops::abs(Ops::sub(cz, r.t)));
+  const V abs_t = Ops::abs(r.t);
+  r.delta_t = Ops::add(
+      Ops::mul(k(2.0f), Ops::add(Ops::add(Ops::mul(Ops::mul(delta_e, spread), Ops::abs(r.inv_det)),
+                                          Ops::mul(k(2.0f * gamma_bound(3)), max_z)),
+                                 Ops::mul(k(gamma_bound(3)), abs_t))),
+      Ops::mul(k(gamma_bound(1)), abs_t));
+  return r;
+}
 
 // The vertices' sheared coordinates in double: the same ray (origin, float shear constants),
 // with the translation exact (for coordinates within a factor 2^29 of each other) and the shear's
@@ -180,21 +221,10 @@ struct TriangleEdges {
   // det > 0: the ray sees the front (counter-clockwise) side.
   if (side == Side::front && det < 0.0f) return false;
   if (side == Side::back && det > 0.0f) return false;
-  const float az = r.sz * e.az, bz = r.sz * e.bz, cz = r.sz * e.cz;
-  const float inv_det = 1.0f / det;
-  float t = (u * az + v * bz + w * cz) * inv_det;
-  // The bound on t's rounding: the sheared coordinates' (delta_x, delta_y), the edge functions'
-  // (delta_e), and what they do to t (moved by Σ δe_i (z_i − t) / det), doubled for the
-  // rounding of the bound itself.
-  const float max_x = detail::max_abs3(ax, bx, cx), max_y = detail::max_abs3(ay, by, cy);
-  const float max_z = detail::max_abs3(az, bz, cz);
-  const float delta_x = gamma_bound(5) * (max_x + max_z),
-              delta_y = gamma_bound(5) * (max_y + max_z);
-  const float delta_e = 2.0f * (gamma_bound(2) * max_x * max_y + delta_y * max_x + delta_x * max_y);
-  const float spread = std::fabs(az - t) + std::fabs(bz - t) + std::fabs(cz - t);
-  const float delta_t = 2.0f * (delta_e * spread * std::fabs(inv_det) +
-                                2.0f * gamma_bound(3) * max_z + gamma_bound(3) * std::fabs(t)) +
-                        gamma_bound(1) * std::fabs(t);
+  const detail::KernelT<detail::FloatOps> kt = detail::kernel_t<detail::FloatOps>(
+      ax, ay, bx, by, cx, cy, r.sz * e.az, r.sz * e.bz, r.sz * e.cz, u, v, w, det);
+  const float inv_det = kt.inv_det, delta_t = kt.delta_t;
+  float t = kt.t;
   // An overflowed t (inf, or NaN) passes no proof either: the plane gives it in double.
   if (!(delta_t <= kKernelTRelError * std::fabs(t) && std::fabs(t) < kInf)) {
     // Unless the bound already puts the plane outside the interval: a secondary ray's own

@@ -71,12 +71,11 @@ void check_ray_pass(uint32_t seed) {
       uint32_t miss = 0;
       for (int o = 0; o < K; o += W) {
         const typename P::GroupEdges e(b, lane, q, q.axes[perm], o);
-        miss |= e.certain_misses(b, lane) << o;
+        miss |= e.misses(b, lane, q, o, (1u << W) - 1) << o;
         e.store(edges, o);
       }
       for (int i = 0; i < K; ++i) {
-        const LeafRay<LeafLanes<W, L>> lr(rays[i]);
-        const bool want = certain_misses(b, lr) >> lane & 1;
+        const bool want = certain_misses<LeafLanes<W, L>>(b, rays[i]) >> lane & 1;
         ASSERT_EQ(bool(miss >> i & 1), want) << "iter " << iter << " lane " << lane << " ray " << i;
         (want ? rejected : kept) += 1;
         const LeafTriangle t = b.lane(lane);
@@ -89,10 +88,11 @@ void check_ray_pass(uint32_t seed) {
       }
     }
   }
-  // Both outcomes are common, so the comparison means something (kept: 300-700 of the 12,800
-  // or 25,600 pairs; most random pairs are certain misses, a degenerate lane always).
+  // Both outcomes are common, so the comparison means something (kept: 160-700 of the 12,800
+  // or 25,600 pairs; most random pairs are certain misses, a degenerate lane always, and so is
+  // a triangle whose plane is well behind the ray's origin).
   EXPECT_GT(rejected, 1000u);
-  EXPECT_GT(kept, 200u);
+  EXPECT_GT(kept, 100u);
 }
 
 TEST(WideBvhPacketLeaves, TheRayPassRejectsWhatEachRaysBlockPassRejectsOnEveryLaneSet) {

@@ -9,6 +9,7 @@
 #include "bvh/wide_leaf_blocks.hpp"
 #include "gen/generators.hpp"
 #include "parity.hpp"
+#include "render/spawn.hpp"
 #include "registry.hpp"
 #include "same_answers.hpp"
 #include "scene/primitive_set.hpp"
@@ -118,9 +119,9 @@ TEST(WideBvhSimdLeaves, CertainMissesAreMissesOfTheScalarKernelOnEveryLaneSet) {
     if (ray.dir == Vec3(0.0f)) ray.dir.z = 1.0f;
     if (rng() % 3 == 0) ray.org.x = 0.0f;  // in the plane of the flat triangles
     const PreparedRay r(ray);
-    const uint32_t scalar = certain_misses(b, LeafRay<ScalarLanes<4>>(r));
+    const uint32_t scalar = certain_misses<ScalarLanes<4>>(b, r);
 #if defined(__SSE4_1__)
-    ASSERT_EQ(certain_misses(b, LeafRay<SseLanes>(r)), scalar) << "iteration " << iter;
+    ASSERT_EQ(certain_misses<SseLanes>(b, r), scalar) << "iteration " << iter;
 #endif
     for (uint32_t lane = 0; lane < kLeafBlock; ++lane) {
       const LeafTriangle t = b.lane(lane);
@@ -140,6 +141,53 @@ TEST(WideBvhSimdLeaves, CertainMissesAreMissesOfTheScalarKernelOnEveryLaneSet) {
   EXPECT_GT(hits, 0u);
 }
 
+
+// A ray leaving a triangle's surface (its origin pushed off the plane past the hit point's
+// error bound, render/spawn.hpp) meets that triangle's plane just behind itself. The kernel
+// misses it there, and the block pass rejects it by the kernel's own t bound
+// (ShearedEdges::certainly_before) rather than leaving it to the scalar second half, on every
+// lane set alike. Small triangles a few units from the world origin, as in the SPD scenes.
+TEST(WideBvhSimdLeaves, TheBlockPassRejectsTheTriangleASecondaryRayLeaves) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f), u(-1.0f, 1.0f), place(-3.0f, 3.0f);
+  int tried = 0, rejected = 0;
+  for (int iter = 0; iter < 4000; ++iter) {
+    const Vec3 centre(place(rng), place(rng), place(rng));
+    TriangleBlock b{};
+    for (uint32_t lane = 0; lane < kLeafBlock; ++lane) {
+      Vec3 v[3];
+      for (Vec3& p : v) p = centre + 0.05f * Vec3(u(rng), u(rng), u(rng));
+      b.set_lane(lane, {v[0], v[1], v[2], Side(rng() % 3), true, false, false});
+    }
+    const uint32_t lane = rng() % kLeafBlock;
+    const LeafTriangle t = b.lane(lane);
+    const Vec3 n = glm::cross(t.v1 - t.v0, t.v2 - t.v0);
+    if (!(glm::length(n) > 1e-4f)) continue;  // a sliver: no surface to speak of
+    float a = unit(rng), c = unit(rng);
+    if (a + c > 1.0f) a = 1.0f - a, c = 1.0f - c;
+    const Vec3 p = t.v0 + a * (t.v1 - t.v0) + c * (t.v2 - t.v0);
+    Ray ray;
+    ray.dir = Vec3(u(rng), u(rng), u(rng));
+    if (!(std::fabs(glm::dot(ray.dir, glm::normalize(n))) > 0.05f * glm::length(ray.dir))) continue;
+    // The hit point's error bound as render/surface.cpp gives it for barycentric weights.
+    const float far = std::max(std::fabs(p.x), std::max(std::fabs(p.y), std::fabs(p.z)));
+    ray.org = offset_ray_origin(p, Vec3(gamma_bound(7) * far), glm::normalize(n), ray.dir);
+    const PreparedRay r(ray);
+    TriangleHit th;
+    ASSERT_FALSE(intersect_triangle(t.v0, t.v1, t.v2, t.side, r, 0.0f, kInf, th)) << "iteration " << iter;
+    const uint32_t scalar = certain_misses<ScalarLanes<4>>(b, r);
+#if defined(__SSE4_1__)
+    ASSERT_EQ(certain_misses<SseLanes>(b, r), scalar) << "iteration " << iter;
+#endif
+    ++tried;
+    rejected += scalar >> lane & 1;
+  }
+  ASSERT_GT(tried, 1000);
+  // Without certainly_before the pass rejects only those whose seen side is hidden (a third
+  // are front-only, a third back-only): all three edge functions agree on the triangle a ray
+  // leaves.
+  EXPECT_GT(rejected, tried * 95 / 100) << rejected << " of " << tried;
+}
 
 // Which leaves the blocks take: those whose pass can reject two or more items at once (two
 // triangles or quads, two spheres); one triangle, a lone quad, a lone sphere or cones stay
