@@ -16,10 +16,10 @@
 //    tmin, computed with the kernel's operations, detail::kernel_t), where lanes remain after
 //    the two tests above: the triangle a secondary ray leaves, just behind its origin.
 // None of this depends on best.t (tmin is the ray's own), so a rejected triangle is a miss
-// whatever best.t is by then, and it is counted as the kernel counts a miss (prim_triangle only). Every other lane —
-// a possible hit, an exact zero, a NaN — runs the kernel's second half on the pass's
-// (bit-identical) first half, which is the whole kernel's computation, in leaf order, with the
-// current best.t: the ties, the shrinking interval and the first occluder of the scalar leaf
+// whatever best.t is by then, and it is counted as the kernel counts a miss (prim_triangle only).
+// Every other lane — a possible hit, an exact zero, a NaN — runs the kernel's second half on the
+// pass's (bit-identical) first half, which is the whole kernel's computation, in leaf order, with
+// the current best.t: the ties, the shrinking interval and the first occluder of the scalar leaf
 // loop are unchanged, and so is every count. The same holds on every lane set (LeafLanes),
 // since each performs the same IEEE operations.
 //
@@ -436,8 +436,9 @@ struct BlockEdges : ShearedEdges<V4> {
   // The lanes of `wanted` the kernel rejects for ray r (ShearedEdges::misses).
   [[gnu::always_inline]] uint32_t misses(const TriangleBlock& b, const PreparedRay& r,
                                          uint32_t wanted) const {
-    return ShearedEdges<V4>::misses(b.front_only, b.back_only, V4::splat(r.sz),
-                                    V4::splat(r.tmin), wanted) & wanted;
+    return ShearedEdges<V4>::misses(b.front_only, b.back_only, V4::splat(r.sz), V4::splat(r.tmin),
+                                    wanted) &
+           wanted;
   }
 };
 

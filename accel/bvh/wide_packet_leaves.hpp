@@ -97,8 +97,9 @@ struct PacketLeaves {
                                            int o, uint32_t group) const {
       const uint32_t neg_hidden = (b.front_only >> lane & 1) ? ~0u : 0u;
       const uint32_t pos_hidden = (b.back_only >> lane & 1) ? ~0u : 0u;
-      return ShearedEdges<L>::misses(neg_hidden, pos_hidden, L::load(q.sz + o),
-                                     L::load(q.tmin + o), group) & group;
+      return ShearedEdges<L>::misses(neg_hidden, pos_hidden, L::load(q.sz + o), L::load(q.tmin + o),
+                                     group) &
+             group;
     }
 
     void store(float (*f)[K], int o) const {
@@ -141,7 +142,8 @@ struct PacketLeaves {
             const GroupEdges e(block, lane, q, k, o);
             uint32_t miss = e.misses(block, lane, q, o, group);
             // A quad is a miss when both its triangles are.
-            if (quad && miss) miss &= GroupEdges(block, lane + 1, q, k, o).misses(block, lane + 1, q, o, miss);
+            if (quad && miss)
+              miss &= GroupEdges(block, lane + 1, q, k, o).misses(block, lane + 1, q, o, miss);
             if (triangle && (group & ~miss)) e.store(edges, o);
             rejected |= miss << o;
           }

@@ -45,7 +45,6 @@ struct TriangleHit {
 
 namespace detail {
 
-
 // t where the ray meets the triangle's plane, in double from the float vertices: its error is
 // a few double ulps of |v0 - org| whatever the triangle's shape.
 inline double plane_t(const Vec3& v0, const Vec3& v1, const Vec3& v2, const PreparedRay& r) {
@@ -97,8 +96,8 @@ struct KernelT {
   typename Ops::V t, inv_det, delta_t;
 };
 template <class Ops, class V = typename Ops::V>
-[[gnu::always_inline]] inline KernelT<Ops> kernel_t(V ax, V ay, V bx, V by, V cx, V cy, V az,
-                                                    V bz, V cz, V u, V v, V w, V det) {
+[[gnu::always_inline]] inline KernelT<Ops> kernel_t(V ax, V ay, V bx, V by, V cx, V cy, V az, V bz,
+                                                    V cz, V u, V v, V w, V det) {
   const auto max_abs3 = [](V a, V b, V c) __attribute__((always_inline)) {
     return Ops::max_keep(Ops::abs(a), Ops::max_keep(Ops::abs(b), Ops::abs(c)));
   };
@@ -112,9 +111,10 @@ template <class Ops, class V = typename Ops::V>
   const V max_x = max_abs3(ax, bx, cx), max_y = max_abs3(ay, by, cy), max_z = max_abs3(az, bz, cz);
   const V delta_x = Ops::mul(k(gamma_bound(5)), Ops::add(max_x, max_z)),
           delta_y = Ops::mul(k(gamma_bound(5)), Ops::add(max_y, max_z));
-  const V delta_e = Ops::mul(k(2.0f), Ops::add(Ops::add(Ops::mul(Ops::mul(k(gamma_bound(2)), max_x), max_y),
-                                                         Ops::mul(delta_y, max_x)),
-                                                Ops::mul(delta_x, max_y)));
+  const V delta_e =
+      Ops::mul(k(2.0f), Ops::add(Ops::add(Ops::mul(Ops::mul(k(gamma_bound(2)), max_x), max_y),
+                                          Ops::mul(delta_y, max_x)),
+                                 Ops::mul(delta_x, max_y)));
   const V spread = Ops::add(Ops::add(Ops::abs(Ops::sub(az, r.t)), Ops::abs(Ops::sub(bz, r.t))),
                             Ops::abs(Ops::sub(cz, r.t)));
   const V abs_t = Ops::abs(r.t);

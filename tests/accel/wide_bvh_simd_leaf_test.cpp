@@ -9,8 +9,8 @@
 #include "bvh/wide_leaf_blocks.hpp"
 #include "gen/generators.hpp"
 #include "parity.hpp"
-#include "render/spawn.hpp"
 #include "registry.hpp"
+#include "render/spawn.hpp"
 #include "same_answers.hpp"
 #include "scene/primitive_set.hpp"
 #include "scene/ray_triangle.hpp"
@@ -141,7 +141,6 @@ TEST(WideBvhSimdLeaves, CertainMissesAreMissesOfTheScalarKernelOnEveryLaneSet) {
   EXPECT_GT(hits, 0u);
 }
 
-
 // A ray leaving a triangle's surface (its origin pushed off the plane past the hit point's
 // error bound, render/spawn.hpp) meets that triangle's plane just behind itself. The kernel
 // misses it there, and the block pass rejects it by the kernel's own t bound
@@ -174,7 +173,8 @@ TEST(WideBvhSimdLeaves, TheBlockPassRejectsTheTriangleASecondaryRayLeaves) {
     ray.org = offset_ray_origin(p, Vec3(gamma_bound(7) * far), glm::normalize(n), ray.dir);
     const PreparedRay r(ray);
     TriangleHit th;
-    ASSERT_FALSE(intersect_triangle(t.v0, t.v1, t.v2, t.side, r, 0.0f, kInf, th)) << "iteration " << iter;
+    ASSERT_FALSE(intersect_triangle(t.v0, t.v1, t.v2, t.side, r, 0.0f, kInf, th))
+        << "iteration " << iter;
     const uint32_t scalar = certain_misses<ScalarLanes<4>>(b, r);
 #if defined(__SSE4_1__)
     ASSERT_EQ(certain_misses<SseLanes>(b, r), scalar) << "iteration " << iter;
