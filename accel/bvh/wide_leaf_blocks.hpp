@@ -391,24 +391,15 @@ struct ShearedEdges {
            (pu & pv & pw & pos_hidden);
   }
 
-  // Of the lanes `one_sign` (their edge functions kept as they are, so the kernel goes on to
-  // t), those whose plane the kernel's own t bound puts before tmin: t + delta_t < tmin with t
-  // and det finite, the kernel's values (detail::kernel_t, the same operations) for the rays'
-  // sz and tmin per lane. The kernel rejects them: where its bound holds, t < tmin; where it
-  // does not, the same test skips the double plane and rejects. This is a secondary ray's own
-  // triangle, just behind its offset origin, on every ray that leaves a surface.
-  [[gnu::always_inline]] uint32_t certainly_before(uint32_t one_sign, V sz, V tmin) const {
-    const V det = Ops::add(Ops::add(u, v), w);
-    const auto kt = detail::kernel_t<Ops>(ax, ay, bx, by, cx, cy, Ops::mul(sz, az),
-                                          Ops::mul(sz, bz), Ops::mul(sz, cz), u, v, w, det);
-    const V inf = Ops::splat(kInf);
-    const uint32_t finite = Ops::lt_mask(Ops::abs(det), inf) & Ops::lt_mask(Ops::abs(kt.t), inf);
-    return one_sign & finite & Ops::lt_mask(Ops::add(kt.t, kt.delta_t), tmin);
-  }
-
-  // certain_misses, and certainly_before where `wanted` lanes remain with their plane behind
-  // the origin (t's sign, that of (u·az + v·bz + w·cz)·det, checked first: ten operations,
-  // against certainly_before's forty, for the lanes on their way to a hit, as on eye rays).
+  // certain_misses, and then, of the `wanted` lanes whose three edge functions clear the
+  // margin with one sign (the kernel keeps them as they are and goes on to t), those whose
+  // plane the kernel's own t bound puts before tmin: t + delta_t < tmin with t and det finite,
+  // the kernel's values (detail::kernel_t, the same operations) for the rays' sz and tmin per
+  // lane. The kernel rejects them: where its bound holds, t < tmin; where it does not, the
+  // same test skips the double plane and rejects. This is a secondary ray's own triangle, just
+  // behind its offset origin, on every ray that leaves a surface. t's sign, that of
+  // (u·az + v·bz + w·cz)·det, is checked first: ten operations, against the bound's forty, for
+  // the lanes on their way to a hit, as on eye rays.
   [[gnu::always_inline]] uint32_t misses(uint32_t neg_hidden, uint32_t pos_hidden, V sz, V tmin,
                                          uint32_t wanted) const {
     uint32_t one_sign = 0;
@@ -416,10 +407,13 @@ struct ShearedEdges {
     const uint32_t open = wanted & one_sign & ~m;
     if (!open) return m;
     const V det = Ops::add(Ops::add(u, v), w);
-    const V num = Ops::add(Ops::add(Ops::mul(u, Ops::mul(sz, az)), Ops::mul(v, Ops::mul(sz, bz))),
-                           Ops::mul(w, Ops::mul(sz, cz)));
+    const V saz = Ops::mul(sz, az), sbz = Ops::mul(sz, bz), scz = Ops::mul(sz, cz);
+    const V num = Ops::add(Ops::add(Ops::mul(u, saz), Ops::mul(v, sbz)), Ops::mul(w, scz));
     if (!(open & Ops::lt_mask(Ops::mul(num, det), Ops::splat(0.0f)))) return m;
-    return m | certainly_before(open, sz, tmin);
+    const auto kt = detail::kernel_t<Ops>(ax, ay, bx, by, cx, cy, saz, sbz, scz, u, v, w, det);
+    const V inf = Ops::splat(kInf);
+    const uint32_t finite = Ops::lt_mask(Ops::abs(det), inf) & Ops::lt_mask(Ops::abs(kt.t), inf);
+    return m | (open & finite & Ops::lt_mask(Ops::add(kt.t, kt.delta_t), tmin));
   }
 };
 

@@ -144,7 +144,7 @@ TEST(WideBvhSimdLeaves, CertainMissesAreMissesOfTheScalarKernelOnEveryLaneSet) {
 // A ray leaving a triangle's surface (its origin pushed off the plane past the hit point's
 // error bound, render/spawn.hpp) meets that triangle's plane just behind itself. The kernel
 // misses it there, and the block pass rejects it by the kernel's own t bound
-// (ShearedEdges::certainly_before) rather than leaving it to the scalar second half, on every
+// (ShearedEdges::misses) rather than leaving it to the scalar second half, on every
 // lane set alike. Small triangles a few units from the world origin, as in the SPD scenes.
 TEST(WideBvhSimdLeaves, TheBlockPassRejectsTheTriangleASecondaryRayLeaves) {
   std::mt19937 rng(11);
@@ -183,7 +183,7 @@ TEST(WideBvhSimdLeaves, TheBlockPassRejectsTheTriangleASecondaryRayLeaves) {
     rejected += scalar >> lane & 1;
   }
   ASSERT_GT(tried, 1000);
-  // Without certainly_before the pass rejects only those whose seen side is hidden (a third
+  // Without that test the pass rejects only those whose seen side is hidden (a third
   // are front-only, a third back-only): all three edge functions agree on the triangle a ray
   // leaves.
   EXPECT_GT(rejected, tried * 95 / 100) << rejected << " of " << tried;
