@@ -231,16 +231,19 @@ StrategyEntry bvh_entry() {
   params.push_back({"packet", 1,
                     "width 4/8, batch queries (the harness; single-ray queries such as the "
                     "renderer's stay ray by ray): rays traversed together as one packet of that "
-                    "many consecutive rays, SIMD over the rays per child box, leaves ray by ray "
-                    "(1: no packets). Same answers; counts: node once per packet visit, bound_box "
-                    "per child box and active ray, leaf and primitive tests per ray",
+                    "many consecutive rays, SIMD over the rays per child box, leaves ray by ray, "
+                    "a subtree entered by few of them (1; 4 for any-hit queries; 3 where the "
+                    "rays' direction signs differ) by each ray alone (1: no packets). Same "
+                    "answers; counts: node once per packet visit, bound_box per child box and "
+                    "active ray, leaf and primitive tests per ray",
                     {1, 8, 16}});
   params.push_back({"packet_leaves", "rays",
                     "width 4/8 with packets and leaf_triangles=simd: a packet's leaves in blocks "
                     "tested ray by ray, each ray's pass over 4 triangles (rays), or triangle by "
                     "triangle, each pass over the entering rays that share an axis permutation, "
-                    "8 at a time (simd; classes of fewer than 3 rays ray by ray). Same answers "
-                    "and counts",
+                    "8 at a time (simd; classes of fewer than 3 rays ray by ray, and closest-hit "
+                    "packets whose rays' direction signs differ, such as diffuse rays', ray by "
+                    "ray). Same answers and counts",
                     {"rays", "simd"}});
   return {"bvh", "bounding-volume hierarchy of axis-aligned boxes (binary, or 4/8-wide)",
           params, make_box_bvh};

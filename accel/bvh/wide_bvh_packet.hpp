@@ -12,12 +12,14 @@
 // the entry, as the single-ray traversal skips such an entry. Leaves run the single-ray leaf
 // kernels ray by ray, so hits and primitive counts come from the same code (or, with
 // packet_leaves=simd, leaves in blocks run triangle by triangle over the entering rays:
-// bvh/wide_packet_leaves.hpp, the same kernels and counts per ray); an occluded ray
-// leaves the packet, which ends when all its rays are done. A child entered by one ray only
-// (any-hit queries: up to four) is left to the single-ray traversal of the subtree, ray by ray
-// (no packet bookkeeping for a packet of one). When all rays of a packet share their direction
-// signs (neighbouring eye rays mostly do), the near and far planes are the same for every lane and
-// the per-lane selection is skipped; the lanes' operations are the same either way.
+// bvh/wide_packet_leaves.hpp, the same kernels and counts per ray; closest-hit packets whose
+// rays do not share their direction signs keep to ray by ray); an occluded ray leaves the
+// packet, which ends when all its rays are done. A child entered by one ray only (any-hit
+// queries: up to four; closest-hit packets whose signs differ, such as diffuse rays': up to
+// three) is left to the single-ray traversal of the subtree, ray by ray (no packet bookkeeping
+// for a packet of one). When all rays of a packet share their direction signs (neighbouring
+// eye rays mostly do), the near and far planes are the same for every lane and the per-lane
+// selection is skipped; the lanes' operations are the same either way.
 //
 // Counting (DESIGN.md rule 1: the same code, instantiated with CountStats): `node` once per
 // packet visit of a node (its boxes are loaded once), `bound_box` once per child box and ray of
@@ -139,11 +141,6 @@ struct WidePacket {
   static uint32_t run(const Tree& tree, std::span<const Ray> rays, Hit* hits, uint32_t active,
                       Stats& stats) {
     using LR = typename Tree::LeafRayType;
-    // A child entered by this many rays or fewer is left to their single-ray traversals.
-    // Measured (shadow rays, SPD scenes, packets of 16 against Embree): 1 ray 0.97x, 2 0.98x,
-    // 4 0.99-1.00x, 8 0.96x; for closest-hit rays 1 is best (eye rays: 1 ray 1.35x, fewer
-    // than 3 1.33x, fewer than 5 1.28x).
-    constexpr int lone_rays = Any ? 4 : 1;
     const int m = int(rays.size());
     LateArray<PreparedRay, K> pr;
     LateArray<LR, K> lr;
@@ -151,7 +148,6 @@ struct WidePacket {
     Hit any_hits[Any ? K : 1];
     Hit* best = Any ? any_hits : hits;
     using Leaves = PacketLeaves<W, L, K>;
-    const bool simd_leaves = tree.packet_simd_leaves_ && tree.block_slots_ > 0;
     // Filled on the first leaf that uses it (not at all in scenes of spheres and cones, whose
     // cheap packets measured the fill).
     typename Leaves::Rays q;
@@ -183,6 +179,29 @@ struct WidePacket {
       }
       return done;
     }
+
+    // Direction signs shared by all rays (the usual case for a packet of neighbours): the
+    // near and far planes are then the same for all lanes, without the per-lane selection.
+    int common_sign[3];
+    bool uniform = true;
+    for (int a = 0; a < 3; ++a) {
+      common_sign[a] = pr[std::countr_zero(active)].sign[a];
+      for (uint32_t r = active; r; r &= r - 1)
+        uniform &= pr[std::countr_zero(r)].sign[a] == common_sign[a];
+    }
+    // A child entered by this many rays or fewer is left to their single-ray traversals.
+    // Measured (shadow rays, SPD scenes, packets of 16 against Embree): 1 ray 0.97x, 2 0.98x,
+    // 4 0.99-1.00x, 8 0.96x; for closest-hit rays 1 is best where the rays share their
+    // direction signs (eye rays: 1 ray 1.35x, fewer than 3 1.33x, fewer than 5 1.28x). Packets
+    // whose signs differ are the scattered ones (diffuse rays: nearly every packet), which fall
+    // apart a few levels down: there 3 (8 scenes, diffuse, packets of 16 with simd leaves, over
+    // Embree: 1 ray 1.028x, 2 1.056x, 3 1.076x, 5 1.075x, 7 1.086x, every ray 1.020x; eye rays
+    // unmoved), and their leaves ray by ray (below).
+    const int lone_rays = Any ? 4 : uniform ? 1 : 3;
+    // Leaves SIMD over the rays (packet_leaves=simd) only for packets whose rays share their
+    // signs, or any-hit ones: a scattered packet's rays spread over the axis-permutation classes
+    // a pass needs (diffuse, threshold 3: SIMD 1.076x, ray by ray 1.101x; 5: 1.075x, 1.095x).
+    const bool simd_leaves = tree.packet_simd_leaves_ && tree.block_slots_ > 0 && (Any || uniform);
 
     // Ray i's answer from a leaf or a lone ray's subtree; true when all rays are done.
     auto record = [&](int i, bool occluded, bool found) {
@@ -250,16 +269,6 @@ struct WidePacket {
       }
       return false;
     };
-
-    // Direction signs shared by all rays (the usual case for a packet of neighbours): the
-    // near and far planes are then the same for all lanes, without the per-lane selection.
-    int common_sign[3];
-    bool uniform = true;
-    for (int a = 0; a < 3; ++a) {
-      common_sign[a] = pr[std::countr_zero(active)].sign[a];
-      for (uint32_t r = active; r; r &= r - 1)
-        uniform &= pr[std::countr_zero(r)].sign[a] == common_sign[a];
-    }
 
     Entry stack[Tree::kStackSize];
     int sp = 0;
