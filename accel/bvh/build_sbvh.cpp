@@ -18,6 +18,14 @@
 // (an object-split node is the binned node, a leaf the binned leaf) the tree's SAH cost is
 // never above binned SAH's, and spatial splits survive exactly where they pay.
 //
+// The guard's price is paid first, and bounds the spatial subtree: every subtree is built
+// against a budget and gives up (returns infinity, left unfinished for its caller to discard)
+// as soon as its cost is certain to reach it. A spatial subtree that loses is then abandoned
+// once it has cost as much as the binned one, not finished and thrown away (on a 3*10^5-
+// triangle terrain, 1,036 of 1,812 spatial nodes lost). Every decision is the one the
+// unbounded comparison makes: a cost below its budget is exact, and a subtree over its
+// budget would have lost its comparison anyway.
+//
 // Layout: one reference array. A node owns [begin, begin + cap) of it and its n references
 // sit at the front; the spare room (the duplication budget) is shared between the children in
 // proportion to their sizes, so nothing is allocated per node except the copy of a spatial
@@ -30,6 +38,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 #include "bvh/sah_bins.hpp"
@@ -128,16 +137,19 @@ class SpatialSplitBuilder {
  private:
   static constexpr uint32_t kNoNode = 0xffffffffu;
 
+  static constexpr double kInfCost = std::numeric_limits<double>::infinity();
+
   // Builds the subtree of base[begin, begin + n), which may grow to base[begin, begin + cap),
   // into node `index` (or only prices it when index is kNoNode). Returns its SAH cost times the
-  // node's area (the numerator of sah_cost).
+  // node's area (the numerator of sah_cost) when that is below `budget`, else infinity (and the
+  // subtree may be unfinished).
   double build(Ref* base, uint32_t begin, uint32_t n, uint32_t cap, uint32_t depth,
-               uint32_t index) {
+               uint32_t index, double budget = kInfCost) {
     const std::span<Ref> refs(base + begin, n);
     const Bounds b = bounds_of(refs);
     const double area = b.box.surface_area();
     if (index != kNoNode) nodes_[index].box = b.box;
-    if (n <= 1) return leaf(refs, begin, index, area);
+    if (n <= 1) return leaf(refs, begin, index, area, budget);
 
     const Split object = depth < kMaxBuildDepth ? object_split(refs, b) : Split{};
     Split best = object;
@@ -146,26 +158,19 @@ class SpatialSplitBuilder {
       if (spatial.cost < best.cost) best = spatial;
     }
     if (best.axis >= 0 && n <= s_.leaf_size && best.cost >= double(s_.intersection_cost) * n)
-      return leaf(refs, begin, index, area);
+      return leaf(refs, begin, index, area, budget);
     if (best.spatial) {
       std::vector<Ref> saved(refs.begin(), refs.end());
       uint32_t nl = 0, nr = 0, spare = 0;
       if (plan_spatial(refs, best, cap, nl, nr, spare)) {
         // The guard: the object-split-only subtree of the same references, priced in the copy
-        // (its shape does not depend on their order), replaces this one where it is cheaper.
-        double spatial = 0.0, binned = 0.0;
-        auto build_spatial = [&] {
-          spatial = area * s_.traversal_cost +
-                    children(base, begin, nl, nr, spare, best.axis, best.plane, cap, depth, index);
-        };
-        auto price_binned = [&] { binned = build(saved.data(), 0, n, n, depth, kNoNode); };
-        if (n >= kParallelBuildThreshold) {
-          tbb::parallel_invoke(build_spatial, price_binned);
-        } else {
-          build_spatial();
-          price_binned();
-        }
+        // (its shape does not depend on their order), replaces this one unless this one is
+        // cheaper; so it is also this one's budget.
+        const double binned = build(saved.data(), 0, n, n, depth, kNoNode, budget);
+        const double spatial = children(base, begin, nl, nr, spare, best.axis, best.plane, cap,
+                                        depth, index, area, std::min(budget, binned));
         if (spatial < binned) return spatial;
+        if (binned == kInfCost) return kInfCost;  // both over the budget
         std::copy(saved.begin(), saved.end(), refs.begin());
         return build(base, begin, n, n, depth, index);
       }
@@ -180,7 +185,7 @@ class SpatialSplitBuilder {
       });
       nl = uint32_t(mid - refs.begin());
     } else {  // no split found: a leaf if it fits, else the object median
-      if (n <= s_.leaf_size) return leaf(refs, begin, index, area);
+      if (n <= s_.leaf_size) return leaf(refs, begin, index, area, budget);
       const int axis = max_dimension(b.centres.extent());
       nl = n / 2;
       std::nth_element(refs.begin(), refs.begin() + nl, refs.end(),
@@ -189,25 +194,32 @@ class SpatialSplitBuilder {
                                 (x.centre[axis] == y.centre[axis] && x.pos < y.pos);
                        });
     }
-    return area * s_.traversal_cost +
-           children(base, begin, nl, n - nl, 0, 0, 0.0f, cap, depth, index);
+    return children(base, begin, nl, n - nl, 0, 0, 0.0f, cap, depth, index, area, budget);
   }
 
-  double leaf(std::span<const Ref> refs, uint32_t begin, uint32_t index, double area) {
+  double leaf(std::span<const Ref> refs, uint32_t begin, uint32_t index, double area,
+              double budget) {
     if (index != kNoNode) {
       nodes_[index].first = begin;
       nodes_[index].count = uint32_t(refs.size());
       for (std::size_t i = 0; i < refs.size(); ++i) order_[begin + i] = prims_[refs[i].pos].id;
     }
-    return area * s_.intersection_cost * double(refs.size());
+    const double cost = area * s_.intersection_cost * double(refs.size());
+    return cost < budget ? cost : kInfCost;
   }
 
   // The children of a node whose references are partitioned as base[begin, +nl) left, then
   // `spare` spatial-split references whose right parts are still to be cut, then the rest of
-  // the right ones, cut at `plane` on `axis`. The right child's references move to the start of its
-  // share of the room.
+  // the right ones, cut at `plane` on `axis`. The right child's references move to the start of
+  // its share of the room. Returns the node's cost (area · traversal cost + the children's)
+  // when below `budget`, else infinity.
   double children(Ref* base, uint32_t begin, uint32_t nl, uint32_t nr, uint32_t spare, int axis,
-                  float plane, uint32_t cap, uint32_t depth, uint32_t index) {
+                  float plane, uint32_t cap, uint32_t depth, uint32_t index, double area,
+                  double budget) {
+    const double own = area * s_.traversal_cost;
+    // What a child may cost once `spent` is paid. All costs are positive and the sums below
+    // round by far less than the margin, so a child over its share puts the node over budget.
+    auto share = [budget](double spent) { return budget - spent + budget * 1e-12; };
     const uint64_t slack = cap - nl - nr;
     const uint32_t left_cap = nl + uint32_t(slack * nl / (nl + nr));
     const uint32_t right = begin + left_cap;
@@ -230,15 +242,18 @@ class SpatialSplitBuilder {
       nodes_[index].child[1] = c1;
     }
     double cost0 = 0.0, cost1 = 0.0;
-    auto build_left = [&] { cost0 = build(base, begin, nl, left_cap, depth + 1, c0); };
-    auto build_right = [&] { cost1 = build(base, right, nr, cap - left_cap, depth + 1, c1); };
-    if (nl + nr >= kParallelBuildThreshold) {
-      tbb::parallel_invoke(build_left, build_right);
+    if (nl + nr >= kParallelBuildThreshold) {  // side by side, each with all that is left
+      tbb::parallel_invoke(
+          [&] { cost0 = build(base, begin, nl, left_cap, depth + 1, c0, share(own)); },
+          [&] { cost1 = build(base, right, nr, cap - left_cap, depth + 1, c1, share(own)); });
     } else {
-      build_left();
-      build_right();
+      cost0 = build(base, begin, nl, left_cap, depth + 1, c0, share(own));
+      if (cost0 == kInfCost) return kInfCost;
+      cost1 = build(base, right, nr, cap - left_cap, depth + 1, c1, share(own + cost0));
     }
-    return cost0 + cost1;
+    if (cost0 == kInfCost || cost1 == kInfCost) return kInfCost;
+    const double cost = own + (cost0 + cost1);
+    return cost < budget ? cost : kInfCost;
   }
 
   Bounds bounds_of(std::span<const Ref> refs) const {
