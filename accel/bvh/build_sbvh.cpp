@@ -2,10 +2,13 @@
 // object split competes with the best binned spatial split, which cuts primitives at a plane
 // and refers to each side from its own child with the clipped box of that side. The spatial
 // split is only tried where the object split's children overlap by more than `split_alpha`
-// times the root's surface area, and references grow to at most `max_duplication` times the
-// primitive count. Straddling references may be "unsplit" (put whole into one child) when that
-// is cheaper (section 4.3). Leaves may refer to one primitive more than once across leaves;
-// traversal stays exact since every reference tests the whole primitive.
+// times the root's surface area and by at least `split_overlap` times the node's own, and
+// references grow to at most `max_duplication` times the primitive count. Only triangles and
+// polygons are cut unless `cut_spheres_cones`; spheres and cones stay whole on the side of
+// their centres, and a node without a triangle or polygon takes its object split. Straddling
+// references may be "unsplit" (put whole into one child) when that is cheaper (section 4.3).
+// Leaves may refer to one primitive more than once across leaves; traversal stays exact since
+// every reference tests the whole primitive.
 //
 // Quality guard. The SAH estimate of a split prices its children as leaves, which is myopic
 // against large straddlers: an object split that leaves a big polygon or sphere whole in one
@@ -111,7 +114,10 @@ class SpatialSplitBuilder {
  public:
   SpatialSplitBuilder(const PrimitiveSet& set, const std::vector<BuildItem>& items,
                       std::vector<BuildPrim> prims, const BuildSettings& s)
-      : set_(set), items_(items), prims_(std::move(prims)), s_(s), nb_(s.bins) {}
+      : set_(set), items_(items), prims_(std::move(prims)), s_(s), nb_(s.bins) {
+    clipped_.resize(prims_.size());
+    for (std::size_t i = 0; i < prims_.size(); ++i) clipped_[i] = clipped(prims_[i].id);
+  }
 
   BuildTree run() {
     const uint32_t n = uint32_t(prims_.size());
@@ -137,6 +143,17 @@ class SpatialSplitBuilder {
  private:
   static constexpr uint32_t kNoNode = 0xffffffffu;
 
+  // Whether spatial splits cut build item `item` (sbvh_chop.hpp): triangles and polygons always,
+  // by clipping; spheres and cones, whose parts are only their boxes cut by the planes, only
+  // with cut_spheres_cones. Measured (results/build_time): cutting them by their boxes bought
+  // no tracing speed on balls-s4, rings-s7 and tree-6 and made their builds 6-8x slower.
+  bool clipped(uint32_t item) const {
+    if (s_.cut_spheres_cones) return true;
+    if (!items_.empty() && items_[item].part != BuildItem::kWhole) return true;
+    const PrimType t = set_.type(items_.empty() ? item : items_[item].prim);
+    return t == PrimType::triangle || t == PrimType::polygon;
+  }
+
   static constexpr double kInfCost = std::numeric_limits<double>::infinity();
 
   // Builds the subtree of base[begin, begin + n), which may grow to base[begin, begin + cap),
@@ -153,7 +170,9 @@ class SpatialSplitBuilder {
 
     const Split object = depth < kMaxBuildDepth ? object_split(refs, b) : Split{};
     Split best = object;
-    if (object.axis >= 0 && cap > n && overlap_area(object.left, object.right) > min_overlap_) {
+    const float overlap = object.axis >= 0 ? overlap_area(object.left, object.right) : 0.0f;
+    if (object.axis >= 0 && cap > n && overlap > min_overlap_ &&
+        overlap >= s_.split_overlap * float(area)) {
       const Split spatial = spatial_split(refs, b.box);
       if (spatial.cost < best.cost) best = spatial;
     }
@@ -359,6 +378,10 @@ class SpatialSplitBuilder {
     const uint32_t nb = nb_, n = uint32_t(refs.size());
     const double inv_area = 1.0 / std::max(box.surface_area(), 1e-30f);
     Split best;
+    // Nothing to cut: the object split is the split (and no guard is paid for a lookalike).
+    if (std::none_of(refs.begin(), refs.end(),
+                     [&](const Ref& r) { return clipped_[r.pos & kPosMask]; }))
+      return best;
     for (int axis = 0; axis < 3; ++axis) {
       const float ext = box.hi[axis] - box.lo[axis];
       if (!(ext > 0.0f)) continue;
@@ -368,6 +391,13 @@ class SpatialSplitBuilder {
           [&](std::span<const Ref> part, SpatialBins<Cap>& acc) {
             std::array<Box3, Cap> piece;
             for (const Ref& r : part) {
+              if (!clipped_[r.pos & kPosMask]) {  // whole, in its centre's slab (plan_spatial)
+                const uint32_t k = slabs.slab(r.centre[axis]);
+                acc.enter[k]++;
+                acc.exit[k]++;
+                acc.box[k].extend(r.box);
+                continue;
+              }
               const uint32_t first = slabs.slab(r.box.lo[axis]), last = slabs.slab(r.box.hi[axis]);
               acc.enter[first]++;
               acc.exit[last]++;
@@ -442,6 +472,10 @@ class SpatialSplitBuilder {
     uint32_t cuts = 0;
     for (auto it = first_straddler; it != first_right; ++it) {
       Ref& r = *it;
+      if (!clipped_[r.pos]) {  // on its centre's side, where spatial_split counted it whole
+        r.pos |= r.centre[axis] < plane ? kToLeft : kToRight;
+        continue;
+      }
       const double split_cost = double(lb.surface_area()) * cl + double(rb.surface_area()) * cr;
       const Box3 l_whole = merge(lb, r.box), r_whole = merge(rb, r.box);
       const double to_left =
@@ -484,6 +518,7 @@ class SpatialSplitBuilder {
   const BuildSettings& s_;
   const uint32_t nb_;
   float min_overlap_ = 0.0f;
+  std::vector<uint8_t> clipped_;  // clipped(prims_[i].id), by builder input position
   std::vector<Ref> refs_;
   std::vector<uint32_t> order_;  // primitive ids by reference slot; leaves index into it
   tbb::concurrent_vector<BuildNode> nodes_;

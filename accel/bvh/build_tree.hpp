@@ -45,7 +45,9 @@ struct BuildSettings {
   std::string insertion_order = "file";  // goldsmith-salmon: file | shuffled
   uint64_t seed = 1;                     // goldsmith-salmon shuffled order
   float split_alpha = 1e-5f;       // sbvh: try spatial splits above this overlap / root area
+  float split_overlap = 0.1f;      // sbvh: ... and above this overlap / the node's own area
   float max_duplication = 2.0f;    // sbvh: at most this many references per primitive in all
+  bool cut_spheres_cones = false;  // sbvh: spatial splits cut spheres and cones by their boxes
   // Polygons of more triangles than this are built as their triangles (0: all; UINT32_MAX:
   // none).
   uint32_t split_polygons_over = UINT32_MAX;

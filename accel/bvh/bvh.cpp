@@ -23,9 +23,17 @@ std::vector<ParamSpec> builder_params() {
       {"split_alpha", 1e-5,
        "sbvh: spatial splits are tried where the object split's children overlap by more than "
        "this fraction of the root's surface area (0: everywhere). Triangles and polygons are "
-       "clipped exactly, spheres and cones by their boxes; a primitive may sit in several "
-       "leaves, and the counts include those repeated tests"},
+       "clipped exactly, spheres and cones by their boxes (cut_spheres_cones); a primitive may "
+       "sit in several leaves, and the counts include those repeated tests"},
+      {"split_overlap", 0.1,
+       "sbvh: spatial splits are tried only where the object split's children also overlap by "
+       "at least this fraction of the node's own surface area (0..1; 0: no such condition; "
+       "0.1 as Embree's spatial-split builder)"},
       {"max_duplication", 2.0, "sbvh: cap on references per primitive over the tree (1..8)"},
+      {"cut_spheres_cones", false,
+       "sbvh: spatial splits cut spheres and cones too, by their boxes (false: they stay whole, "
+       "on the side of their centres, and a node of nothing else is split as binned SAH splits "
+       "it; triangles and polygons are always clipped exactly)"},
       {"polygons", "large",
        "what the builder indexes of a polygon: the whole polygon as one item whose test walks "
        "its triangles (whole), or each triangle of its triangulation as an item of its own "
@@ -61,9 +69,13 @@ BuildSettings settings_from(const std::string& name, const Params& p) {
   s.insertion_order = p.get<std::string>("insertion_order");
   s.seed = p.get<uint64_t>("seed");
   s.split_alpha = p.get<float>("split_alpha");
+  s.split_overlap = p.get<float>("split_overlap");
   s.max_duplication = p.get<float>("max_duplication");
+  s.cut_spheres_cones = p.get<bool>("cut_spheres_cones");
   if (!(s.split_alpha >= 0.0f))
     throw UsageError(name + ": split_alpha must be >= 0");
+  if (!(s.split_overlap >= 0.0f && s.split_overlap <= 1.0f))
+    throw UsageError(name + ": split_overlap must be in [0, 1]");
   if (!(s.max_duplication >= 1.0f && s.max_duplication <= 8.0f))
     throw UsageError(name + ": max_duplication must be in [1, 8]");
   const std::string polygons = p.get<std::string>("polygons");

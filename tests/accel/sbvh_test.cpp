@@ -5,8 +5,10 @@
 
 #include "bvh/build_tree.hpp"
 #include "bvh/flat_bvh.hpp"
+#include "core/error.hpp"
 #include "gen/generators.hpp"
 #include "parity.hpp"
+#include "registry.hpp"
 #include "same_tree.hpp"
 #include "scene/primitive_set.hpp"
 
@@ -17,6 +19,7 @@ double sah_of(const PrimitiveSet& prims, const std::string& builder) {
   BuildSettings s;
   s.builder = builder;
   s.split_alpha = 0.0f;  // spatial splits tried at every node
+  s.split_overlap = 0.0f;
   return sah_cost(build_tree(prims, s), s.traversal_cost, s.intersection_cost);
 }
 
@@ -118,6 +121,51 @@ TEST(Sbvh, ClipsTheTrianglesOfSplitPolygons) {
 
 using test::built_with;
 using test::same_tree;
+
+// Spheres and cones stay whole unless cut_spheres_cones: a scene of nothing else gets binned
+// SAH's tree itself (no node has anything to cut, so each takes its object split), and with
+// the option the same scene's spheres and cones are cut (referred to from several leaves).
+// A scene mixing them with polygons answers as brute force either way.
+TEST(Sbvh, LeavesSpheresAndConesWholeUnlessAskedToCutThem) {
+  const Scene tree = generated("tree", 4);
+  const PrimitiveSet prims(tree);
+  BuildSettings s;
+  s.builder = "sah-binned";
+  const FlatBvh binned = built_with(1, prims, s);
+  s.builder = "sbvh";
+  s.split_overlap = 0.0f;
+  const FlatBvh whole = built_with(1, prims, s);
+  EXPECT_TRUE(same_tree(whole, binned));
+  s.cut_spheres_cones = true;
+  EXPECT_GT(built_with(1, prims, s).prims.size(), prims.size());
+
+  const Scene stadium = generated("stadium", 1);
+  const std::vector<Ray> rays = test::random_rays(stadium, 5, 3000);
+  for (bool cut : {false, true})
+    CB_EXPECT_PARITY(stadium, rays, "bvh",
+                     nlohmann::json({{"builder", "sbvh"}, {"width", 8}, {"leaf_triangles", "simd"},
+                                     {"cut_spheres_cones", cut}}));
+}
+
+// split_overlap keeps spatial splits to nodes whose object split's children overlap by that
+// share of the node's area: on the straws (whose children overlap heavily) a share no node
+// reaches leaves the tree without duplicated references; out of [0, 1] it is an error.
+TEST(Sbvh, SplitOverlapLimitsSpatialSplitsToOverlappingNodes) {
+  const Scene scene = straws();
+  const PrimitiveSet prims(scene);
+  BuildSettings s;
+  s.builder = "sbvh";
+  s.split_overlap = 0.0f;
+  const std::size_t everywhere = built_with(1, prims, s).prims.size();
+  s.split_overlap = 1.0f;
+  const std::size_t full_overlap_only = built_with(1, prims, s).prims.size();
+  EXPECT_GT(everywhere, prims.size());
+  EXPECT_LT(full_overlap_only, everywhere);
+  for (double bad : {-0.1, 1.5})
+    EXPECT_THROW(make_strategy("bvh", nlohmann::json({{"builder", "sbvh"}, {"split_overlap", bad}}),
+                               prims),
+                 UsageError);
+}
 
 // Large enough (over 2^15 references at the root) that the bins are reduced in parallel
 // chunks, and subtrees and the guard's pricing run as parallel tasks.
