@@ -194,13 +194,14 @@ struct WidePacket {
     // 4 0.99-1.00x, 8 0.96x; for closest-hit rays 1 is best where the rays share their
     // direction signs (eye rays: 1 ray 1.35x, fewer than 3 1.33x, fewer than 5 1.28x). Packets
     // whose signs differ are the scattered ones (diffuse rays: nearly every packet), which fall
-    // apart a few levels down: there 3 (8 scenes, diffuse, packets of 16 with simd leaves, over
-    // Embree: 1 ray 1.028x, 2 1.056x, 3 1.076x, 5 1.075x, 7 1.086x, every ray 1.020x; eye rays
-    // unmoved), and their leaves ray by ray (below).
+    // apart a few levels down: there 3, with their leaves ray by ray (below). 8 scenes, diffuse
+    // rays in packets of 16, over Embree: with simd leaves 1 ray 1.028x, 2 1.056x, 3 1.076x,
+    // 5 1.075x, 7 1.086x, every ray alone 1.020x; with ray-by-ray leaves 2 1.088x, 3 1.101x,
+    // 5 1.095x (7 not tried so); eye rays unmoved.
     const int lone_rays = Any ? 4 : uniform ? 1 : 3;
     // Leaves SIMD over the rays (packet_leaves=simd) only for packets whose rays share their
     // signs, or any-hit ones: a scattered packet's rays spread over the axis-permutation classes
-    // a pass needs (diffuse, threshold 3: SIMD 1.076x, ray by ray 1.101x; 5: 1.075x, 1.095x).
+    // a pass needs, so few share one.
     const bool simd_leaves = tree.packet_simd_leaves_ && tree.block_slots_ > 0 && (Any || uniform);
 
     // Ray i's answer from a leaf or a lone ray's subtree; true when all rays are done.
