@@ -160,8 +160,8 @@ class SpatialSplitBuilder {
   // into node `index` (or only prices it when index is kNoNode). Returns its SAH cost times the
   // node's area (the numerator of sah_cost) when that is below `budget`, else infinity (and the
   // subtree may be unfinished).
-  double build(Ref* base, uint32_t begin, uint32_t n, uint32_t cap, uint32_t depth,
-               uint32_t index, double budget = kInfCost) {
+  double build(Ref* base, uint32_t begin, uint32_t n, uint32_t cap, uint32_t depth, uint32_t index,
+               double budget = kInfCost) {
     const std::span<Ref> refs(base + begin, n);
     const Bounds b = bounds_of(refs);
     const double area = b.box.surface_area();

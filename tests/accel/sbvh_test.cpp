@@ -143,7 +143,9 @@ TEST(Sbvh, LeavesSpheresAndConesWholeUnlessAskedToCutThem) {
   const std::vector<Ray> rays = test::random_rays(stadium, 5, 3000);
   for (bool cut : {false, true})
     CB_EXPECT_PARITY(stadium, rays, "bvh",
-                     nlohmann::json({{"builder", "sbvh"}, {"width", 8}, {"leaf_triangles", "simd"},
+                     nlohmann::json({{"builder", "sbvh"},
+                                     {"width", 8},
+                                     {"leaf_triangles", "simd"},
                                      {"cut_spheres_cones", cut}}));
 }
 
@@ -162,13 +164,14 @@ TEST(Sbvh, SplitOverlapLimitsSpatialSplitsToOverlappingNodes) {
   EXPECT_GT(everywhere, prims.size());
   EXPECT_LT(full_overlap_only, everywhere);
   for (double bad : {-0.1, 1.5})
-    EXPECT_THROW(make_strategy("bvh", nlohmann::json({{"builder", "sbvh"}, {"split_overlap", bad}}),
-                               prims),
-                 UsageError);
+    EXPECT_THROW(
+        make_strategy("bvh", nlohmann::json({{"builder", "sbvh"}, {"split_overlap", bad}}), prims),
+        UsageError);
 }
 
 // Large enough (over 2^15 references at the root) that the bins are reduced in parallel
-// chunks, and subtrees and the guard's pricing run as parallel tasks.
+// chunks, and subtrees (the guard's priced ones too) are built as parallel tasks, each against
+// its share of its parent's budget.
 TEST(Sbvh, GivesTheSameTreeForAnyThreadCount) {
   const Scene scene = generated("terrain", 34000);
   const PrimitiveSet prims(scene);
