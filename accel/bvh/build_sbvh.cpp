@@ -391,14 +391,10 @@ class SpatialSplitBuilder {
           [&](std::span<const Ref> part, SpatialBins<Cap>& acc) {
             std::array<Box3, Cap> piece;
             for (const Ref& r : part) {
-              if (!clipped_[r.pos & kPosMask]) {  // whole, in its centre's slab (plan_spatial)
-                const uint32_t k = slabs.slab(r.centre[axis]);
-                acc.enter[k]++;
-                acc.exit[k]++;
-                acc.box[k].extend(r.box);
-                continue;
-              }
-              const uint32_t first = slabs.slab(r.box.lo[axis]), last = slabs.slab(r.box.hi[axis]);
+              // A reference that stays whole lies in its centre's slab (as plan_spatial sends it).
+              const bool whole = !clipped_[r.pos & kPosMask];
+              const uint32_t first = slabs.slab(whole ? r.centre[axis] : r.box.lo[axis]),
+                             last = whole ? first : slabs.slab(r.box.hi[axis]);
               acc.enter[first]++;
               acc.exit[last]++;
               if (first == last) {
