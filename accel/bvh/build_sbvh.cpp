@@ -170,7 +170,7 @@ class SpatialSplitBuilder {
 
     const Split object = depth < kMaxBuildDepth ? object_split(refs, b) : Split{};
     Split best = object;
-    const float overlap = object.axis >= 0 ? overlap_area(object.left, object.right) : 0.0f;
+    const float overlap = overlap_area(object.left, object.right);  // 0 without a split
     if (object.axis >= 0 && cap > n && overlap > min_overlap_ &&
         overlap >= s_.split_overlap * float(area)) {
       const Split spatial = spatial_split(refs, b.box);
