@@ -3,12 +3,13 @@
 // and refers to each side from its own child with the clipped box of that side. The spatial
 // split is only tried where the object split's children overlap by more than `split_alpha`
 // times the root's surface area and by at least `split_overlap` times the node's own, and
-// references grow to at most `max_duplication` times the primitive count. Only triangles and
-// polygons are cut unless `cut_spheres_cones`; spheres and cones stay whole on the side of
-// their centres, and a node without a triangle or polygon takes its object split. Straddling
-// references may be "unsplit" (put whole into one child) when that is cheaper (section 4.3).
-// Leaves may refer to one primitive more than once across leaves; traversal stays exact since
-// every reference tests the whole primitive.
+// references grow to at most `max_duplication` times the primitive count. A node's spatial
+// bins are `bins` or, in small nodes, one per `refs_per_spatial_bin` references. Only
+// triangles and polygons are cut unless `cut_spheres_cones`; spheres and cones stay whole on
+// the side of their centres, and a node without a triangle or polygon takes its object split.
+// Straddling references may be "unsplit" (put whole into one child) when that is cheaper
+// (section 4.3). Leaves may refer to one primitive more than once across leaves; traversal
+// stays exact since every reference tests the whole primitive.
 //
 // Quality guard. The SAH estimate of a split prices its children as leaves, which is myopic
 // against large straddlers: an object split that leaves a big polygon or sphere whole in one
@@ -374,8 +375,17 @@ class SpatialSplitBuilder {
     return best;
   }
 
+  // Bins of the spatial search in a node of n references: one per refs_per_spatial_bin of them,
+  // at least 4 and at most `bins`. A reference is chopped at every plane it spans, and in small
+  // nodes references span most planes; fewer there gave slightly better trees on the SPD
+  // scenes and half their spatial-split build time (results/build_time).
+  uint32_t spatial_bins(uint32_t n) const {
+    if (s_.refs_per_spatial_bin == 0) return nb_;
+    return std::clamp(n / s_.refs_per_spatial_bin, std::min(4u, nb_), nb_);
+  }
+
   Split spatial_split(std::span<const Ref> refs, const Box3& box) const {
-    const uint32_t nb = nb_, n = uint32_t(refs.size());
+    const uint32_t n = uint32_t(refs.size()), nb = spatial_bins(n);
     const double inv_area = 1.0 / std::max(box.surface_area(), 1e-30f);
     Split best;
     // Nothing to cut: the object split is the split (and no guard is paid for a lookalike).

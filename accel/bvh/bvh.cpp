@@ -34,6 +34,10 @@ std::vector<ParamSpec> builder_params() {
        "sbvh: spatial splits cut spheres and cones too, by their boxes (false: they stay whole, "
        "on the side of their centres, and a node of nothing else is split as binned SAH splits "
        "it; triangles and polygons are always clipped exactly)"},
+      {"refs_per_spatial_bin", 2,
+       "sbvh: a node's spatial-split search uses one bin per this many of its references (at "
+       "least 4, at most `bins`; 0: always `bins`). Chopping a reference costs a step per "
+       "plane it spans, and in small nodes references span most of them"},
       {"polygons", "large",
        "what the builder indexes of a polygon: the whole polygon as one item whose test walks "
        "its triangles (whole), or each triangle of its triangulation as an item of its own "
@@ -72,6 +76,9 @@ BuildSettings settings_from(const std::string& name, const Params& p) {
   s.split_overlap = p.get<float>("split_overlap");
   s.max_duplication = p.get<float>("max_duplication");
   s.cut_spheres_cones = p.get<bool>("cut_spheres_cones");
+  const int refs_per_bin = p.get<int>("refs_per_spatial_bin");
+  if (refs_per_bin < 0) throw UsageError(name + ": refs_per_spatial_bin must be >= 0");
+  s.refs_per_spatial_bin = uint32_t(refs_per_bin);
   if (!(s.split_alpha >= 0.0f))
     throw UsageError(name + ": split_alpha must be >= 0");
   if (!(s.split_overlap >= 0.0f && s.split_overlap <= 1.0f))

@@ -137,6 +137,8 @@ TEST(Sbvh, LeavesSpheresAndConesWholeUnlessAskedToCutThem) {
   const FlatBvh whole = built_with(1, prims, s);
   EXPECT_TRUE(same_tree(whole, binned));
   s.cut_spheres_cones = true;
+  s.refs_per_spatial_bin = 0;  // all 32 planes in every node (with fewer, this small tree's
+                               // guard keeps none of the cuts)
   EXPECT_GT(built_with(1, prims, s).prims.size(), prims.size());
 
   const Scene stadium = generated("stadium", 1);
@@ -167,6 +169,29 @@ TEST(Sbvh, SplitOverlapLimitsSpatialSplitsToOverlappingNodes) {
     EXPECT_THROW(
         make_strategy("bvh", nlohmann::json({{"builder", "sbvh"}, {"split_overlap", bad}}), prims),
         UsageError);
+}
+
+// refs_per_spatial_bin reaches the spatial search: on the straws, every node searched on 4
+// planes (a count above the scene's size) and on all 32 (0) give different trees, neither
+// above binned SAH's cost; a negative count is an error.
+TEST(Sbvh, RefsPerSpatialBinSetsTheSpatialSearchPlanes) {
+  const Scene scene = straws();
+  const PrimitiveSet prims(scene);
+  const double binned = sah_of(prims, "sah-binned");
+  BuildSettings s;
+  s.builder = "sbvh";
+  s.split_overlap = 0.0f;
+  s.split_alpha = 0.0f;
+  s.refs_per_spatial_bin = 0;
+  const FlatBvh all = built_with(1, prims, s);
+  EXPECT_LE(sah_cost(build_tree(prims, s), 1.0f, 1.0f), binned * (1.0 + 1e-12));
+  s.refs_per_spatial_bin = uint32_t(prims.size() + 1);
+  const FlatBvh four = built_with(1, prims, s);
+  EXPECT_LE(sah_cost(build_tree(prims, s), 1.0f, 1.0f), binned * (1.0 + 1e-12));
+  EXPECT_FALSE(same_tree(all, four));
+  EXPECT_THROW(make_strategy("bvh", nlohmann::json({{"builder", "sbvh"}, {"refs_per_spatial_bin", -1}}),
+                             prims),
+               UsageError);
 }
 
 // Large enough (over 2^15 references at the root) that the bins are reduced in parallel

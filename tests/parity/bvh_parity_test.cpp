@@ -60,8 +60,10 @@ std::vector<Config> configs() {
                            {"packet_leaves", "simd"}}});
   out.push_back({"bvh", {{"builder", "sbvh"}, {"width", 8}, {"packet", 8}, {"leaf_triangles", "simd"},
                          {"packet_leaves", "simd"}, {"polygons", "triangles"}}});
-  // Spatial splits everywhere (alpha 0) and the largest duplication: the most clipped boxes.
-  out.push_back({"bvh", {{"builder", "sbvh"}, {"split_alpha", 0.0}, {"max_duplication", 8.0}}});
+  // Spatial splits everywhere (alpha 0) and the largest duplication: the most clipped boxes,
+  // with every node's search on all 32 planes.
+  out.push_back({"bvh", {{"builder", "sbvh"}, {"split_alpha", 0.0}, {"max_duplication", 8.0},
+                         {"refs_per_spatial_bin", 0}}});
   // The reinsertion optimiser on every builder's tree (leaves of one and of several
   // primitives, binary and wide), on the sphere BVH, and on sbvh's most clipped boxes.
   for (const char* b : kBuilders)
