@@ -22,18 +22,19 @@
 // (an object-split node is the binned node, a leaf the binned leaf) the tree's SAH cost is
 // never above binned SAH's, and spatial splits survive exactly where they pay.
 //
-// The guard's price is paid first, and bounds the spatial subtree: every subtree is built
-// against a budget and gives up (returns infinity, left unfinished for its caller to discard)
-// as soon as its cost is certain to reach it. A spatial subtree that loses is then abandoned
-// once it has cost as much as the binned one, not finished and thrown away (on a 3*10^5-
-// triangle terrain, 1,036 of 1,812 spatial nodes lost). Every decision is the one the
-// unbounded comparison makes: a cost below its budget is exact, and a subtree over its
-// budget would have lost its comparison anyway.
+// The guard's binned subtree is built first, aside (its own nodes and leaf order), and bounds
+// the spatial subtree: every subtree is built against a budget and gives up (returns
+// infinity, left unfinished for its caller to discard) as soon as its cost is certain to reach
+// it. A spatial subtree that loses is then abandoned once it has cost as much as the binned
+// one, not finished and thrown away (on a 3*10^5-triangle terrain, 1,036 of 1,812 spatial
+// nodes lost), and the binned subtree is grafted in its place rather than built again. Every
+// decision is the one the unbounded comparison makes: a cost below its budget is exact, and a
+// subtree over its budget would have lost its comparison anyway.
 //
 // Layout: one reference array. A node owns [begin, begin + cap) of it and its n references
 // sit at the front; the spare room (the duplication budget) is shared between the children in
-// proportion to their sizes, so nothing is allocated per node except the copy of a spatial
-// node's references that the guard needs. Subtrees of large nodes are built in parallel and
+// proportion to their sizes, so nothing is allocated per node except what the guard needs at
+// a spatial node (a copy of its references, and the binned subtree built aside). Subtrees of large nodes are built in parallel and
 // the bins of large nodes are reduced over a fixed chunking, so the tree is the same for any
 // thread count.
 #include <tbb/concurrent_vector.h>
@@ -133,7 +134,8 @@ class SpatialSplitBuilder {
     min_overlap_ = s_.split_alpha * root.surface_area();
     nodes_.reserve(2 * refs_.size());
     nodes_.grow_by(1);
-    build(refs_.data(), 0, n, uint32_t(refs_.size()), 0, 0);
+    Sink tree_sink{nodes_, order_.data()};
+    build(tree_sink, refs_.data(), 0, n, uint32_t(refs_.size()), 0, 0);
     BuildTree tree;
     tree.nodes.assign(nodes_.begin(), nodes_.end());
     tree.prim_order = std::move(order_);
@@ -142,7 +144,12 @@ class SpatialSplitBuilder {
   }
 
  private:
-  static constexpr uint32_t kNoNode = 0xffffffffu;
+  // Where a subtree goes: its nodes (the subtree's root already allocated), and the ids of its
+  // leaves' primitives by reference slot.
+  struct Sink {
+    tbb::concurrent_vector<BuildNode>& nodes;
+    uint32_t* order;
+  };
 
   // Whether spatial splits cut build item `item` (sbvh_chop.hpp): triangles and polygons always,
   // by clipping; spheres and cones, whose parts are only their boxes cut by the planes, only
@@ -158,16 +165,15 @@ class SpatialSplitBuilder {
   static constexpr double kInfCost = std::numeric_limits<double>::infinity();
 
   // Builds the subtree of base[begin, begin + n), which may grow to base[begin, begin + cap),
-  // into node `index` (or only prices it when index is kNoNode). Returns its SAH cost times the
-  // node's area (the numerator of sah_cost) when that is below `budget`, else infinity (and the
-  // subtree may be unfinished).
-  double build(Ref* base, uint32_t begin, uint32_t n, uint32_t cap, uint32_t depth, uint32_t index,
-               double budget = kInfCost) {
+  // into node `index` of `out`. Returns its SAH cost times the node's area (the numerator of
+  // sah_cost) when that is below `budget`, else infinity (and the subtree may be unfinished).
+  double build(Sink& out, Ref* base, uint32_t begin, uint32_t n, uint32_t cap, uint32_t depth,
+               uint32_t index, double budget = kInfCost) {
     const std::span<Ref> refs(base + begin, n);
     const Bounds b = bounds_of(refs);
     const double area = b.box.surface_area();
-    if (index != kNoNode) nodes_[index].box = b.box;
-    if (n <= 1) return leaf(refs, begin, index, area, budget);
+    out.nodes[index].box = b.box;
+    if (n <= 1) return leaf(out, refs, begin, index, area, budget);
 
     const Split object = depth < kMaxBuildDepth ? object_split(refs, b) : Split{};
     Split best = object;
@@ -178,21 +184,26 @@ class SpatialSplitBuilder {
       if (spatial.cost < best.cost) best = spatial;
     }
     if (best.axis >= 0 && n <= s_.leaf_size && best.cost >= double(s_.intersection_cost) * n)
-      return leaf(refs, begin, index, area, budget);
+      return leaf(out, refs, begin, index, area, budget);
     if (best.spatial) {
       std::vector<Ref> saved(refs.begin(), refs.end());
       uint32_t nl = 0, nr = 0, spare = 0;
       if (plan_spatial(refs, best, cap, nl, nr, spare)) {
-        // The guard: the object-split-only subtree of the same references, priced in the copy
-        // (its shape does not depend on their order), replaces this one unless this one is
-        // cheaper; so it is also this one's budget.
-        const double binned = build(saved.data(), 0, n, n, depth, kNoNode, budget);
-        const double spatial = children(base, begin, nl, nr, spare, best.axis, best.plane, cap,
-                                        depth, index, area, std::min(budget, binned));
+        // The guard: the object-split-only subtree of the same references, built aside from
+        // the copy (its shape does not depend on their order), replaces this one unless this
+        // one is cheaper; so it is also this one's budget.
+        tbb::concurrent_vector<BuildNode> binned_nodes;
+        binned_nodes.reserve(2 * n);  // a binary tree of n leaves at most: grown in one piece
+        binned_nodes.grow_by(1);
+        std::vector<uint32_t> binned_order(n);
+        Sink binned_sink{binned_nodes, binned_order.data()};
+        const double binned = build(binned_sink, saved.data(), 0, n, n, depth, 0, budget);
+        const double spatial = children(out, base, begin, nl, nr, spare, best.axis, best.plane,
+                                        cap, depth, index, area, std::min(budget, binned));
         if (spatial < binned) return spatial;
         if (binned == kInfCost) return kInfCost;  // both over the budget
-        std::copy(saved.begin(), saved.end(), refs.begin());
-        return build(base, begin, n, n, depth, index);
+        graft(out, index, begin, binned_nodes, binned_order);
+        return binned;
       }
       std::copy(saved.begin(), saved.end(), refs.begin());  // no room or no real split
       best = object;
@@ -205,7 +216,7 @@ class SpatialSplitBuilder {
       });
       nl = uint32_t(mid - refs.begin());
     } else {  // no split found: a leaf if it fits, else the object median
-      if (n <= s_.leaf_size) return leaf(refs, begin, index, area, budget);
+      if (n <= s_.leaf_size) return leaf(out, refs, begin, index, area, budget);
       const int axis = max_dimension(b.centres.extent());
       nl = n / 2;
       std::nth_element(refs.begin(), refs.begin() + nl, refs.end(),
@@ -214,16 +225,14 @@ class SpatialSplitBuilder {
                                 (x.centre[axis] == y.centre[axis] && x.pos < y.pos);
                        });
     }
-    return children(base, begin, nl, n - nl, 0, 0, 0.0f, cap, depth, index, area, budget);
+    return children(out, base, begin, nl, n - nl, 0, 0, 0.0f, cap, depth, index, area, budget);
   }
 
-  double leaf(std::span<const Ref> refs, uint32_t begin, uint32_t index, double area,
+  double leaf(Sink& out, std::span<const Ref> refs, uint32_t begin, uint32_t index, double area,
               double budget) {
-    if (index != kNoNode) {
-      nodes_[index].first = begin;
-      nodes_[index].count = uint32_t(refs.size());
-      for (std::size_t i = 0; i < refs.size(); ++i) order_[begin + i] = prims_[refs[i].pos].id;
-    }
+    out.nodes[index].first = begin;
+    out.nodes[index].count = uint32_t(refs.size());
+    for (std::size_t i = 0; i < refs.size(); ++i) out.order[begin + i] = prims_[refs[i].pos].id;
     const double cost = area * s_.intersection_cost * double(refs.size());
     return cost < budget ? cost : kInfCost;
   }
@@ -233,8 +242,8 @@ class SpatialSplitBuilder {
   // the right ones, cut at `plane` on `axis`. The right child's references move to the start of
   // its share of the room. Returns the node's cost (area · traversal cost + the children's)
   // when below `budget`, else infinity.
-  double children(Ref* base, uint32_t begin, uint32_t nl, uint32_t nr, uint32_t spare, int axis,
-                  float plane, uint32_t cap, uint32_t depth, uint32_t index, double area,
+  double children(Sink& out, Ref* base, uint32_t begin, uint32_t nl, uint32_t nr, uint32_t spare,
+                  int axis, float plane, uint32_t cap, uint32_t depth, uint32_t index, double area,
                   double budget) {
     const double own = area * s_.traversal_cost;
     // What a child may cost once `spent` is paid. All costs are positive and the sums below
@@ -253,27 +262,43 @@ class SpatialSplitBuilder {
       r.box = l;
       r.centre = l.center();
     }
-    uint32_t c0 = kNoNode, c1 = kNoNode;
-    if (index != kNoNode) {
-      const auto it = nodes_.grow_by(2);
-      c0 = uint32_t(it - nodes_.begin());
-      c1 = c0 + 1;
-      nodes_[index].child[0] = c0;
-      nodes_[index].child[1] = c1;
-    }
+    const uint32_t c0 = uint32_t(out.nodes.grow_by(2) - out.nodes.begin()), c1 = c0 + 1;
+    out.nodes[index].child[0] = c0;
+    out.nodes[index].child[1] = c1;
     double cost0 = 0.0, cost1 = 0.0;
     if (nl + nr >= kParallelBuildThreshold) {  // side by side, each with all that is left
       tbb::parallel_invoke(
-          [&] { cost0 = build(base, begin, nl, left_cap, depth + 1, c0, share(own)); },
-          [&] { cost1 = build(base, right, nr, cap - left_cap, depth + 1, c1, share(own)); });
+          [&] { cost0 = build(out, base, begin, nl, left_cap, depth + 1, c0, share(own)); },
+          [&] { cost1 = build(out, base, right, nr, cap - left_cap, depth + 1, c1, share(own)); });
     } else {
-      cost0 = build(base, begin, nl, left_cap, depth + 1, c0, share(own));
+      cost0 = build(out, base, begin, nl, left_cap, depth + 1, c0, share(own));
       if (cost0 == kInfCost) return kInfCost;
-      cost1 = build(base, right, nr, cap - left_cap, depth + 1, c1, share(own + cost0));
+      cost1 = build(out, base, right, nr, cap - left_cap, depth + 1, c1, share(own + cost0));
     }
     if (cost0 == kInfCost || cost1 == kInfCost) return kInfCost;
     const double cost = own + (cost0 + cost1);
     return cost < budget ? cost : kInfCost;
+  }
+
+  // Puts `sub` (a subtree built aside for the references base[begin, +n), its root node 0) in
+  // place of node `index` of `out`: its other nodes appended, its leaves moved to `begin`.
+  static void graft(Sink& out, uint32_t index, uint32_t begin,
+                    const tbb::concurrent_vector<BuildNode>& sub, const std::vector<uint32_t>& order) {
+    std::copy(order.begin(), order.end(), out.order + begin);
+    const uint32_t first = sub.size() > 1
+                               ? uint32_t(out.nodes.grow_by(sub.size() - 1) - out.nodes.begin())
+                               : 0;
+    auto place = [&](uint32_t k) { return k == 0 ? index : first + k - 1; };
+    for (uint32_t k = 0; k < uint32_t(sub.size()); ++k) {
+      BuildNode node = sub[k];
+      if (node.leaf()) {
+        node.first += begin;
+      } else {
+        node.child[0] = place(node.child[0]);
+        node.child[1] = place(node.child[1]);
+      }
+      out.nodes[place(k)] = node;
+    }
   }
 
   Bounds bounds_of(std::span<const Ref> refs) const {
