@@ -16,20 +16,24 @@
 // child is charged that child's area times all its primitives, although one level further down
 // the big primitive is isolated; cutting it instead looks cheaper and drags its pieces down
 // every subtree. On the SPD gear faces and sphereflake this made trees worse than plain binned
-// SAH (gears-s4 17.42 vs 16.70, balls-s4 3.13 vs 2.16). So every node that takes a spatial
-// split compares its finished subtree's SAH cost with the cost of the object-split-only
-// subtree of the same references (the binned-SAH tree) and keeps the cheaper. By induction
-// (an object-split node is the binned node, a leaf the binned leaf) the tree's SAH cost is
-// never above binned SAH's, and spatial splits survive exactly where they pay.
+// SAH (gears-s4 17.42 vs 16.70, balls-s4 3.13 vs 2.16). So a node that takes a spatial split
+// compares it with the object-split-only subtree of the same references (the binned-SAH tree),
+// built aside, and takes that subtree instead unless the spatial split is cheaper:
+// * guard=subtree: cheaper as its finished subtree. The best trees, but every losing spatial
+//   subtree is built (spatial searches, guards of its own) nearly to the end before it loses.
+// * guard=split (default): cheaper as this one split over binned-SAH children, priced on the
+//   spot. No spatial search is spent on a loser, and the subtree then built on the split costs
+//   no more than that price (its children, by induction, no more than theirs binned). On a
+//   3*10^5-triangle terrain: build 1,360 -> 480 ms, SAH 33.01 -> 33.44 (binned SAH 34.00).
+// By induction (an object-split node is the binned node, a leaf the binned leaf) the tree's
+// SAH cost is never above binned SAH's either way, and spatial splits survive where they pay.
+// guard=none keeps every spatial split the estimate prefers, as Embree's builder does.
 //
-// The guard's binned subtree is built first, aside (its own nodes and leaf order), and bounds
-// the spatial subtree: every subtree is built against a budget and gives up (returns
-// infinity, left unfinished for its caller to discard) as soon as its cost is certain to reach
-// it. A spatial subtree that loses is then abandoned once it has cost as much as the binned
-// one, not finished and thrown away (on a 3*10^5-triangle terrain, 1,036 of 1,812 spatial
-// nodes lost), and the binned subtree is grafted in its place rather than built again. Every
-// decision is the one the unbounded comparison makes: a cost below its budget is exact, and a
-// subtree over its budget would have lost its comparison anyway.
+// The guard's binned subtree is built first, and bounds the rest: every subtree is built
+// against a budget and gives up (returns infinity, left unfinished for its caller to discard)
+// as soon as its cost is certain to reach it, and when the binned subtree wins it is grafted
+// in place rather than built again. Every decision is the one the unbounded comparison makes:
+// a cost below its budget is exact, and a subtree over its budget would have lost anyway.
 //
 // Layout: one reference array. A node owns [begin, begin + cap) of it and its n references
 // sit at the front; the spare room (the duplication budget) is shared between the children in
@@ -42,6 +46,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <vector>
@@ -116,7 +121,12 @@ class SpatialSplitBuilder {
  public:
   SpatialSplitBuilder(const PrimitiveSet& set, const std::vector<BuildItem>& items,
                       std::vector<BuildPrim> prims, const BuildSettings& s)
-      : set_(set), items_(items), prims_(std::move(prims)), s_(s), nb_(s.bins) {
+      : set_(set),
+        items_(items),
+        prims_(std::move(prims)),
+        s_(s),
+        nb_(s.bins),
+        guard_(s.guard == "none" ? Guard::none : s.guard == "subtree" ? Guard::subtree : Guard::split) {
     clipped_.resize(prims_.size());
     for (std::size_t i = 0; i < prims_.size(); ++i) clipped_[i] = clipped(prims_[i].id);
   }
@@ -135,7 +145,7 @@ class SpatialSplitBuilder {
     nodes_.reserve(2 * refs_.size());
     nodes_.grow_by(1);
     Sink tree_sink{nodes_, order_.data()};
-    build(tree_sink, refs_.data(), 0, n, uint32_t(refs_.size()), 0, 0);
+    build(&tree_sink, refs_.data(), 0, n, uint32_t(refs_.size()), 0, 0);
     BuildTree tree;
     tree.nodes.assign(nodes_.begin(), nodes_.end());
     tree.prim_order = std::move(order_);
@@ -167,12 +177,12 @@ class SpatialSplitBuilder {
   // Builds the subtree of base[begin, begin + n), which may grow to base[begin, begin + cap),
   // into node `index` of `out`. Returns its SAH cost times the node's area (the numerator of
   // sah_cost) when that is below `budget`, else infinity (and the subtree may be unfinished).
-  double build(Sink& out, Ref* base, uint32_t begin, uint32_t n, uint32_t cap, uint32_t depth,
+  double build(Sink* out, Ref* base, uint32_t begin, uint32_t n, uint32_t cap, uint32_t depth,
                uint32_t index, double budget = kInfCost) {
     const std::span<Ref> refs(base + begin, n);
     const Bounds b = bounds_of(refs);
     const double area = b.box.surface_area();
-    out.nodes[index].box = b.box;
+    if (out) out->nodes[index].box = b.box;
     if (n <= 1) return leaf(out, refs, begin, index, area, budget);
 
     const Split object = depth < kMaxBuildDepth ? object_split(refs, b) : Split{};
@@ -189,6 +199,8 @@ class SpatialSplitBuilder {
       std::vector<Ref> saved(refs.begin(), refs.end());
       uint32_t nl = 0, nr = 0, spare = 0;
       if (plan_spatial(refs, best, cap, nl, nr, spare)) {
+        const Children c = place(base, begin, nl, nr, spare, best.axis, best.plane, cap);
+        if (guard_ == Guard::none) return build_children(out, base, c, depth, index, area, budget);
         // The guard: the object-split-only subtree of the same references, built aside from
         // the copy (its shape does not depend on their order), replaces this one unless this
         // one is cheaper; so it is also this one's budget.
@@ -197,10 +209,18 @@ class SpatialSplitBuilder {
         binned_nodes.grow_by(1);
         std::vector<uint32_t> binned_order(n);
         Sink binned_sink{binned_nodes, binned_order.data()};
-        const double binned = build(binned_sink, saved.data(), 0, n, n, depth, 0, budget);
-        const double spatial = children(out, base, begin, nl, nr, spare, best.axis, best.plane,
-                                        cap, depth, index, area, std::min(budget, binned));
-        if (spatial < binned) return spatial;
+        const double binned = build(&binned_sink, saved.data(), 0, n, n, depth, 0, budget);
+        if (guard_ == Guard::split) {
+          // This split with binned children, priced in place (no room: object splits only);
+          // the subtree built on it is cheaper still, so it is kept whenever that wins.
+          const double ahead = build_children(nullptr, base, c.without_room(), depth, index, area,
+                                              std::min(budget, binned));
+          if (ahead < binned) return build_children(out, base, c, depth, index, area, budget);
+        } else {
+          const double spatial =
+              build_children(out, base, c, depth, index, area, std::min(budget, binned));
+          if (spatial < binned) return spatial;
+        }
         if (binned == kInfCost) return kInfCost;  // both over the budget
         graft(out, index, begin, binned_nodes, binned_order);
         return binned;
@@ -225,30 +245,34 @@ class SpatialSplitBuilder {
                                 (x.centre[axis] == y.centre[axis] && x.pos < y.pos);
                        });
     }
-    return children(out, base, begin, nl, n - nl, 0, 0, 0.0f, cap, depth, index, area, budget);
+    return build_children(out, base, place(base, begin, nl, n - nl, 0, 0, 0.0f, cap), depth, index,
+                          area, budget);
   }
 
-  double leaf(Sink& out, std::span<const Ref> refs, uint32_t begin, uint32_t index, double area,
+  double leaf(Sink* out, std::span<const Ref> refs, uint32_t begin, uint32_t index, double area,
               double budget) {
-    out.nodes[index].first = begin;
-    out.nodes[index].count = uint32_t(refs.size());
-    for (std::size_t i = 0; i < refs.size(); ++i) out.order[begin + i] = prims_[refs[i].pos].id;
+    if (out) {
+      out->nodes[index].first = begin;
+      out->nodes[index].count = uint32_t(refs.size());
+      for (std::size_t i = 0; i < refs.size(); ++i) out->order[begin + i] = prims_[refs[i].pos].id;
+    }
     const double cost = area * s_.intersection_cost * double(refs.size());
     return cost < budget ? cost : kInfCost;
   }
 
-  // The children of a node whose references are partitioned as base[begin, +nl) left, then
-  // `spare` spatial-split references whose right parts are still to be cut, then the rest of
-  // the right ones, cut at `plane` on `axis`. The right child's references move to the start of
-  // its share of the room. Returns the node's cost (area · traversal cost + the children's)
-  // when below `budget`, else infinity.
-  double children(Sink& out, Ref* base, uint32_t begin, uint32_t nl, uint32_t nr, uint32_t spare,
-                  int axis, float plane, uint32_t cap, uint32_t depth, uint32_t index, double area,
-                  double budget) {
-    const double own = area * s_.traversal_cost;
-    // What a child may cost once `spent` is paid. All costs are positive and the sums below
-    // round by far less than the margin, so a child over its share puts the node over budget.
-    auto share = [budget](double spent) { return budget - spent + budget * 1e-12; };
+  // A node's children once placed: the left one's nl references from `left`, the right one's
+  // nr from `right`, each with room to grow to its cap (the room its spatial splits use).
+  struct Children {
+    uint32_t left, nl, left_cap, right, nr, right_cap;
+    Children without_room() const { return {left, nl, nl, right, nr, nr}; }
+  };
+
+  // Places the children of a node whose references are partitioned as base[begin, +nl) left,
+  // then `spare` spatial-split references whose right parts are still to be cut, then the rest
+  // of the right ones, cut at `plane` on `axis`. The right child's references move to the start
+  // of its share of the node's room.
+  Children place(Ref* base, uint32_t begin, uint32_t nl, uint32_t nr, uint32_t spare, int axis,
+                 float plane, uint32_t cap) const {
     const uint64_t slack = cap - nl - nr;
     const uint32_t left_cap = nl + uint32_t(slack * nl / (nl + nr));
     const uint32_t right = begin + left_cap;
@@ -262,18 +286,33 @@ class SpatialSplitBuilder {
       r.box = l;
       r.centre = l.center();
     }
-    const uint32_t c0 = uint32_t(out.nodes.grow_by(2) - out.nodes.begin()), c1 = c0 + 1;
-    out.nodes[index].child[0] = c0;
-    out.nodes[index].child[1] = c1;
+    return {begin, nl, left_cap, right, nr, cap - left_cap};
+  }
+
+  // Builds placed children under node `index` (only prices them without `out`). Returns the
+  // node's cost (area · traversal cost + the children's) when below `budget`, else infinity.
+  double build_children(Sink* out, Ref* base, const Children& c, uint32_t depth, uint32_t index,
+                        double area, double budget) {
+    const double own = area * s_.traversal_cost;
+    // What a child may cost once `spent` is paid. All costs are positive and the sums below
+    // round by far less than the margin, so a child over its share puts the node over budget.
+    auto share = [budget](double spent) { return budget - spent + budget * 1e-12; };
+    uint32_t c0 = 0, c1 = 0;
+    if (out) {
+      c0 = uint32_t(out->nodes.grow_by(2) - out->nodes.begin());
+      c1 = c0 + 1;
+      out->nodes[index].child[0] = c0;
+      out->nodes[index].child[1] = c1;
+    }
     double cost0 = 0.0, cost1 = 0.0;
-    if (nl + nr >= kParallelBuildThreshold) {  // side by side, each with all that is left
-      tbb::parallel_invoke(
-          [&] { cost0 = build(out, base, begin, nl, left_cap, depth + 1, c0, share(own)); },
-          [&] { cost1 = build(out, base, right, nr, cap - left_cap, depth + 1, c1, share(own)); });
+    auto left = [&](double b) { return build(out, base, c.left, c.nl, c.left_cap, depth + 1, c0, b); };
+    auto right = [&](double b) { return build(out, base, c.right, c.nr, c.right_cap, depth + 1, c1, b); };
+    if (c.nl + c.nr >= kParallelBuildThreshold) {  // side by side, each with all that is left
+      tbb::parallel_invoke([&] { cost0 = left(share(own)); }, [&] { cost1 = right(share(own)); });
     } else {
-      cost0 = build(out, base, begin, nl, left_cap, depth + 1, c0, share(own));
+      cost0 = left(share(own));
       if (cost0 == kInfCost) return kInfCost;
-      cost1 = build(out, base, right, nr, cap - left_cap, depth + 1, c1, share(own + cost0));
+      cost1 = right(share(own + cost0));
     }
     if (cost0 == kInfCost || cost1 == kInfCost) return kInfCost;
     const double cost = own + (cost0 + cost1);
@@ -282,11 +321,11 @@ class SpatialSplitBuilder {
 
   // Puts `sub` (a subtree built aside for the references base[begin, +n), its root node 0) in
   // place of node `index` of `out`: its other nodes appended, its leaves moved to `begin`.
-  static void graft(Sink& out, uint32_t index, uint32_t begin,
+  static void graft(Sink* out, uint32_t index, uint32_t begin,
                     const tbb::concurrent_vector<BuildNode>& sub, const std::vector<uint32_t>& order) {
-    std::copy(order.begin(), order.end(), out.order + begin);
+    std::copy(order.begin(), order.end(), out->order + begin);
     const uint32_t first = sub.size() > 1
-                               ? uint32_t(out.nodes.grow_by(sub.size() - 1) - out.nodes.begin())
+                               ? uint32_t(out->nodes.grow_by(sub.size() - 1) - out->nodes.begin())
                                : 0;
     auto place = [&](uint32_t k) { return k == 0 ? index : first + k - 1; };
     for (uint32_t k = 0; k < uint32_t(sub.size()); ++k) {
@@ -297,7 +336,7 @@ class SpatialSplitBuilder {
         node.child[0] = place(node.child[0]);
         node.child[1] = place(node.child[1]);
       }
-      out.nodes[place(k)] = node;
+      out->nodes[place(k)] = node;
     }
   }
 
@@ -548,6 +587,8 @@ class SpatialSplitBuilder {
   const std::vector<BuildPrim> prims_;
   const BuildSettings& s_;
   const uint32_t nb_;
+  enum class Guard { split, subtree, none };
+  const Guard guard_;
   float min_overlap_ = 0.0f;
   std::vector<uint8_t> clipped_;  // clipped(prims_[i].id), by builder input position
   std::vector<Ref> refs_;

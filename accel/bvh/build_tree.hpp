@@ -49,6 +49,7 @@ struct BuildSettings {
   float max_duplication = 2.0f;    // sbvh: at most this many references per primitive in all
   bool cut_spheres_cones = false;  // sbvh: spatial splits cut spheres and cones by their boxes
   uint32_t refs_per_spatial_bin = 2;  // sbvh: a node's spatial bins: one per this many refs
+  std::string guard = "split";        // sbvh: what a spatial split must beat (build_sbvh.cpp)
   // Polygons of more triangles than this are built as their triangles (0: all; UINT32_MAX:
   // none).
   uint32_t split_polygons_over = UINT32_MAX;

@@ -38,6 +38,13 @@ std::vector<ParamSpec> builder_params() {
        "sbvh: a node's spatial-split search uses one bin per this many of its references (at "
        "least 4, at most `bins`; 0: always `bins`). Chopping a reference costs a step per "
        "plane it spans, and in small nodes references span most of them"},
+      {"guard", "split",
+       "sbvh: what a spatial split must beat to be kept, beside its own SAH estimate: the "
+       "binned-SAH subtree of the node's references, priced against the finished spatial "
+       "subtree (subtree: the best trees, the slowest build) or against the split with "
+       "binned-SAH children (split); either way the tree's SAH cost is never above binned "
+       "SAH's. none: nothing, as Embree's spatial-split builder",
+       {"split", "subtree", "none"}},
       {"polygons", "large",
        "what the builder indexes of a polygon: the whole polygon as one item whose test walks "
        "its triangles (whole), or each triangle of its triangulation as an item of its own "
@@ -76,6 +83,7 @@ BuildSettings settings_from(const std::string& name, const Params& p) {
   s.split_overlap = p.get<float>("split_overlap");
   s.max_duplication = p.get<float>("max_duplication");
   s.cut_spheres_cones = p.get<bool>("cut_spheres_cones");
+  s.guard = p.get<std::string>("guard");
   const int refs_per_bin = p.get<int>("refs_per_spatial_bin");
   if (refs_per_bin < 0) throw UsageError(name + ": refs_per_spatial_bin must be >= 0");
   s.refs_per_spatial_bin = uint32_t(refs_per_bin);

@@ -30,11 +30,15 @@ inline Box3 intersect(const Box3& a, const Box3& b) {
   return r;
 }
 
-// One float step outwards (towards -inf / +inf) for finite x, without the libm call.
+// One float step outwards (towards -inf / +inf) for finite x, without the libm call, and
+// without a branch: the sign of a crossing's coordinate is anyone's guess, and mispredicted
+// branches here were the largest part of the chopping. +0 counts as -0, whose step down is
+// -denorm_min; otherwise the bits go one down for a positive x, one up for a negative one.
 inline float step_down(float x) {
-  if (x == 0.0f) return -std::numeric_limits<float>::denorm_min();
-  const uint32_t b = std::bit_cast<uint32_t>(x);
-  return std::bit_cast<float>(x > 0.0f ? b - 1 : b + 1);
+  uint32_t b = std::bit_cast<uint32_t>(x);
+  b = b == 0 ? 0x80000000u : b;
+  const uint32_t negative = b >> 31;  // 1 for a negative x (and for -0)
+  return std::bit_cast<float>(b - 1 + 2 * negative);
 }
 inline float step_up(float x) { return -step_down(-x); }
 

@@ -15,9 +15,11 @@
 namespace cb {
 namespace {
 
-double sah_of(const PrimitiveSet& prims, const std::string& builder) {
+double sah_of(const PrimitiveSet& prims, const std::string& builder,
+              const std::string& guard = "split") {
   BuildSettings s;
   s.builder = builder;
+  s.guard = guard;
   s.split_alpha = 0.0f;  // spatial splits tried at every node
   s.split_overlap = 0.0f;
   return sah_cost(build_tree(prims, s), s.traversal_cost, s.intersection_cost);
@@ -67,14 +69,40 @@ TEST(Sbvh, SahCostIsNeverAboveBinnedSah) {
   };
   for (const auto& [name, scene] : scenes) {
     const PrimitiveSet prims(scene);
-    const double binned = sah_of(prims, "sah-binned"), sbvh = sah_of(prims, "sbvh");
-    EXPECT_LE(sbvh, binned * (1.0 + 1e-12)) << name;
-    std::printf("%-24s sah-binned %.4f sbvh %.4f\n", name.c_str(), binned, sbvh);
-    // The terrain's water polygon spans the whole scene: cutting it pays.
-    if (name == "terrain 4000") {
-      EXPECT_LT(sbvh, 0.98 * binned) << name;
+    const double binned = sah_of(prims, "sah-binned");
+    for (const char* guard : {"split", "subtree"}) {
+      const double sbvh = sah_of(prims, "sbvh", guard);
+      EXPECT_LE(sbvh, binned * (1.0 + 1e-12)) << name << " guard=" << guard;
+      std::printf("%-24s sah-binned %.4f sbvh guard=%-7s %.4f\n", name.c_str(), binned, guard,
+                  sbvh);
+      // The terrain's water polygon spans the whole scene: cutting it pays.
+      if (name == "terrain 4000") {
+        EXPECT_LT(sbvh, 0.98 * binned) << name << " guard=" << guard;
+      }
     }
   }
+}
+
+// Without a guard the children-as-leaves estimate cuts a sphereflake's spheres (by their boxes,
+// cut_spheres_cones) into a tree worse than binned SAH's; either guard keeps it at or below.
+TEST(Sbvh, GuardKeepsMyopicSpatialSplitsFromMakingTreesWorse) {
+  const Scene scene = generated("balls", 3);
+  const PrimitiveSet prims(scene);
+  BuildSettings s;
+  s.builder = "sah-binned";
+  const double binned = sah_cost(build_tree(prims, s), 1.0f, 1.0f);
+  s.builder = "sbvh";
+  s.cut_spheres_cones = true;
+  s.split_alpha = 0.0f;
+  s.split_overlap = 0.0f;
+  s.guard = "none";
+  const double unguarded = sah_cost(build_tree(prims, s), 1.0f, 1.0f);
+  EXPECT_GT(unguarded, 1.005 * binned);
+  for (const char* guard : {"split", "subtree"}) {
+    s.guard = guard;
+    EXPECT_LE(sah_cost(build_tree(prims, s), 1.0f, 1.0f), binned * (1.0 + 1e-12)) << guard;
+  }
+  std::printf("balls 3, spheres cut: sah-binned %.4f, sbvh guard=none %.4f\n", binned, unguarded);
 }
 
 // Two gear faces as in SPD's gears: concave 144-gons (72 teeth), whose ear-clipped
@@ -202,9 +230,12 @@ TEST(Sbvh, GivesTheSameTreeForAnyThreadCount) {
   const PrimitiveSet prims(scene);
   BuildSettings s;
   s.builder = "sbvh";
-  const FlatBvh one = built_with(1, prims, s);
-  EXPECT_GT(one.prims.size(), prims.size());  // spatial splits were taken
-  EXPECT_TRUE(same_tree(one, built_with(3, prims, s)));
+  for (const char* guard : {"split", "subtree"}) {
+    s.guard = guard;
+    const FlatBvh one = built_with(1, prims, s);
+    EXPECT_GT(one.prims.size(), prims.size()) << guard;  // spatial splits were taken
+    EXPECT_TRUE(same_tree(one, built_with(3, prims, s))) << guard;
+  }
 }
 
 }  // namespace

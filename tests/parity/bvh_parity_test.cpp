@@ -64,6 +64,9 @@ std::vector<Config> configs() {
   // with every node's search on all 32 planes.
   out.push_back({"bvh", {{"builder", "sbvh"}, {"split_alpha", 0.0}, {"max_duplication", 8.0},
                          {"refs_per_spatial_bin", 0}}});
+  // Every spatial split the estimate prefers (no guard), and the finished-subtree guard.
+  for (const char* guard : {"none", "subtree"})
+    out.push_back({"bvh", {{"builder", "sbvh"}, {"width", 8}, {"guard", guard}}});
   // The reinsertion optimiser on every builder's tree (leaves of one and of several
   // primitives, binary and wide), on the sphere BVH, and on sbvh's most clipped boxes.
   for (const char* b : kBuilders)
