@@ -82,7 +82,12 @@ struct PlaneSlabs {
   uint32_t slab(float x) const { return x < at ? 0u : 1u; }
 };
 
-// Extends part[k] for k in [first, last] by the part of triangle v in slab k.
+// Extends part[k] for k in [first, last] by the part of triangle v in slab k. With its
+// vertices ordered by slab, a triangle's section by a plane it spans is the segment between
+// its long edge's crossing and that of the short edge on the plane's side of the middle
+// vertex; each plane's segment, bounded outwards by a float step, extends the slabs either side.
+// (The same boxes as extending both slabs by each crossing point's own bounds, in half the
+// box updates.)
 template <class Slabs>
 void chop_triangle(const Vec3* v, int axis, const Slabs& s, uint32_t first, uint32_t last,
                    Box3* part) {
@@ -91,29 +96,37 @@ void chop_triangle(const Vec3* v, int axis, const Slabs& s, uint32_t first, uint
     k[i] = s.slab(v[i][axis]);
     if (k[i] >= first && k[i] <= last) part[k[i]].extend(v[i]);
   }
-  for (int i = 0; i < 3; ++i) {
-    int a = i, b = (i + 1) % 3;
-    if (k[a] == k[b]) continue;
-    if (k[a] > k[b]) std::swap(a, b);
-    const Vec3 &p = v[a], &q = v[b];
-    const uint32_t from = std::max(k[a] + 1, first + 1), to = std::min(k[b], last);
-    // The two other axes (the crossing lies exactly on the plane along `axis`).
-    const int d1 = axis == 0 ? 1 : 0, d2 = axis == 2 ? 1 : 2;
-    const double pa = p[axis], den = double(q[axis]) - pa;
-    const double p1 = p[d1], e1 = double(q[d1]) - p1, p2 = p[d2], e2 = double(q[d2]) - p2;
-    for (uint32_t c = from; c <= to; ++c) {
-      const float plane = s.plane(c);
-      const double t = (double(plane) - pa) / den;
-      const float x1 = float(p1 + e1 * t), x2 = float(p2 + e2 * t);
-      Box3 x;
-      x.lo[d1] = step_down(x1);
-      x.hi[d1] = step_up(x1);
-      x.lo[d2] = step_down(x2);
-      x.hi[d2] = step_up(x2);
-      x.lo[axis] = x.hi[axis] = plane;  // exactly on the plane
-      part[c - 1].extend(x);
-      part[c].extend(x);
-    }
+  int lo = 0, mid = 1, hi = 2;  // vertices by slab
+  if (k[lo] > k[mid]) std::swap(lo, mid);
+  if (k[mid] > k[hi]) std::swap(mid, hi);
+  if (k[lo] > k[mid]) std::swap(lo, mid);
+  if (k[lo] == k[hi]) return;  // in one slab: no plane crossed
+  // The two other axes (a crossing lies exactly on the plane along `axis`).
+  const int d1 = axis == 0 ? 1 : 0, d2 = axis == 2 ? 1 : 2;
+  // An edge from its lower-slab end p to q.
+  struct Edge {
+    double pa, den, p1, e1, p2, e2;
+    Edge(const Vec3& p, const Vec3& q, int axis, int d1, int d2)
+        : pa(p[axis]), den(double(q[axis]) - pa), p1(p[d1]), e1(double(q[d1]) - p1), p2(p[d2]),
+          e2(double(q[d2]) - p2) {}
+  };
+  const Edge longest(v[lo], v[hi], axis, d1, d2), lower(v[lo], v[mid], axis, d1, d2),
+      upper(v[mid], v[hi], axis, d1, d2);
+  const uint32_t from = std::max(k[lo] + 1, first + 1), to = std::min(k[hi], last);
+  for (uint32_t c = from; c <= to; ++c) {
+    const float plane = s.plane(c);
+    const Edge& e = c <= k[mid] ? lower : upper;
+    const double t = (double(plane) - longest.pa) / longest.den, u = (double(plane) - e.pa) / e.den;
+    const float a1 = float(longest.p1 + longest.e1 * t), a2 = float(longest.p2 + longest.e2 * t);
+    const float b1 = float(e.p1 + e.e1 * u), b2 = float(e.p2 + e.e2 * u);
+    Box3 x;
+    x.lo[d1] = step_down(std::min(a1, b1));
+    x.hi[d1] = step_up(std::max(a1, b1));
+    x.lo[d2] = step_down(std::min(a2, b2));
+    x.hi[d2] = step_up(std::max(a2, b2));
+    x.lo[axis] = x.hi[axis] = plane;  // exactly on the plane
+    part[c - 1].extend(x);
+    part[c].extend(x);
   }
 }
 
