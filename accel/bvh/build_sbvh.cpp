@@ -25,6 +25,9 @@
 //   spot. No spatial search is spent on a loser, and the subtree then built on the split costs
 //   no more than that price (its children, by induction, no more than theirs binned). On a
 //   3*10^5-triangle terrain: build 1,360 -> 480 ms, SAH 33.01 -> 33.44 (binned SAH 34.00).
+//   Its blind spot is a split that pays only several levels down: the 10^6 terrain's water
+//   sheet, cut once, still spans both children, so guard=split keeps none of its cuts there
+//   (binned SAH's tree; eye rays 8% slower than with guard=subtree's, results/build_time).
 // By induction (an object-split node is the binned node, a leaf the binned leaf) the tree's
 // SAH cost is never above binned SAH's either way, and spatial splits survive where they pay.
 // guard=none keeps every spatial split the estimate prefers, as Embree's builder does.
@@ -38,15 +41,14 @@
 // Layout: one reference array. A node owns [begin, begin + cap) of it and its n references
 // sit at the front; the spare room (the duplication budget) is shared between the children in
 // proportion to their sizes, so nothing is allocated per node except what the guard needs at
-// a spatial node (a copy of its references, and the binned subtree built aside). Subtrees of large nodes are built in parallel and
-// the bins of large nodes are reduced over a fixed chunking, so the tree is the same for any
-// thread count.
+// a spatial node (a copy of its references, and the binned subtree built aside). Subtrees of
+// large nodes are built in parallel and the bins of large nodes are reduced over a fixed
+// chunking, so the tree is the same for any thread count.
 #include <tbb/concurrent_vector.h>
 #include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <cstddef>
-#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <vector>
@@ -126,7 +128,9 @@ class SpatialSplitBuilder {
         prims_(std::move(prims)),
         s_(s),
         nb_(s.bins),
-        guard_(s.guard == "none" ? Guard::none : s.guard == "subtree" ? Guard::subtree : Guard::split) {
+        guard_(s.guard == "none"      ? Guard::none
+               : s.guard == "subtree" ? Guard::subtree
+                                      : Guard::split) {
     clipped_.resize(prims_.size());
     for (std::size_t i = 0; i < prims_.size(); ++i) clipped_[i] = clipped(prims_[i].id);
   }
@@ -305,8 +309,12 @@ class SpatialSplitBuilder {
       out->nodes[index].child[1] = c1;
     }
     double cost0 = 0.0, cost1 = 0.0;
-    auto left = [&](double b) { return build(out, base, c.left, c.nl, c.left_cap, depth + 1, c0, b); };
-    auto right = [&](double b) { return build(out, base, c.right, c.nr, c.right_cap, depth + 1, c1, b); };
+    auto left = [&](double b) {
+      return build(out, base, c.left, c.nl, c.left_cap, depth + 1, c0, b);
+    };
+    auto right = [&](double b) {
+      return build(out, base, c.right, c.nr, c.right_cap, depth + 1, c1, b);
+    };
     if (c.nl + c.nr >= kParallelBuildThreshold) {  // side by side, each with all that is left
       tbb::parallel_invoke([&] { cost0 = left(share(own)); }, [&] { cost1 = right(share(own)); });
     } else {
@@ -322,11 +330,11 @@ class SpatialSplitBuilder {
   // Puts `sub` (a subtree built aside for the references base[begin, +n), its root node 0) in
   // place of node `index` of `out`: its other nodes appended, its leaves moved to `begin`.
   static void graft(Sink* out, uint32_t index, uint32_t begin,
-                    const tbb::concurrent_vector<BuildNode>& sub, const std::vector<uint32_t>& order) {
+                    const tbb::concurrent_vector<BuildNode>& sub,
+                    const std::vector<uint32_t>& order) {
     std::copy(order.begin(), order.end(), out->order + begin);
-    const uint32_t first = sub.size() > 1
-                               ? uint32_t(out->nodes.grow_by(sub.size() - 1) - out->nodes.begin())
-                               : 0;
+    const uint32_t first =
+        sub.size() > 1 ? uint32_t(out->nodes.grow_by(sub.size() - 1) - out->nodes.begin()) : 0;
     auto place = [&](uint32_t k) { return k == 0 ? index : first + k - 1; };
     for (uint32_t k = 0; k < uint32_t(sub.size()); ++k) {
       BuildNode node = sub[k];

@@ -107,7 +107,11 @@ void chop_triangle(const Vec3* v, int axis, const Slabs& s, uint32_t first, uint
   struct Edge {
     double pa, den, p1, e1, p2, e2;
     Edge(const Vec3& p, const Vec3& q, int axis, int d1, int d2)
-        : pa(p[axis]), den(double(q[axis]) - pa), p1(p[d1]), e1(double(q[d1]) - p1), p2(p[d2]),
+        : pa(p[axis]),
+          den(double(q[axis]) - pa),
+          p1(p[d1]),
+          e1(double(q[d1]) - p1),
+          p2(p[d2]),
           e2(double(q[d2]) - p2) {}
   };
   const Edge longest(v[lo], v[hi], axis, d1, d2), lower(v[lo], v[mid], axis, d1, d2),

@@ -217,9 +217,10 @@ TEST(Sbvh, RefsPerSpatialBinSetsTheSpatialSearchPlanes) {
   const FlatBvh four = built_with(1, prims, s);
   EXPECT_LE(sah_cost(build_tree(prims, s), 1.0f, 1.0f), binned * (1.0 + 1e-12));
   EXPECT_FALSE(same_tree(all, four));
-  EXPECT_THROW(make_strategy("bvh", nlohmann::json({{"builder", "sbvh"}, {"refs_per_spatial_bin", -1}}),
-                             prims),
-               UsageError);
+  EXPECT_THROW(
+      make_strategy("bvh", nlohmann::json({{"builder", "sbvh"}, {"refs_per_spatial_bin", -1}}),
+                    prims),
+      UsageError);
 }
 
 // Large enough (over 2^15 references at the root) that the bins are reduced in parallel
