@@ -6,7 +6,7 @@
 Per scene, the median build_ms of each strategy over every row of every run (the seed and
 packet parameters, which do not change a build, are dropped from the label, so their variants
 count as more builds), then the ratio of medians and its geometric mean over the scenes: binned
-SAH over Embree medium, sbvh over Embree high."""
+SAH over Embree medium, sbvh (each of its variants) over Embree high."""
 import collections
 import csv
 import math
@@ -14,8 +14,9 @@ import statistics
 import sys
 
 NEUTRAL = ("seed=", "packet=")
-PAIRS = [("bvh:builder=sah-binned,leaf_triangles=simd,width=8", "embree:"),
-         ("bvh:builder=sbvh,leaf_triangles=simd,width=8", "embree:quality=high")]
+# Each bvh builder against Embree at the matching quality: every variant of it (sbvh's guard
+# settings, for one) is paired with the same Embree configuration.
+REFERENCE = {"sah-binned": "embree:", "sbvh": "embree:quality=high"}
 
 
 def label(row):
@@ -31,7 +32,9 @@ def main(paths):
                 builds[(row["scene"], label(row))].append(float(row["build_ms"]))
     median = {k: statistics.median(v) for k, v in builds.items()}
     scenes = sorted({scene for scene, _ in median})
-    for ours, ref in PAIRS:
+    pairs = sorted({(ours, REFERENCE[builder]) for _, ours in median
+                    for builder in REFERENCE if ours.startswith(f"bvh:builder={builder},")})
+    for ours, ref in pairs:
         ratios, cells = [], []
         for s in scenes:
             if (s, ours) in median and (s, ref) in median:
