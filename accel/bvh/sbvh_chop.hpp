@@ -31,9 +31,10 @@ inline Box3 intersect(const Box3& a, const Box3& b) {
 }
 
 // One float step outwards (towards -inf / +inf) for finite x, without the libm call, and
-// without a branch: the sign of a crossing's coordinate is anyone's guess, and mispredicted
-// branches here were the largest part of the chopping. +0 counts as -0, whose step down is
-// -denorm_min; otherwise the bits go one down for a positive x, one up for a negative one.
+// without a branch: the sign of a crossing's coordinate is anyone's guess, and the branches'
+// compares sat at the top of the chopping's profile (the gain was small, ~3% of a gears-s4
+// build). +0 counts as -0, whose step down is -denorm_min; otherwise the bits go one down for
+// a positive x, one up for a negative one.
 inline float step_down(float x) {
   uint32_t b = std::bit_cast<uint32_t>(x);
   b = b == 0 ? 0x80000000u : b;
@@ -85,9 +86,9 @@ struct PlaneSlabs {
 // Extends part[k] for k in [first, last] by the part of triangle v in slab k. With its
 // vertices ordered by slab, a triangle's section by a plane it spans is the segment between
 // its long edge's crossing and that of the short edge on the plane's side of the middle
-// vertex; each plane's segment, bounded outwards by a float step, extends the slabs either side.
-// (The same boxes as extending both slabs by each crossing point's own bounds, in half the
-// box updates.)
+// vertex; each plane's segment, bounded outwards by a float step, extends the slabs either
+// side (the same boxes as extending both by each crossing point's own bounds, in half the box
+// updates).
 template <class Slabs>
 void chop_triangle(const Vec3* v, int axis, const Slabs& s, uint32_t first, uint32_t last,
                    Box3* part) {

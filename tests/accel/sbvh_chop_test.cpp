@@ -16,22 +16,20 @@ namespace {
 // The crossing points' outward steps are exactly one float each way (std::nextafter) for
 // every finite value, signed zeros and denormals included.
 TEST(SbvhChop, StepsAreOneFloatOutwards) {
-  const float inf = std::numeric_limits<float>::infinity();
-  std::vector<float> values = {0.0f, -0.0f, std::numeric_limits<float>::denorm_min(),
-                               -std::numeric_limits<float>::denorm_min(),
-                               std::numeric_limits<float>::min(), -std::numeric_limits<float>::min(),
-                               1.0f, -1.0f, 3.25e-20f, -7.5e30f};
+  using limits = std::numeric_limits<float>;
+  std::vector<float> values = {0.0f, -0.0f, limits::denorm_min(), -limits::denorm_min(),
+                               limits::min(), -limits::min(), 1.0f, -1.0f, 3.25e-20f, -7.5e30f};
   std::mt19937 rng(5);
   std::uniform_int_distribution<uint32_t> bits(0, 0xffffffffu);
   while (values.size() < 10000) {
     const float x = std::bit_cast<float>(bits(rng));
-    if (std::isfinite(x) && std::fabs(x) < std::numeric_limits<float>::max()) values.push_back(x);
+    if (std::isfinite(x) && std::fabs(x) < limits::max()) values.push_back(x);
   }
   for (const float x : values) {
     EXPECT_EQ(std::bit_cast<uint32_t>(sbvh::step_down(x)),
-              std::bit_cast<uint32_t>(std::nextafter(x, -inf))) << x;
+              std::bit_cast<uint32_t>(std::nextafter(x, -limits::infinity()))) << x;
     EXPECT_EQ(std::bit_cast<uint32_t>(sbvh::step_up(x)),
-              std::bit_cast<uint32_t>(std::nextafter(x, inf))) << x;
+              std::bit_cast<uint32_t>(std::nextafter(x, limits::infinity()))) << x;
   }
 }
 
