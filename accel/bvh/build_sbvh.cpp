@@ -197,8 +197,11 @@ class SpatialSplitBuilder {
       const Split spatial = spatial_split(refs, b.box);
       if (spatial.cost < best.cost) best = spatial;
     }
-    if (best.axis >= 0 && n <= s_.leaf_size && best.cost >= double(s_.intersection_cost) * n)
-      return leaf(out, refs, begin, index, area, budget);
+    // A leaf where it fits and no split is cheaper (binned SAH's rule, with the split found).
+    auto leaf_wins = [&](const Split& sp) {
+      return sp.axis >= 0 && n <= s_.leaf_size && sp.cost >= double(s_.intersection_cost) * n;
+    };
+    if (leaf_wins(best)) return leaf(out, refs, begin, index, area, budget);
     if (best.spatial) {
       std::vector<Ref> saved(refs.begin(), refs.end());
       uint32_t nl = 0, nr = 0, spare = 0;
@@ -231,6 +234,9 @@ class SpatialSplitBuilder {
       }
       std::copy(saved.begin(), saved.end(), refs.begin());  // no room or no real split
       best = object;
+      // Where the spatial split had beaten the leaf, the object split may not: this node is
+      // then binned SAH's leaf, as the guard's induction needs.
+      if (leaf_wins(best)) return leaf(out, refs, begin, index, area, budget);
     }
     uint32_t nl = 0;
     if (best.axis >= 0) {
