@@ -48,6 +48,7 @@
 #include <tbb/parallel_invoke.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <cstring>
 #include <limits>
@@ -116,6 +117,7 @@ template <uint32_t Cap>
 struct SpatialBins {
   std::array<Box3, Cap> box;
   std::array<uint32_t, Cap> enter{}, exit{};
+  std::array<int32_t, Cap + 1> crossed{};  // lower bound only: differences of crossing counts
 };
 
 template <uint32_t Cap>
@@ -154,6 +156,8 @@ class SpatialSplitBuilder {
     tree.nodes.assign(nodes_.begin(), nodes_.end());
     tree.prim_order = std::move(order_);
     tree.root = 0;
+    tree.spatial_axes_searched = axes_searched_;
+    tree.spatial_axes_bounded = axes_bounded_;
     return tree;
   }
 
@@ -194,7 +198,7 @@ class SpatialSplitBuilder {
     const float overlap = overlap_area(object.left, object.right);  // 0 without a split
     if (object.axis >= 0 && cap > n && overlap > min_overlap_ &&
         overlap >= s_.split_overlap * float(area)) {
-      const Split spatial = spatial_split(refs, b.box);
+      const Split spatial = spatial_split(refs, b.box, best.cost);
       if (spatial.cost < best.cost) best = spatial;
     }
     // A leaf where it fits and no split is cheaper (binned SAH's rule, with the split found).
@@ -462,7 +466,21 @@ class SpatialSplitBuilder {
     return std::clamp(n / s_.refs_per_spatial_bin, std::min(4u, nb_), nb_);
   }
 
-  Split spatial_split(std::span<const Ref> refs, const Box3& box) const {
+  // The best spatial split of a node of references `refs` and box `box` when it costs less
+  // than `limit` (else none: the caller's object split is then cheaper).
+  //
+  // Each axis is first bounded from below without chopping anything (spatial_bound): the same
+  // counts, and in each slab only what the chopping is sure to put there (the references inside
+  // it whole, the straddlers' vertices, and the planes a straddler's vertices lie either side
+  // of, which both its parts reach), so every plane's children are boxes inside the search's
+  // children and no cost the search could find there is below that plane's bound. An axis
+  // whose planes are all bounded at or above the best cost so far (the limit, or a cheaper
+  // spatial split on an earlier axis) is not searched: the same result (up to the crossing
+  // points' rounding, sbvh_chop.hpp; no tree differed on the SPD scenes or in the test), and
+  // the chopping, most of the build on the SPD triangle scenes, is spent where a split can win.
+  // Measured (probe, steady state): mount-s6 20.5 -> 13.7 ms, teapot-s12 20.8 -> 14.0, tetra-s6
+  // 5.4 -> 3.3, gears-s4 160 -> 131.
+  Split spatial_split(std::span<const Ref> refs, const Box3& box, double limit) const {
     const uint32_t n = uint32_t(refs.size()), nb = spatial_bins(n);
     const double inv_area = 1.0 / std::max(box.surface_area(), 1e-30f);
     Split best;
@@ -474,59 +492,129 @@ class SpatialSplitBuilder {
       const float ext = box.hi[axis] - box.lo[axis];
       if (!(ext > 0.0f)) continue;
       const sbvh::BinSlabs slabs(box.lo[axis], ext, nb);
-      const SpatialBins<Cap> bins = reduce_span<SpatialBins<Cap>>(
-          refs,
-          [&](std::span<const Ref> part, SpatialBins<Cap>& acc) {
-            std::array<Box3, Cap> piece;
-            for (const Ref& r : part) {
-              // A reference that stays whole lies in its centre's slab (as plan_spatial sends it).
-              const bool whole = !clipped_[r.pos & kPosMask];
-              const uint32_t first = slabs.slab(whole ? r.centre[axis] : r.box.lo[axis]),
-                             last = whole ? first : slabs.slab(r.box.hi[axis]);
-              acc.enter[first]++;
-              acc.exit[last]++;
-              if (first == last) {
-                acc.box[first].extend(r.box);
-                continue;
-              }
-              for (uint32_t k = first; k <= last; ++k) piece[k] = Box3{};
-              sbvh::chop(set_, items_, prims_[r.pos & kPosMask].id, r.box, axis, slabs, first, last,
-                         piece.data());
-              for (uint32_t k = first; k <= last; ++k) acc.box[k].extend(piece[k]);
-            }
-          },
-          [nb](SpatialBins<Cap> x, const SpatialBins<Cap>& y) {
-            for (uint32_t k = 0; k < nb; ++k) {
-              x.box[k].extend(y.box[k]);
-              x.enter[k] += y.enter[k];
-              x.exit[k] += y.exit[k];
-            }
-            return x;
-          });
-      std::array<Box3, Cap> right_box;
-      std::array<uint32_t, Cap> right_count;
-      Box3 acc;
-      uint32_t count = 0;
-      for (uint32_t i = nb - 1; i > 0; --i) {
-        acc.extend(bins.box[i]);
-        count += bins.exit[i];
-        right_box[i] = acc;
-        right_count[i] = count;
+      const double bound = std::min(limit, best.cost);
+      if (s_.spatial_bound &&
+          sweep<true>(lower_bins(refs, axis, slabs, nb), box, axis, slabs, n, nb, inv_area).cost >=
+              bound) {
+        axes_bounded_.fetch_add(1, std::memory_order_relaxed);
+        continue;
       }
-      acc = Box3{};
-      count = 0;
-      for (uint32_t i = 0; i + 1 < nb; ++i) {
-        // A bin nothing enters, leaves or lies in changes neither side: skipped as above.
-        if (bins.enter[i] == 0 && bins.exit[i] == 0 && bins.box[i].empty()) continue;
-        acc.extend(bins.box[i]);
-        count += bins.enter[i];
-        const uint32_t nr = right_count[i + 1];
-        if (count == 0 || nr == 0 || (count == n && nr == n)) continue;
-        const Box3 l = intersect(acc, box), r = intersect(right_box[i + 1], box);
-        const double cost = sah(inv_area, l.surface_area(), count, r.surface_area(), nr);
-        if (cost < best.cost)
-          best = {cost, axis, true, slabs.plane(i + 1), 0, 0.0f, 0.0f, l, r, count, nr};
+      axes_searched_.fetch_add(1, std::memory_order_relaxed);
+      const Split s =
+          sweep<false>(spatial_bins(refs, axis, slabs, nb), box, axis, slabs, n, nb, inv_area);
+      if (s.cost < best.cost) best = s;
+    }
+    return best.cost < limit ? best : Split{};
+  }
+
+  // Spatial bins of `refs` along `axis`: where each reference enters and leaves, and the boxes of
+  // its parts in each slab.
+  SpatialBins<Cap> spatial_bins(std::span<const Ref> refs, int axis, const sbvh::BinSlabs& slabs,
+                                uint32_t nb) const {
+    return reduce_span<SpatialBins<Cap>>(
+        refs,
+        [&](std::span<const Ref> part, SpatialBins<Cap>& acc) {
+          std::array<Box3, Cap> piece;
+          for (const Ref& r : part) {
+            const auto [first, last] = slab_span(r, axis, slabs);
+            acc.enter[first]++;
+            acc.exit[last]++;
+            if (first == last) {
+              acc.box[first].extend(r.box);
+              continue;
+            }
+            for (uint32_t k = first; k <= last; ++k) piece[k] = Box3{};
+            sbvh::chop(set_, items_, prims_[r.pos & kPosMask].id, r.box, axis, slabs, first, last,
+                       piece.data());
+            for (uint32_t k = first; k <= last; ++k) acc.box[k].extend(piece[k]);
+          }
+        },
+        [nb](SpatialBins<Cap> x, const SpatialBins<Cap>& y) { return merge_bins(x, y, nb); });
+  }
+
+  // The same counts, and boxes inside spatial_bins' boxes, without chopping: references in one
+  // slab whole, the others by the vertices and crossed planes of sbvh::chop_lower_bound.
+  SpatialBins<Cap> lower_bins(std::span<const Ref> refs, int axis, const sbvh::BinSlabs& slabs,
+                              uint32_t nb) const {
+    return reduce_span<SpatialBins<Cap>>(
+        refs,
+        [&](std::span<const Ref> part, SpatialBins<Cap>& acc) {
+          for (const Ref& r : part) {
+            const auto [first, last] = slab_span(r, axis, slabs);
+            acc.enter[first]++;
+            acc.exit[last]++;
+            if (first == last) {
+              acc.box[first].extend(r.box);
+              continue;
+            }
+            sbvh::chop_lower_bound(
+                set_, items_, prims_[r.pos & kPosMask].id, r.box, axis, slabs,
+                [&](uint32_t k, const Vec3& v) { acc.box[k].extend(v); },
+                [&](uint32_t a, uint32_t b) {
+                  acc.crossed[a + 1]++;
+                  acc.crossed[b + 1]--;
+                });
+          }
+        },
+        [nb](SpatialBins<Cap> x, const SpatialBins<Cap>& y) { return merge_bins(x, y, nb); });
+  }
+
+  // A reference's first and last slab; one that stays whole lies in its centre's slab (as
+  // plan_spatial sends it).
+  std::pair<uint32_t, uint32_t> slab_span(const Ref& r, int axis,
+                                          const sbvh::BinSlabs& slabs) const {
+    if (!clipped_[r.pos & kPosMask]) {
+      const uint32_t k = slabs.slab(r.centre[axis]);
+      return {k, k};
+    }
+    return {slabs.slab(r.box.lo[axis]), slabs.slab(r.box.hi[axis])};
+  }
+
+  static SpatialBins<Cap> merge_bins(SpatialBins<Cap> x, const SpatialBins<Cap>& y, uint32_t nb) {
+    for (uint32_t k = 0; k < nb; ++k) {
+      x.box[k].extend(y.box[k]);
+      x.enter[k] += y.enter[k];
+      x.exit[k] += y.exit[k];
+      x.crossed[k + 1] += y.crossed[k + 1];
+    }
+    return x;
+  }
+
+  // The cheapest plane of spatial bins along `axis` (the first of equals); of every plane, for
+  // lower_bins (whose empty bins are not the search's).
+  template <bool Lower>
+  Split sweep(const SpatialBins<Cap>& bins, const Box3& box, int axis, const sbvh::BinSlabs& slabs,
+              uint32_t n, uint32_t nb, double inv_area) const {
+    std::array<Box3, Cap> right_box;
+    std::array<uint32_t, Cap> right_count;
+    Box3 acc;
+    uint32_t count = 0;
+    for (uint32_t i = nb - 1; i > 0; --i) {
+      acc.extend(bins.box[i]);
+      count += bins.exit[i];
+      right_box[i] = acc;
+      right_count[i] = count;
+    }
+    acc = Box3{};
+    count = 0;
+    int32_t crossing = 0;  // lower_bins: triangles surely crossing plane i + 1
+    Split best;
+    for (uint32_t i = 0; i + 1 < nb; ++i) {
+      crossing += bins.crossed[i + 1];
+      // A bin nothing enters, leaves or lies in changes neither side: skipped as above.
+      if (!Lower && bins.enter[i] == 0 && bins.exit[i] == 0 && bins.box[i].empty()) continue;
+      acc.extend(bins.box[i]);
+      count += bins.enter[i];
+      const uint32_t nr = right_count[i + 1];
+      if (count == 0 || nr == 0 || (count == n && nr == n)) continue;
+      Box3 l = intersect(acc, box), r = intersect(right_box[i + 1], box);
+      if (Lower && crossing > 0) {  // the sides hold its vertices, and reach the plane
+        l.hi[axis] = std::max(l.hi[axis], slabs.plane(i + 1));
+        r.lo[axis] = std::min(r.lo[axis], slabs.plane(i + 1));
       }
+      const double cost = sah(inv_area, l.surface_area(), count, r.surface_area(), nr);
+      if (cost < best.cost)
+        best = {cost, axis, true, slabs.plane(i + 1), 0, 0.0f, 0.0f, l, r, count, nr};
     }
     return best;
   }
@@ -608,6 +696,7 @@ class SpatialSplitBuilder {
   std::vector<Ref> refs_;
   std::vector<uint32_t> order_;  // primitive ids by reference slot; leaves index into it
   tbb::concurrent_vector<BuildNode> nodes_;
+  mutable std::atomic<uint64_t> axes_searched_{0}, axes_bounded_{0};  // BuildTree's counts
 };
 
 }  // namespace

@@ -34,6 +34,8 @@ struct BuildTree {
   std::vector<uint32_t> prim_order;  // item numbers, leaf ranges index into this
   std::vector<BuildItem> items;      // by item number; empty: item i is primitive i, whole
   uint32_t root = 0;
+  // sbvh: axes of nodes whose spatial-split search ran, and those skipped by its lower bound.
+  uint64_t spatial_axes_searched = 0, spatial_axes_bounded = 0;
 };
 
 struct BuildSettings {
@@ -50,6 +52,7 @@ struct BuildSettings {
   bool cut_spheres_cones = false;  // sbvh: spatial splits cut spheres and cones by their boxes
   uint32_t refs_per_spatial_bin = 2;  // sbvh: a node's spatial bins: one per this many refs
   std::string guard = "split";        // sbvh: what a spatial split must beat (build_sbvh.cpp)
+  bool spatial_bound = true;          // sbvh: skip spatial searches a lower bound shows lose
   // Polygons of more triangles than this are built as their triangles (0: all; UINT32_MAX:
   // none).
   uint32_t split_polygons_over = UINT32_MAX;

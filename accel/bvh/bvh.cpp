@@ -38,6 +38,10 @@ std::vector<ParamSpec> builder_params() {
        "sbvh: a node's spatial-split search uses one bin per this many of its references (at "
        "least 4, at most `bins`; 0: always `bins`). Chopping a reference costs a step per "
        "plane it spans, and in small nodes references span most of them"},
+      {"spatial_bound", true,
+       "sbvh: each axis's spatial-split search is first bounded from below by its references' "
+       "vertices, without chopping, and skipped where no plane can win: the same tree as "
+       "without (build_sbvh.cpp), faster. false: always search"},
       {"guard", "split",
        "sbvh: what a spatial split must beat to be kept, beside its own SAH estimate: the "
        "binned-SAH subtree of the node's references, priced against the finished spatial "
@@ -84,6 +88,7 @@ BuildSettings settings_from(const std::string& name, const Params& p) {
   s.max_duplication = p.get<float>("max_duplication");
   s.cut_spheres_cones = p.get<bool>("cut_spheres_cones");
   s.guard = p.get<std::string>("guard");
+  s.spatial_bound = p.get<bool>("spatial_bound");
   const int refs_per_bin = p.get<int>("refs_per_spatial_bin");
   if (refs_per_bin < 0) throw UsageError(name + ": refs_per_spatial_bin must be >= 0");
   s.refs_per_spatial_bin = uint32_t(refs_per_bin);
@@ -142,6 +147,9 @@ Built build(const std::string& name, const PrimitiveSet& prims, const Params& p)
             {"sah_cost", sah_cost(b.tree, s.traversal_cost, s.intersection_cost)},
             {"bytes_per_primitive", sizeof(uint32_t)}};
   if (!optimized.is_null()) b.info["optimize"] = optimized;
+  if (s.builder == "sbvh")
+    b.info["spatial_axes"] = {{"searched", b.tree.spatial_axes_searched},
+                              {"skipped_by_bound", b.tree.spatial_axes_bounded}};
   return b;
 }
 

@@ -135,6 +135,35 @@ void chop_triangle(const Vec3* v, int axis, const Slabs& s, uint32_t first, uint
   }
 }
 
+// What chop() is sure to give for build item `item` within `box`, read off its vertices alone
+// (for a bound on a spatial split's cost that chops nothing): each triangle vertex inside `box`
+// is in the part of its slab, and a triangle with such vertices in slabs a < b crosses every
+// plane between them inside `box` (the segment joining the two vertices meets each one there),
+// so those planes' neighbouring parts reach them. Calls vertex(slab, point) for the vertices
+// and crossed(a, b) for each such triangle. Spheres and cones give nothing.
+template <class Slabs, class Vertex, class Crossed>
+void chop_lower_bound(const PrimitiveSet& set, const std::vector<BuildItem>& items, uint32_t item,
+                      const Box3& box, int axis, const Slabs& s, Vertex&& vertex,
+                      Crossed&& crossed) {
+  auto triangle = [&](const TriangleData& t) {
+    uint32_t lo = UINT32_MAX, hi = 0;
+    for (const Vec3& v : {t.v0, t.v1, t.v2}) {
+      if (!box.contains(v)) continue;
+      const uint32_t k = s.slab(v[axis]);
+      vertex(k, v);
+      lo = std::min(lo, k);
+      hi = std::max(hi, k);
+    }
+    if (lo < hi) crossed(lo, hi);
+  };
+  const uint32_t id = items.empty() ? item : items[item].prim;
+  if (!items.empty() && items[item].part != BuildItem::kWhole)
+    return triangle(set.polygon_triangles(id)[items[item].part]);
+  if (set.type(id) == PrimType::triangle) return triangle(set.triangle(id));
+  if (set.type(id) == PrimType::polygon)
+    for (const auto& t : set.polygon_triangles(id)) triangle(t);
+}
+
 // part[k], k in [first, last]: the box of build item `item`'s part in slab k within `box` (the
 // reference's box). Triangles, polygons (by their triangles) and a split polygon's triangle
 // (`items`: what each item stands for, bvh/build_items.hpp; empty: item i is primitive i) are

@@ -223,6 +223,46 @@ TEST(Sbvh, RefsPerSpatialBinSetsTheSpatialSearchPlanes) {
       UsageError);
 }
 
+// The spatial search's lower bound (spatial_bound) only skips axes where no plane could beat
+// the best split so far: with it and without, the same tree to the bit, on scenes where spatial
+// splits are taken (the straws, the gear faces, the terrain's water) and where they all lose
+// (spheres' ground polygon: balls); the axes it skips plus those it searches are the axes
+// searched without it, and on every scene it skips some.
+TEST(Sbvh, SpatialBoundSkipsSearchesWithoutChangingTheTree) {
+  const std::vector<std::pair<std::string, Scene>> scenes = {
+      {"straws", straws()},
+      {"gear faces", gear_faces()},
+      {"terrain 4000", generated("terrain", 4000)},
+      {"uniform 3000 triangles", generated("uniform", 3000, "triangle")},
+      {"balls 2", generated("balls", 2)},
+  };
+  for (const auto& [name, scene] : scenes) {
+    const PrimitiveSet prims(scene);
+    for (const char* guard : {"split", "none"}) {
+      BuildSettings s;
+      s.builder = "sbvh";
+      s.guard = guard;
+      s.split_alpha = 0.0f;  // searched at every node with room
+      s.split_overlap = 0.0f;
+      s.split_polygons_over = 0;
+      const BuildTree bounded = build_tree(prims, s);
+      s.spatial_bound = false;
+      const BuildTree searched = build_tree(prims, s);
+      const std::string what = name + " guard=" + guard;
+      EXPECT_TRUE(same_tree(flatten(bounded), flatten(searched))) << what;
+      EXPECT_EQ(bounded.prim_order, searched.prim_order) << what;
+      EXPECT_EQ(searched.spatial_axes_bounded, 0u) << what;
+      EXPECT_GT(bounded.spatial_axes_bounded, 0u) << what;
+      EXPECT_EQ(bounded.spatial_axes_searched + bounded.spatial_axes_bounded,
+                searched.spatial_axes_searched)
+          << what;
+      std::printf("%-24s guard=%-5s axes searched %llu of %llu\n", name.c_str(), guard,
+                  (unsigned long long)bounded.spatial_axes_searched,
+                  (unsigned long long)searched.spatial_axes_searched);
+    }
+  }
+}
+
 // Large enough (over 2^15 references at the root) that the bins are reduced in parallel
 // chunks, and subtrees (the guard's priced ones too) are built as parallel tasks, each against
 // its share of its parent's budget.
