@@ -50,13 +50,17 @@
 #include <algorithm>
 #include <atomic>
 #include <cstddef>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <memory>
+#include <new>
 #include <vector>
 
 #include "bvh/sah_bins.hpp"
 #include "bvh/sbvh_chop.hpp"
 #include "bvh/top_down.hpp"
+#include "core/huge_pages.hpp"
 
 namespace cb {
 namespace {
@@ -140,19 +144,22 @@ class SpatialSplitBuilder {
   BuildTree run() {
     const uint32_t n = uint32_t(prims_.size());
     const double cap = std::max(double(n), std::floor(s_.max_duplication * double(n)));
-    refs_.resize(std::size_t(std::min(cap, double(kPosMask))));
+    ref_cap_ = uint32_t(std::min(cap, double(kPosMask)));
+    refs_.reset(static_cast<Ref*>(std::malloc(std::size_t(ref_cap_) * sizeof(Ref))));
+    if (!refs_) throw std::bad_alloc();
     Box3 root;
     for (uint32_t i = 0; i < n; ++i) {
       refs_[i] = {prims_[i].box, prims_[i].centroid, i};
       root.extend(prims_[i].box);
     }
-    order_.assign(refs_.size(), 0);
+    order_.assign(ref_cap_, 0);
     min_overlap_ = s_.split_alpha * root.surface_area();
-    nodes_.reserve(2 * refs_.size());
+    nodes_.reserve(2 * std::size_t(ref_cap_));
     nodes_.grow_by(1);
     Sink tree_sink{nodes_, order_.data()};
-    build(&tree_sink, refs_.data(), 0, n, uint32_t(refs_.size()), 0, 0);
+    build(&tree_sink, refs_.get(), 0, n, ref_cap_, 0, 0);
     BuildTree tree;
+    reserve_huge(tree.nodes, nodes_.size());
     tree.nodes.assign(nodes_.begin(), nodes_.end());
     tree.prim_order = std::move(order_);
     tree.root = 0;
@@ -693,7 +700,14 @@ class SpatialSplitBuilder {
   const Guard guard_;
   float min_overlap_ = 0.0f;
   std::vector<uint8_t> clipped_;  // clipped(prims_[i].id), by builder input position
-  std::vector<Ref> refs_;
+  // Room for every reference the duplication budget allows, left uninitialised: only the slots
+  // a build uses are written, so only their pages are faulted in (the whole room was a fifth
+  // of a sphere scene's build, which cuts nothing).
+  struct Free {
+    void operator()(void* p) const { std::free(p); }
+  };
+  std::unique_ptr<Ref[], Free> refs_;
+  uint32_t ref_cap_ = 0;
   std::vector<uint32_t> order_;  // primitive ids by reference slot; leaves index into it
   tbb::concurrent_vector<BuildNode> nodes_;
   mutable std::atomic<uint64_t> axes_searched_{0}, axes_bounded_{0};  // BuildTree's counts

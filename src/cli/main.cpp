@@ -4,8 +4,10 @@
 
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "core/memory_retention.hpp"
 
 int main(int argc, char** argv) {
+  cb::retain_freed_memory();  // build times without the page faults of reused memory
   CLI::App app{"cullbench: a testbed for ray-tracing acceleration structures"};
   app.require_subcommand(1, 1);
   std::vector<std::pair<CLI::App*, cb::CommandRunner>> commands;
