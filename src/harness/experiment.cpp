@@ -284,7 +284,7 @@ Experiment parse_experiment(const nlohmann::json& doc, const std::string& file_l
                             const std::filesystem::path& source_dir) {
   const JsonAt root(doc, file_label);
   root.expect_keys({"name", "description", "scenes", "strategies", "workloads", "repetitions",
-                    "threads", "mode", "baseline", "reference", "budget", "min_time", "interleave"},
+                    "build_repetitions", "threads", "mode", "baseline", "reference", "budget", "min_time", "interleave"},
                    {"scenes", "strategies", "workloads"});
   Experiment e;
   e.name = root.has("name") ? root["name"].as_string()
@@ -304,6 +304,11 @@ Experiment parse_experiment(const nlohmann::json& doc, const std::string& file_l
     const int64_t r = root["repetitions"].as_integer();
     if (r < 1 || r > 1000) root["repetitions"].fail("expected 1..1000");
     e.repetitions = int(r);
+  }
+  if (root.has("build_repetitions")) {
+    const int64_t r = root["build_repetitions"].as_integer();
+    if (r < 1 || r > 100) root["build_repetitions"].fail("expected 1..100");
+    e.build_repetitions = int(r);
   }
   if (root.has("threads")) {
     e.threads.clear();

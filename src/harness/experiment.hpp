@@ -63,6 +63,9 @@ struct Experiment {
   std::vector<StrategySpec> strategies;
   std::vector<WorkloadSpec> workloads;
   int repetitions = 3;
+  // Builds per cell; build_ms is their median. One build is the first of its kind in the
+  // process (cold caches, fresh pages); more show the steady state, as time_ms does.
+  int build_repetitions = 1;
   std::vector<int> threads{1};
   Mode mode = Mode::both;
   std::string baseline = "bvh";   // speed-up column "over baseline"

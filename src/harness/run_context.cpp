@@ -83,6 +83,7 @@ nlohmann::json run_context(const Experiment& e) {
       {"experiment_hash", e.hash},
       {"mode", mode_name(e.mode)},
       {"repetitions", e.repetitions},
+      {"build_repetitions", e.build_repetitions},
       {"interleave", e.interleave},
       {"min_time_s", e.min_time},
   };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <stdexcept>
+#include <vector>
 
 #include "harness/pass_clock.hpp"
 #include "harness/ray_sets.hpp"
@@ -30,9 +31,15 @@ std::unique_ptr<SceneWork> prepare_scene(const Experiment& e, const SceneInstanc
 BuiltStrategy build_cell_strategy(const Experiment& e, const Cell& cell, const PrimitiveSet& prims) {
   const StrategySpec& spec = e.strategies[cell.strategy];
   BuiltStrategy b;
-  const auto t0 = std::chrono::steady_clock::now();
-  b.strategy = make_strategy(spec.name, spec.variants[cell.variant], prims);
-  b.build_ms = ms_since(t0);
+  std::vector<double> ms;
+  for (int k = 0; k < e.build_repetitions; ++k) {
+    b.strategy.reset();  // the previous build's memory is the next one's
+    const auto t0 = std::chrono::steady_clock::now();
+    b.strategy = make_strategy(spec.name, spec.variants[cell.variant], prims);
+    ms.push_back(ms_since(t0));
+  }
+  std::sort(ms.begin(), ms.end());
+  b.build_ms = ms.size() % 2 ? ms[ms.size() / 2] : 0.5 * (ms[ms.size() / 2 - 1] + ms[ms.size() / 2]);
   b.info = b.strategy->info();
   return b;
 }

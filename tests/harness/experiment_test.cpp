@@ -38,6 +38,21 @@ TEST(Experiment, InterleaveIsABooleanDefaultingToTrue) {
   EXPECT_EQ(experiment_error(doc), "quick.json: /interleave: expected a boolean, got a string");
 }
 
+// Builds per cell: one unless asked, 1..100, an integer.
+TEST(Experiment, BuildRepetitionsDefaultsToOneAndIsBounded) {
+  nlohmann::json doc = tiny_experiment();
+  EXPECT_EQ(experiment_from(doc).build_repetitions, 1);
+  doc["build_repetitions"] = 5;
+  EXPECT_EQ(experiment_from(doc).build_repetitions, 5);
+  doc["build_repetitions"] = 0;
+  EXPECT_EQ(experiment_error(doc), "quick.json: /build_repetitions: expected 1..100");
+  doc["build_repetitions"] = 101;
+  EXPECT_EQ(experiment_error(doc), "quick.json: /build_repetitions: expected 1..100");
+  doc["build_repetitions"] = 2.5;
+  EXPECT_EQ(experiment_error(doc),
+            "quick.json: /build_repetitions: expected an integer, got a number");
+}
+
 TEST(Experiment, WrongParameterTypeNamesTheJsonPath) {
   nlohmann::json doc = tiny_experiment();
   doc["strategies"].push_back({{"name", "bvh"}, {"params", {{"leaf_size", "big"}}}});
