@@ -192,8 +192,10 @@ class SpatialSplitBuilder {
   // Builds the subtree of base[begin, begin + n), which may grow to base[begin, begin + cap),
   // into node `index` of `out`. Returns its SAH cost times the node's area (the numerator of
   // sah_cost) when that is below `budget`, else infinity (and the subtree may be unfinished).
+  // `binned_known`, when not negative, is the exact cost of these references' binned-SAH
+  // subtree (the guard's alternative), priced by the caller.
   double build(Sink* out, Ref* base, uint32_t begin, uint32_t n, uint32_t cap, uint32_t depth,
-               uint32_t index, double budget = kInfCost) {
+               uint32_t index, double budget = kInfCost, double binned_known = -1.0) {
     const std::span<Ref> refs(base + begin, n);
     const Bounds b = bounds_of(refs);
     const double area = b.box.surface_area();
@@ -219,27 +221,41 @@ class SpatialSplitBuilder {
       if (plan_spatial(refs, best, cap, nl, nr, spare)) {
         const Children c = place(base, begin, nl, nr, spare, best.axis, best.plane, cap);
         if (guard_ == Guard::none) return build_children(out, base, c, depth, index, area, budget);
-        // The guard: the object-split-only subtree of the same references, built aside from
-        // the copy (its shape does not depend on their order), replaces this one unless this
-        // one is cheaper; so it is also this one's budget.
+        // The guard: the object-split-only subtree of the same references replaces this one
+        // unless this one is cheaper; so it is also this one's budget. Where its cost is known
+        // (guard=split: the parent priced it), it is built only if it wins, from the copy;
+        // else it is built aside from the copy first (its shape does not depend on their
+        // order) and grafted if it wins.
+        double binned = binned_known >= 0.0 && binned_known < budget ? binned_known : kInfCost;
         tbb::concurrent_vector<BuildNode> binned_nodes;
-        binned_nodes.reserve(2 * n);  // a binary tree of n leaves at most: grown in one piece
-        binned_nodes.grow_by(1);
-        std::vector<uint32_t> binned_order(n);
-        Sink binned_sink{binned_nodes, binned_order.data()};
-        const double binned = build(&binned_sink, saved.data(), 0, n, n, depth, 0, budget);
+        std::vector<uint32_t> binned_order;
+        const bool aside = binned_known < 0.0;
+        if (aside) {
+          binned_nodes.reserve(2 * n);  // a binary tree of n leaves at most: grown in one piece
+          binned_nodes.grow_by(1);
+          binned_order.resize(n);
+          Sink binned_sink{binned_nodes, binned_order.data()};
+          binned = build(&binned_sink, saved.data(), 0, n, n, depth, 0, budget);
+        }
         if (guard_ == Guard::split) {
           // This split with binned children, priced in place (no room: object splits only);
-          // the subtree built on it is cheaper still, so it is kept whenever that wins.
+          // the subtree built on it is cheaper still, so it is kept whenever that wins, and
+          // its children's guards start from the binned costs priced here.
+          double children_binned[2];
           const double ahead = build_children(nullptr, base, c.without_room(), depth, index, area,
-                                              std::min(budget, binned));
-          if (ahead < binned) return build_children(out, base, c, depth, index, area, budget);
+                                              std::min(budget, binned), nullptr, children_binned);
+          if (ahead < binned)
+            return build_children(out, base, c, depth, index, area, budget, children_binned);
         } else {
           const double spatial =
               build_children(out, base, c, depth, index, area, std::min(budget, binned));
           if (spatial < binned) return spatial;
         }
         if (binned == kInfCost) return kInfCost;  // both over the budget
+        if (!aside) {
+          std::copy(saved.begin(), saved.end(), refs.begin());
+          return build(out, base, begin, n, n, depth, index, budget);  // no room: binned SAH's
+        }
         graft(out, index, begin, binned_nodes, binned_order);
         return binned;
       }
@@ -312,8 +328,11 @@ class SpatialSplitBuilder {
 
   // Builds placed children under node `index` (only prices them without `out`). Returns the
   // node's cost (area · traversal cost + the children's) when below `budget`, else infinity.
+  // `binned_known`: the children's binned-SAH costs, if known (build's); `costs`: where to
+  // put the children's costs, which are exact when the node's is finite.
   double build_children(Sink* out, Ref* base, const Children& c, uint32_t depth, uint32_t index,
-                        double area, double budget) {
+                        double area, double budget, const double* binned_known = nullptr,
+                        double* costs = nullptr) {
     const double own = area * s_.traversal_cost;
     // What a child may cost once `spent` is paid. All costs are positive and the sums below
     // round by far less than the margin, so a child over its share puts the node over budget.
@@ -327,10 +346,12 @@ class SpatialSplitBuilder {
     }
     double cost0 = 0.0, cost1 = 0.0;
     auto left = [&](double b) {
-      return build(out, base, c.left, c.nl, c.left_cap, depth + 1, c0, b);
+      return build(out, base, c.left, c.nl, c.left_cap, depth + 1, c0, b,
+                   binned_known ? binned_known[0] : -1.0);
     };
     auto right = [&](double b) {
-      return build(out, base, c.right, c.nr, c.right_cap, depth + 1, c1, b);
+      return build(out, base, c.right, c.nr, c.right_cap, depth + 1, c1, b,
+                   binned_known ? binned_known[1] : -1.0);
     };
     if (c.nl + c.nr >= kParallelBuildThreshold) {  // side by side, each with all that is left
       tbb::parallel_invoke([&] { cost0 = left(share(own)); }, [&] { cost1 = right(share(own)); });
@@ -340,6 +361,7 @@ class SpatialSplitBuilder {
       cost1 = right(share(own + cost0));
     }
     if (cost0 == kInfCost || cost1 == kInfCost) return kInfCost;
+    if (costs) costs[0] = cost0, costs[1] = cost1;
     const double cost = own + (cost0 + cost1);
     return cost < budget ? cost : kInfCost;
   }
