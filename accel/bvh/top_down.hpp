@@ -211,9 +211,10 @@ class TopDownBuilder {
       }
       left = split_at_median(prims_, range, b.centroids);
     }
-    node.child[0] = next_.fetch_add(1);
-    node.child[1] = next_.fetch_add(1);
-    const uint32_t c0 = node.child[0], c1 = node.child[1];
+    // Both children from one atomic step: the counter is shared by the building threads.
+    const uint32_t c0 = next_.fetch_add(2), c1 = c0 + 1;
+    node.child[0] = c0;
+    node.child[1] = c1;
     if (n >= kParallelBuildThreshold) {
       group.run([=, this, &group] { build(c0, begin, begin + left, depth + 1, group); });
       build(c1, begin + left, end, depth + 1, group);
