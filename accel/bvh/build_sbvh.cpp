@@ -55,6 +55,7 @@
 #include <limits>
 #include <memory>
 #include <new>
+#include <optional>
 #include <vector>
 
 #include "bvh/sah_bins.hpp"
@@ -517,20 +518,30 @@ class SpatialSplitBuilder {
     if (std::none_of(refs.begin(), refs.end(),
                      [&](const Ref& r) { return clipped_[r.pos & kPosMask]; }))
       return best;
+    std::optional<sbvh::BinSlabs> slabs[3];
+    const sbvh::BinSlabs* live[3] = {nullptr, nullptr, nullptr};
     for (int axis = 0; axis < 3; ++axis) {
       const float ext = box.hi[axis] - box.lo[axis];
       if (!(ext > 0.0f)) continue;
-      const sbvh::BinSlabs slabs(box.lo[axis], ext, nb);
-      const double bound = std::min(limit, best.cost);
-      if (s_.spatial_bound &&
-          sweep<true>(lower_bins(refs, axis, slabs, nb), box, axis, slabs, n, nb, inv_area).cost >=
-              bound) {
+      live[axis] = &slabs[axis].emplace(box.lo[axis], ext, nb);
+    }
+    double lower[3] = {-kInfCost, -kInfCost, -kInfCost};  // the bounds: all axes in one pass
+    if (s_.spatial_bound) {
+      const auto bins = lower_bins(refs, live, nb);
+      for (int axis = 0; axis < 3; ++axis)
+        if (live[axis])
+          lower[axis] =
+              sweep<true>(bins[axis], box, axis, *live[axis], n, nb, inv_area).cost;
+    }
+    for (int axis = 0; axis < 3; ++axis) {
+      if (!live[axis]) continue;
+      if (lower[axis] >= std::min(limit, best.cost)) {
         axes_bounded_.fetch_add(1, std::memory_order_relaxed);
         continue;
       }
       axes_searched_.fetch_add(1, std::memory_order_relaxed);
-      const Split s =
-          sweep<false>(spatial_bins(refs, axis, slabs, nb), box, axis, slabs, n, nb, inv_area);
+      const Split s = sweep<false>(spatial_bins(refs, axis, *live[axis], nb), box, axis,
+                                   *live[axis], n, nb, inv_area);
       if (s.cost < best.cost) best = s;
     }
     return best.cost < limit ? best : Split{};
@@ -562,30 +573,43 @@ class SpatialSplitBuilder {
   }
 
   // The same counts, and boxes inside spatial_bins' boxes, without chopping: references in one
-  // slab whole, the others by the vertices and crossed planes of sbvh::chop_lower_bound.
-  SpatialBins<Cap> lower_bins(std::span<const Ref> refs, int axis, const sbvh::BinSlabs& slabs,
-                              uint32_t nb) const {
-    return reduce_span<SpatialBins<Cap>>(
+  // slab whole, the others by the vertices and crossed planes of sbvh::chop_lower_bound. All
+  // live axes (slabs[axis] not null) in one pass, so that each straddler is read once.
+  using AxesBins = std::array<SpatialBins<Cap>, 3>;
+  AxesBins lower_bins(std::span<const Ref> refs, const sbvh::BinSlabs* const slabs[3],
+                      uint32_t nb) const {
+    return reduce_span<AxesBins>(
         refs,
-        [&](std::span<const Ref> part, SpatialBins<Cap>& acc) {
+        [&](std::span<const Ref> part, AxesBins& acc) {
           for (const Ref& r : part) {
-            const auto [first, last] = slab_span(r, axis, slabs);
-            acc.enter[first]++;
-            acc.exit[last]++;
-            if (first == last) {
-              acc.box[first].extend(r.box);
-              continue;
+            const sbvh::BinSlabs* straddled[3] = {nullptr, nullptr, nullptr};
+            bool any = false;
+            for (int axis = 0; axis < 3; ++axis) {
+              if (!slabs[axis]) continue;
+              const auto [first, last] = slab_span(r, axis, *slabs[axis]);
+              acc[axis].enter[first]++;
+              acc[axis].exit[last]++;
+              if (first == last) {
+                acc[axis].box[first].extend(r.box);
+              } else {
+                straddled[axis] = slabs[axis];
+                any = true;
+              }
             }
+            if (!any) continue;
             sbvh::chop_lower_bound(
-                set_, items_, prims_[r.pos & kPosMask].id, r.box, axis, slabs,
-                [&](uint32_t k, const Vec3& v) { acc.box[k].extend(v); },
-                [&](uint32_t a, uint32_t b) {
-                  acc.crossed[a + 1]++;
-                  acc.crossed[b + 1]--;
+                set_, items_, prims_[r.pos & kPosMask].id, r.box, straddled,
+                [&](int axis, uint32_t k, const Vec3& v) { acc[axis].box[k].extend(v); },
+                [&](int axis, uint32_t a, uint32_t b) {
+                  acc[axis].crossed[a + 1]++;
+                  acc[axis].crossed[b + 1]--;
                 });
           }
         },
-        [nb](SpatialBins<Cap> x, const SpatialBins<Cap>& y) { return merge_bins(x, y, nb); });
+        [nb](AxesBins x, const AxesBins& y) {
+          for (int axis = 0; axis < 3; ++axis) x[axis] = merge_bins(x[axis], y[axis], nb);
+          return x;
+        });
   }
 
   // A reference's first and last slab; one that stays whole lies in its centre's slab (as

@@ -141,20 +141,27 @@ void chop_triangle(const Vec3* v, int axis, const Slabs& s, uint32_t first, uint
 // plane between them inside `box` (the segment joining the two vertices meets each one there),
 // so those planes' neighbouring parts reach them. Calls vertex(slab, point) for the vertices
 // and crossed(a, b) for each such triangle. Spheres and cones give nothing.
+//
+// For several axes at once (each vertex tested against `box` once): slabs[axis], nullptr for
+// an axis not wanted; the callbacks get the axis first.
 template <class Slabs, class Vertex, class Crossed>
 void chop_lower_bound(const PrimitiveSet& set, const std::vector<BuildItem>& items, uint32_t item,
-                      const Box3& box, int axis, const Slabs& s, Vertex&& vertex,
+                      const Box3& box, const Slabs* const slabs[3], Vertex&& vertex,
                       Crossed&& crossed) {
   auto triangle = [&](const TriangleData& t) {
-    uint32_t lo = UINT32_MAX, hi = 0;
+    uint32_t lo[3] = {UINT32_MAX, UINT32_MAX, UINT32_MAX}, hi[3] = {0, 0, 0};
     for (const Vec3& v : {t.v0, t.v1, t.v2}) {
       if (!box.contains(v)) continue;
-      const uint32_t k = s.slab(v[axis]);
-      vertex(k, v);
-      lo = std::min(lo, k);
-      hi = std::max(hi, k);
+      for (int axis = 0; axis < 3; ++axis) {
+        if (!slabs[axis]) continue;
+        const uint32_t k = slabs[axis]->slab(v[axis]);
+        vertex(axis, k, v);
+        lo[axis] = std::min(lo[axis], k);
+        hi[axis] = std::max(hi[axis], k);
+      }
     }
-    if (lo < hi) crossed(lo, hi);
+    for (int axis = 0; axis < 3; ++axis)
+      if (slabs[axis] && lo[axis] < hi[axis]) crossed(axis, lo[axis], hi[axis]);
   };
   const uint32_t id = items.empty() ? item : items[item].prim;
   if (!items.empty() && items[item].part != BuildItem::kWhole)
