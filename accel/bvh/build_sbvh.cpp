@@ -530,8 +530,7 @@ class SpatialSplitBuilder {
       const auto bins = lower_bins(refs, live, nb);
       for (int axis = 0; axis < 3; ++axis)
         if (live[axis])
-          lower[axis] =
-              sweep<true>(bins[axis], box, axis, *live[axis], n, nb, inv_area).cost;
+          lower[axis] = sweep<true>(bins[axis], box, axis, *live[axis], n, nb, inv_area).cost;
     }
     for (int axis = 0; axis < 3; ++axis) {
       if (!live[axis]) continue;

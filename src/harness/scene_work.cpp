@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "harness/median.hpp"
 #include "harness/pass_clock.hpp"
 #include "harness/ray_sets.hpp"
 #include "harness/scene_source.hpp"
@@ -38,8 +39,7 @@ BuiltStrategy build_cell_strategy(const Experiment& e, const Cell& cell, const P
     b.strategy = make_strategy(spec.name, spec.variants[cell.variant], prims);
     ms.push_back(ms_since(t0));
   }
-  std::sort(ms.begin(), ms.end());
-  b.build_ms = ms.size() % 2 ? ms[ms.size() / 2] : 0.5 * (ms[ms.size() / 2 - 1] + ms[ms.size() / 2]);
+  b.build_ms = median_of(ms);
   b.info = b.strategy->info();
   return b;
 }
@@ -91,8 +91,7 @@ void count_cell(const Strategy& s, const RaySet& rays, int threads, int passes, 
                              ": two counting passes counted differently (a determinism bug)");
     c = now;
   }
-  std::sort(ms.begin(), ms.end());
-  record["count_ms"] = ms[ms.size() / 2];
+  record["count_ms"] = median_of(ms);
   record["counters"] = c;
   const Mismatches m = count_mismatches(rays, out);
   record["mismatches"] = m.prim;

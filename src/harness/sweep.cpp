@@ -13,6 +13,7 @@
 #include "core/progress.hpp"
 #include "harness/cell_visitor.hpp"
 #include "harness/journal.hpp"
+#include "harness/median.hpp"
 #include "harness/pass_clock.hpp"
 #include "harness/results_files.hpp"
 #include "registry.hpp"
@@ -70,7 +71,7 @@ nlohmann::json time_summary(const std::vector<benchmark::BenchmarkReporter::Run>
   std::vector<double> sorted = ms;
   std::sort(sorted.begin(), sorted.end());
   const std::size_t n = sorted.size();
-  const double median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+  const double median = median_of(sorted);
   double mean = 0, var = 0;
   for (double v : ms) mean += v / double(n);
   for (double v : ms) var += (v - mean) * (v - mean);
