@@ -139,11 +139,9 @@ void chop_triangle(const Vec3* v, int axis, const Slabs& s, uint32_t first, uint
 // (for a bound on a spatial split's cost that chops nothing): each triangle vertex inside `box`
 // is in the part of its slab, and a triangle with such vertices in slabs a < b crosses every
 // plane between them inside `box` (the segment joining the two vertices meets each one there),
-// so those planes' neighbouring parts reach them. Calls vertex(slab, point) for the vertices
-// and crossed(a, b) for each such triangle. Spheres and cones give nothing.
-//
-// For several axes at once (each vertex tested against `box` once): slabs[axis], nullptr for
-// an axis not wanted; the callbacks get the axis first.
+// so those planes' neighbouring parts reach them. For every axis whose slabs[axis] is given
+// (all at once, each vertex tested against `box` once), calls vertex(axis, slab, point) for
+// the vertices and crossed(axis, a, b) for each such triangle. Spheres and cones give nothing.
 template <class Slabs, class Vertex, class Crossed>
 void chop_lower_bound(const PrimitiveSet& set, const std::vector<BuildItem>& items, uint32_t item,
                       const Box3& box, const Slabs* const slabs[3], Vertex&& vertex,
