@@ -59,6 +59,11 @@ class BinnedSplit {
     bool live[3];
     for (int a = 0; a < 3; ++a) live[a] = ext[a] > 0.0f;
     if (!live[0] && !live[1] && !live[2]) return 0;  // no axis separates the centroids
+    if (n <= s_.leaf_size) {  // a leaf whatever the split: return 0 as the rule below would
+      double summed = 0.0;
+      for (uint32_t i : range) summed += p_.box_of(i).surface_area();
+      if (leaf_is_certain(summed, rb.box.surface_area(), n, s_)) return 0;
+    }
 
     double best_cost = kInf;
     int best_axis = -1;

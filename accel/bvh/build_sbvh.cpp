@@ -202,6 +202,12 @@ class SpatialSplitBuilder {
     const double area = b.box.surface_area();
     if (out) out->nodes[index].box = b.box;
     if (n <= 1) return leaf(out, refs, begin, index, area, budget);
+    if (cap == n && n <= s_.leaf_size) {  // no room, so object splits only: binned SAH's test
+      double summed = 0.0;
+      for (const Ref& r : refs) summed += r.box.surface_area();
+      if (leaf_is_certain(summed, float(area), n, s_))
+        return leaf(out, refs, begin, index, area, budget);
+    }
 
     const Split object = depth < kMaxBuildDepth ? object_split(refs, b) : Split{};
     Split best = object;

@@ -160,6 +160,19 @@ inline uint32_t split_at_median(const PrimArrays& p, std::span<uint32_t> range,
   return mid;
 }
 
+// Whether a node of n <= leaf_size elements whose boxes' surface areas sum to `summed_area`
+// is a leaf under the SAH rule (leaf unless a split costs less than intersection_cost · n)
+// without looking for a split: each child's box holds its elements' boxes, so every split
+// costs at least traversal_cost + intersection_cost · summed_area / node_area. The margin
+// covers the rounding of both sides; near the leaves of a mesh most nodes are decided here.
+inline bool leaf_is_certain(double summed_area, float node_area, uint32_t n,
+                            const BuildSettings& s) {
+  if (n > s.leaf_size || !(node_area > 0.0f)) return false;
+  const double any_split =
+      s.traversal_cost + double(s.intersection_cost) * summed_area / double(node_area);
+  return any_split >= double(s.intersection_cost) * n * (1.0 + 1e-9);
+}
+
 // `split(range, begin, bounds)` partitions the positions `range` (which starts at `begin` in
 // the builder's array) in place and returns the size of the left part, or 0 to make a leaf. A
 // split that is not a real one (0 or the whole range) on a range that must be split, or a range

@@ -139,6 +139,18 @@ void expect_reference_tree(const char* generator, double size) {
     }
 }
 
+// The leaf shortcut the builders take before binning a small node: two unit cubes side by
+// side (box area 10, each 6) make any split cost at least 1 + 12/10 >= 2, a leaf's cost; four
+// in a row (area 18, sum 24) do not (1 + 24/18 < 4), nor a node above leaf_size.
+TEST(BinnedSah, LeafIsCertainWhereNoSplitCanBeatTheLeaf) {
+  BuildSettings s;
+  s.leaf_size = 4;
+  EXPECT_TRUE(leaf_is_certain(12.0, 10.0f, 2, s));
+  EXPECT_FALSE(leaf_is_certain(24.0, 18.0f, 4, s));
+  EXPECT_FALSE(leaf_is_certain(12.0, 10.0f, 5, s));
+  EXPECT_FALSE(leaf_is_certain(0.0, 0.0f, 2, s));  // a degenerate node is binned as before
+}
+
 TEST(BinnedSah, SameTreeAsEveryBinEveryPlaneReferenceOnATerrain) {
   expect_reference_tree("terrain", 70000);  // ranges above 2^15: chunked parallel binning
 }
