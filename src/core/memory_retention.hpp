@@ -7,7 +7,9 @@
 // gears-s4 25 ms against 7.7 (most of it page faults). So the harness keeps what it frees:
 // blocks below 32 MiB come from the heap and a free heap top is kept up to 1 GiB. Arrays above
 // 32 MiB are still mapped afresh (and advised for huge pages, core/huge_pages.hpp). It changes
-// only where memory comes from, never a result; Embree allocates its BVH memory itself.
+// only where memory comes from, never a result. Embree's builds gain from it too, and more
+// than ours where a large build came before (results/build_time: its terrain 10^6 build
+// 305 -> 155 ms after one), since its allocations are below the threshold and ours are not.
 #pragma once
 
 #if defined(__GLIBC__)
