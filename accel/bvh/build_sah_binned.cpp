@@ -54,7 +54,7 @@ class BinnedSplit {
   uint32_t split(std::span<uint32_t> range, const RangeBounds& rb) const {
     const Box3& cb = rb.centroids;
     const uint32_t n = uint32_t(range.size());
-    const uint32_t nb = s_.bins;
+    const uint32_t nb = object_bins(s_, n);
     Vec3 lo = cb.lo, ext = cb.hi - cb.lo;
     bool live[3];
     for (int a = 0; a < 3; ++a) live[a] = ext[a] > 0.0f;
@@ -88,7 +88,7 @@ class BinnedSplit {
         for (int a = 0; a < 3; ++a) {
           if (!live[a]) continue;
           for (uint32_t i : r) {
-            Bin& b = acc.bin[a][bin_of(p_.centroid(a, i), lo[a], ext[a])];
+            Bin& b = acc.bin[a][centroid_bin(p_.centroid(a, i), lo[a], ext[a], nb)];
             b.box.extend(p_.box_of(i));
             b.count++;
           }
@@ -153,17 +153,11 @@ class BinnedSplit {
     const PackedPrim* row = p_.row.data();
     const float blo = lo[best_axis], bext = ext[best_axis];
     auto mid = std::partition(range.begin(), range.end(), [&](uint32_t i) {
-      return bin_of(row[i].c[best_axis], blo, bext) <= best_plane;
+      return centroid_bin(row[i].c[best_axis], blo, bext, nb) <= best_plane;
     });
     return uint32_t(mid - range.begin());
   }
 
-  // The bin of a centroid; the arithmetic must stay exactly this (division, then scale), since
-  // the tree and with it the golden counts depend on it.
-  uint32_t bin_of(float c, float lo, float ext) const {
-    const float f = (c - lo) / ext * float(s_.bins);
-    return std::min(uint32_t(std::max(f, 0.0f)), s_.bins - 1);
-  }
   const PrimArrays& p_;
   const BuildSettings& s_;
 };

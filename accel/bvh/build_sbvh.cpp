@@ -103,6 +103,7 @@ struct Split {
   float plane = 0.0f;                   // spatial: the cut
   uint32_t bin = 0;                     // object: last bin on the left ...
   float bin_lo = 0.0f, bin_ext = 0.0f;  // ... of the centroid binning with this frame
+  uint32_t bins = 0;                    // ... into this many bins
   Box3 left, right;                     // children's boxes
   uint32_t nl = 0, nr = 0;              // and reference counts
 };
@@ -276,7 +277,7 @@ class SpatialSplitBuilder {
     if (best.axis >= 0) {
       const int axis = best.axis;
       const auto mid = std::partition(refs.begin(), refs.end(), [&](const Ref& r) {
-        return bin_of(r.centre[axis], best.bin_lo, best.bin_ext) <= best.bin;
+        return centroid_bin(r.centre[axis], best.bin_lo, best.bin_ext, best.bins) <= best.bin;
       });
       nl = uint32_t(mid - refs.begin());
     } else {  // no split found: a leaf if it fits, else the object median
@@ -431,13 +432,6 @@ class SpatialSplitBuilder {
            s_.intersection_cost * inv_area * (double(al) * nl + double(ar) * nr);
   }
 
-  // The bin of a centroid: the binned builder's arithmetic exactly, so that object splits
-  // here are its splits.
-  uint32_t bin_of(float c, float lo, float ext) const {
-    const float f = (c - lo) / ext * float(nb_);
-    return std::min(uint32_t(std::max(f, 0.0f)), nb_ - 1);
-  }
-
   Split object_split(std::span<const Ref> refs, const Bounds& b) const {
 #if defined(__SSE4_1__)
     // The binned builder's search (same code, same plane, same children's boxes).
@@ -447,10 +441,10 @@ class SpatialSplitBuilder {
       Split best;
       if (c.axis < 0) return best;
       const float lo = b.centres.lo[c.axis], ext = b.centres.hi[c.axis] - b.centres.lo[c.axis];
-      return {c.cost, c.axis, false, 0.0f, c.plane, lo, ext, c.left, c.right, c.nl, c.nr};
+      return {c.cost, c.axis, false, 0.0f, c.plane, lo, ext, c.bins, c.left, c.right, c.nl, c.nr};
     }
 #endif
-    const uint32_t nb = nb_, n = uint32_t(refs.size());
+    const uint32_t n = uint32_t(refs.size()), nb = object_bins(s_, n);
     const double inv_area = 1.0 / std::max(b.box.surface_area(), 1e-30f);
     Split best;
     for (int axis = 0; axis < 3; ++axis) {
@@ -460,7 +454,7 @@ class SpatialSplitBuilder {
           refs,
           [&](std::span<const Ref> part, ObjectBins<Cap>& acc) {
             for (const Ref& r : part) {
-              const uint32_t k = bin_of(r.centre[axis], lo, ext);
+              const uint32_t k = centroid_bin(r.centre[axis], lo, ext, nb);
               acc.box[k].extend(r.box);
               acc.count[k]++;
             }
@@ -487,7 +481,7 @@ class SpatialSplitBuilder {
         const double cost =
             sah(inv_area, acc.surface_area(), count, right[i + 1].surface_area(), n - count);
         if (cost < best.cost)
-          best = {cost, axis, false, 0.0f, i, lo, ext, acc, right[i + 1], count, n - count};
+          best = {cost, axis, false, 0.0f, i, lo, ext, nb, acc, right[i + 1], count, n - count};
       }
     }
     return best;
@@ -672,7 +666,7 @@ class SpatialSplitBuilder {
       }
       const double cost = sah(inv_area, l.surface_area(), count, r.surface_area(), nr);
       if (cost < best.cost)
-        best = {cost, axis, true, slabs.plane(i + 1), 0, 0.0f, 0.0f, l, r, count, nr};
+        best = {cost, axis, true, slabs.plane(i + 1), 0, 0.0f, 0.0f, 0, l, r, count, nr};
     }
     return best;
   }

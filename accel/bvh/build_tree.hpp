@@ -41,7 +41,8 @@ struct BuildTree {
 struct BuildSettings {
   std::string builder = "sah-binned";
   uint32_t leaf_size = 4;           // max primitives per leaf
-  uint32_t bins = 32;               // sah-binned
+  uint32_t bins = 32;               // sah-binned and sbvh object splits
+  bool adaptive_bins = false;       // ... min(bins, 4 + n / 20) in a node of n (top_down.hpp)
   float traversal_cost = 1.0f;      // SAH constants
   float intersection_cost = 1.0f;
   std::string insertion_order = "file";  // goldsmith-salmon: file | shuffled

@@ -15,7 +15,10 @@ std::vector<ParamSpec> builder_params() {
       {"builder", "sah-binned", "hierarchy construction",
        {"median", "sah-binned", "sah-sweep", "goldsmith-salmon", "lbvh", "sbvh"}},
       {"leaf_size", 4, "maximum primitives per leaf (1..64)"},
-      {"bins", 32, "sah-binned: bins per axis (2..256)"},
+      {"bins", 32, "sah-binned and sbvh object splits: bins per axis (2..256)"},
+      {"adaptive_bins", false,
+       "sah-binned and sbvh object splits: a node of n elements bins into min(bins, 4 + n/20) "
+       "(Embree's rule): faster builds, slightly different trees. false: always `bins`"},
       {"traversal_cost", 1.0, "SAH cost of visiting a node"},
       {"intersection_cost", 1.0, "SAH cost of one primitive test"},
       {"insertion_order", "file", "goldsmith-salmon: primitive order", {"file", "shuffled"}},
@@ -77,6 +80,7 @@ BuildSettings settings_from(const std::string& name, const Params& p) {
   if (bins < 2 || bins > 256) throw UsageError(name + ": bins must be in [2, 256]");
   s.leaf_size = uint32_t(leaf);
   s.bins = uint32_t(bins);
+  s.adaptive_bins = p.get<bool>("adaptive_bins");
   s.traversal_cost = p.get<float>("traversal_cost");
   s.intersection_cost = p.get<float>("intersection_cost");
   if (!(s.traversal_cost >= 0.0f) || !(s.intersection_cost > 0.0f))

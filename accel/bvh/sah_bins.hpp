@@ -136,6 +136,7 @@ struct Choice {
   double cost = kInf;
   int axis = -1;
   uint32_t plane = 0;
+  uint32_t bins = 0;  // of the binning the plane numbers: object_bins(settings, elements)
   Box3 left, right;
   uint32_t nl = 0, nr = 0;
 };
@@ -210,7 +211,8 @@ Choice object_split(std::span<const E> elems, const Box3& cb, float area, const 
   for (int a = 0; a < 3; ++a) live[a] = ext[a] > 0.0f;
   if (!live[0] && !live[1] && !live[2]) return best;
   const double inv_area = 1.0 / std::max(area, 1e-30f);
-  const Frame f(lo, ext, live, s.bins);
+  best.bins = object_bins(s, elems.size());
+  const Frame f(lo, ext, live, best.bins);
   uint64_t mask[3] = {0, 0, 0};
   if (elems.size() <= kLazyRange) {
     LazyAxisBins<Cap> bins;
@@ -219,7 +221,7 @@ Choice object_split(std::span<const E> elems, const Box3& cb, float area, const 
   } else {
     const SimdAxisBins<Cap> bins = simd_bins<Cap>(elems, f, load);
     for (int a = 0; a < 3; ++a)
-      for (uint32_t i = 0; i < s.bins; ++i)
+      for (uint32_t i = 0; i < best.bins; ++i)
         if (bins.count[a][i] != 0) mask[a] |= uint64_t(1) << i;
     choose_plane(bins, mask, live, inv_area, s, best);
   }

@@ -173,6 +173,22 @@ inline bool leaf_is_certain(double summed_area, float node_area, uint32_t n,
   return any_split >= double(s.intersection_cost) * n * (1.0 + 1e-9);
 }
 
+// The number of centroid bins of an object split in a node of n elements: always `bins`, or
+// with adaptive_bins Embree's rule, min(bins, 4 + n / 20). Most nodes are small, and there the
+// plane evaluation over 32 mostly single-element bins cost more than the binning itself.
+inline uint32_t object_bins(const BuildSettings& s, std::size_t n) {
+  if (!s.adaptive_bins) return s.bins;
+  return uint32_t(std::min<std::size_t>(s.bins, 4 + n / 20));
+}
+
+// The bin of a centroid among nb over [lo, lo + ext]: the binned and spatial-split builders'
+// object splits both bin by this, and the arithmetic must stay exactly this (division, then
+// scale), since the trees and with them the golden counts depend on it.
+inline uint32_t centroid_bin(float c, float lo, float ext, uint32_t nb) {
+  const float f = (c - lo) / ext * float(nb);
+  return std::min(uint32_t(std::max(f, 0.0f)), nb - 1);
+}
+
 // `split(range, begin, bounds)` partitions the positions `range` (which starts at `begin` in
 // the builder's array) in place and returns the size of the left part, or 0 to make a leaf. A
 // split that is not a real one (0 or the whole range) on a range that must be split, or a range

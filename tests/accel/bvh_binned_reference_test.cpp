@@ -29,9 +29,9 @@ class ReferenceBinned {
   BuildTree tree() const { return t_; }
 
  private:
-  uint32_t bin_of(float c, float lo, float ext) const {
-    const float f = (c - lo) / ext * float(s_.bins);
-    return std::min(uint32_t(std::max(f, 0.0f)), s_.bins - 1);
+  static uint32_t bin_of(float c, float lo, float ext, uint32_t nb) {
+    const float f = (c - lo) / ext * float(nb);
+    return std::min(uint32_t(std::max(f, 0.0f)), nb - 1);
   }
   uint32_t median(uint32_t begin, uint32_t end, const Box3& centroids) {
     const int axis = max_dimension(centroids.extent());
@@ -41,7 +41,7 @@ class ReferenceBinned {
     return mid;
   }
   uint32_t split(uint32_t begin, uint32_t end, const Box3& box, const Box3& centroids) {
-    const uint32_t n = end - begin, nb = s_.bins;
+    const uint32_t n = end - begin, nb = s_.adaptive_bins ? std::min(s_.bins, 4 + n / 20) : s_.bins;
     const Vec3 lo = centroids.lo, ext = centroids.hi - centroids.lo;
     double best_cost = kInf;
     int best_axis = -1;
@@ -53,7 +53,7 @@ class ReferenceBinned {
       std::vector<uint32_t> count(nb, 0);
       for (uint32_t k = begin; k < end; ++k) {
         const BuildPrim& q = p_[order_[k]];
-        const uint32_t b = bin_of(q.centroid[a], lo[a], ext[a]);
+        const uint32_t b = bin_of(q.centroid[a], lo[a], ext[a], nb);
         bin[b].extend(q.box);
         count[b]++;
       }
@@ -82,7 +82,7 @@ class ReferenceBinned {
     if (best_axis < 0) return 0;
     if (n <= s_.leaf_size && best_cost >= double(s_.intersection_cost) * n) return 0;
     const auto mid = std::partition(order_.begin() + begin, order_.begin() + end, [&](uint32_t i) {
-      return bin_of(p_[i].centroid[best_axis], lo[best_axis], ext[best_axis]) <= best_plane;
+      return bin_of(p_[i].centroid[best_axis], lo[best_axis], ext[best_axis], nb) <= best_plane;
     });
     return uint32_t(mid - (order_.begin() + begin));
   }
@@ -125,18 +125,21 @@ void expect_reference_tree(const char* generator, double size) {
   const Scene scene = generate(generator, o);
   const PrimitiveSet prims(scene);
   // 8..64 bins take the occupied-bin sweeps, 100 the all-bins ones; leaf_size 1 makes many
-  // tiny ranges (the lazily initialised bins), the terrain's large ones the parallel chunks.
+  // tiny ranges (the lazily initialised bins), the terrain's large ones the parallel chunks;
+  // adaptive bins give each node its own count.
   for (uint32_t bins : {8u, 32u, 64u, 100u})
-    for (uint32_t leaf : {1u, 4u}) {
-      BuildSettings s;
-      s.builder = "sah-binned";
-      s.bins = bins;
-      s.leaf_size = leaf;
-      const FlatBvh built = test::built_with(2, prims, s);
-      const FlatBvh reference = flatten(ReferenceBinned(build_prims(prims), s).tree());
-      EXPECT_TRUE(test::same_tree(built, reference))
-          << generator << " bins " << bins << " leaf_size " << leaf;
-    }
+    for (uint32_t leaf : {1u, 4u})
+      for (bool adaptive : {false, true}) {
+        BuildSettings s;
+        s.builder = "sah-binned";
+        s.bins = bins;
+        s.leaf_size = leaf;
+        s.adaptive_bins = adaptive;
+        const FlatBvh built = test::built_with(2, prims, s);
+        const FlatBvh reference = flatten(ReferenceBinned(build_prims(prims), s).tree());
+        EXPECT_TRUE(test::same_tree(built, reference))
+            << generator << " bins " << bins << " leaf_size " << leaf << " adaptive " << adaptive;
+      }
 }
 
 // The leaf shortcut the builders take before binning a small node: two unit cubes side by
@@ -149,6 +152,23 @@ TEST(BinnedSah, LeafIsCertainWhereNoSplitCanBeatTheLeaf) {
   EXPECT_FALSE(leaf_is_certain(24.0, 18.0f, 4, s));
   EXPECT_FALSE(leaf_is_certain(12.0, 10.0f, 5, s));
   EXPECT_FALSE(leaf_is_certain(0.0, 0.0f, 2, s));  // a degenerate node is binned as before
+}
+
+// Embree's rule: 4 bins and one more per 20 elements, never more than `bins`; without
+// adaptive_bins every node has `bins`.
+TEST(BinnedSah, AdaptiveBinsGrowWithTheNodeUpToTheBinCount) {
+  BuildSettings s;
+  s.bins = 32;
+  EXPECT_EQ(object_bins(s, 3), 32u);
+  s.adaptive_bins = true;
+  EXPECT_EQ(object_bins(s, 3), 4u);
+  EXPECT_EQ(object_bins(s, 19), 4u);
+  EXPECT_EQ(object_bins(s, 20), 5u);
+  EXPECT_EQ(object_bins(s, 100), 9u);
+  EXPECT_EQ(object_bins(s, 560), 32u);
+  EXPECT_EQ(object_bins(s, 100000), 32u);
+  s.bins = 2;
+  EXPECT_EQ(object_bins(s, 3), 2u);
 }
 
 TEST(BinnedSah, SameTreeAsEveryBinEveryPlaneReferenceOnATerrain) {

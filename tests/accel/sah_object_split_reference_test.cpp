@@ -40,7 +40,7 @@ uint32_t bin_of(float c, float lo, float ext, uint32_t bins) {
 }
 
 sah::Choice reference(const std::vector<Elem>& el, const Box3& cb, float area, const BuildSettings& s) {
-  const uint32_t n = uint32_t(el.size()), nb = s.bins;
+  const uint32_t n = uint32_t(el.size()), nb = object_bins(s, n);
   const double inv_area = 1.0 / std::max(area, 1e-30f);
   sah::Choice best;
   for (int a = 0; a < 3; ++a) {
@@ -65,7 +65,7 @@ sah::Choice reference(const std::vector<Elem>& el, const Box3& cb, float area, c
       const double cost = s.traversal_cost + s.intersection_cost * inv_area *
                                                  (double(acc.surface_area()) * c +
                                                   double(right[i + 1].surface_area()) * (n - c));
-      if (cost < best.cost) best = {cost, a, i, acc, right[i + 1], c, n - c};
+      if (cost < best.cost) best = {cost, a, i, nb, acc, right[i + 1], c, n - c};
     }
   }
   return best;
@@ -91,23 +91,27 @@ std::vector<Elem> elements(uint32_t n, uint32_t seed, bool flat_z) {
 }
 
 template <uint32_t Cap>
-void expect_reference_choice(uint32_t n, uint32_t bins, uint32_t seed, bool flat_z) {
+void expect_reference_choice(uint32_t n, uint32_t bins, uint32_t seed, bool flat_z,
+                             bool adaptive = false) {
   const std::vector<Elem> el = elements(n, seed, flat_z);
   Box3 box, cb;
   for (const Elem& e : el) box.extend(e.box), cb.extend(e.centre);
   BuildSettings s;
   s.bins = bins;
+  s.adaptive_bins = adaptive;
   s.traversal_cost = 1.0f;
   s.intersection_cost = 1.5f;
   const sah::Choice want = reference(el, cb, box.surface_area(), s);
   const sah::Choice got = sah::object_split<Cap>(std::span<const Elem>(el), cb, box.surface_area(), s, LoadElem{});
-  SCOPED_TRACE(testing::Message() << "n=" << n << " bins=" << bins << " seed=" << seed);
+  SCOPED_TRACE(testing::Message() << "n=" << n << " bins=" << bins << " seed=" << seed
+                                  << " adaptive=" << adaptive);
   if (want.axis < 0) {
     EXPECT_EQ(got.axis, -1);
     return;
   }
   EXPECT_EQ(got.axis, want.axis);
   EXPECT_EQ(got.plane, want.plane);
+  EXPECT_EQ(got.bins, want.bins);
   EXPECT_EQ(std::bit_cast<uint64_t>(got.cost), std::bit_cast<uint64_t>(want.cost));
   EXPECT_EQ(got.nl, want.nl);
   EXPECT_EQ(got.nr, want.nr);
@@ -124,6 +128,7 @@ TEST(SahObjectSplitReference, SameChoiceAsEveryPlaneTriedForSmallMidAndParallelR
       expect_reference_choice<32>(n, 32, seed, seed == 2);
       expect_reference_choice<32>(n, 24, seed, false);
       expect_reference_choice<64>(n, 64, seed, false);
+      expect_reference_choice<32>(n, 32, seed, false, true);  // 4 + n / 20 bins, up to 32
     }
 }
 

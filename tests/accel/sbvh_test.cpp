@@ -164,6 +164,13 @@ TEST(Sbvh, LeavesSpheresAndConesWholeUnlessAskedToCutThem) {
   s.split_overlap = 0.0f;
   const FlatBvh whole = built_with(1, prims, s);
   EXPECT_TRUE(same_tree(whole, binned));
+  s.adaptive_bins = true;  // both builders' object splits bin alike in any node
+  const FlatBvh whole_adaptive = built_with(1, prims, s);
+  s.builder = "sah-binned";
+  EXPECT_TRUE(same_tree(whole_adaptive, built_with(1, prims, s)));
+  EXPECT_FALSE(same_tree(whole_adaptive, binned));
+  s.builder = "sbvh";
+  s.adaptive_bins = false;
   s.cut_spheres_cones = true;
   s.refs_per_spatial_bin = 0;  // all 32 planes in every node (with fewer, this small tree's
                                // guard keeps none of the cuts)
