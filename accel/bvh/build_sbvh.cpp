@@ -198,6 +198,8 @@ class SpatialSplitBuilder {
   // subtree (the guard's alternative), priced by the caller.
   double build(Sink* out, Ref* base, uint32_t begin, uint32_t n, uint32_t cap, uint32_t depth,
                uint32_t index, double budget = kInfCost, double binned_known = -1.0) {
+    if (out && &out->nodes == &nodes_ && n < kParallelBuildThreshold)
+      return build_apart(out, base, begin, n, cap, depth, index, budget, binned_known);
     const std::span<Ref> refs(base + begin, n);
     const Bounds b = bounds_of(refs);
     const double area = b.box.surface_area();
@@ -292,6 +294,22 @@ class SpatialSplitBuilder {
     }
     return build_children(out, base, place(base, begin, nl, n - nl, 0, 0, 0.0f, cap), depth, index,
                           area, budget);
+  }
+
+  // A subtree below the parallel threshold is built by one thread: into nodes of its own, then
+  // grafted with one allocation in the shared vector. Taking its slots there node by node cost
+  // a contended cache line each time (as in top_down.hpp). An unfinished subtree (over budget)
+  // is not grafted: the caller's guard replaces it.
+  double build_apart(Sink* out, Ref* base, uint32_t begin, uint32_t n, uint32_t cap,
+                     uint32_t depth, uint32_t index, double budget, double binned_known) {
+    tbb::concurrent_vector<BuildNode> nodes;
+    nodes.reserve(2 * std::size_t(cap));  // one piece for the finished tree of at most cap leaves
+    nodes.grow_by(1);
+    std::vector<uint32_t> order(cap);
+    Sink apart{nodes, order.data()};
+    const double cost = build(&apart, base + begin, 0, n, cap, depth, 0, budget, binned_known);
+    if (cost != kInfCost) graft(out, index, begin, nodes, order);
+    return cost;
   }
 
   double leaf(Sink* out, std::span<const Ref> refs, uint32_t begin, uint32_t index, double area,

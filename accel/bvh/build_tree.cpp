@@ -37,6 +37,7 @@ BuildTree build_tree(const PrimitiveSet& prims, const BuildSettings& s) {
 }
 
 void bound_depth(BuildTree& t, const std::vector<BuildPrim>& by_id, const BuildSettings& s) {
+  if (t.max_leaf_depth != BuildTree::kUnknownDepth && t.max_leaf_depth <= kMaxTreeDepth) return;
   // Heights bottom-up (children were allocated after their parent by every builder except
   // the incremental one, so compute them with an explicit post-order walk).
   std::vector<uint32_t> height;
@@ -99,6 +100,7 @@ void bound_depth(BuildTree& t, const std::vector<BuildPrim>& by_id, const BuildS
     }
     t.nodes[x] = t.nodes[node_base + g.root];
   }
+  t.max_leaf_depth = BuildTree::kUnknownDepth;  // the grafts changed it
 }
 
 double sah_cost(const BuildTree& tree, float ct, float ci) {

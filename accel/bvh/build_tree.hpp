@@ -34,6 +34,10 @@ struct BuildTree {
   std::vector<uint32_t> prim_order;  // item numbers, leaf ranges index into this
   std::vector<BuildItem> items;      // by item number; empty: item i is primitive i, whole
   uint32_t root = 0;
+  // The depth of the deepest leaf (the root's is 0) where the builder knows it, so that
+  // bound_depth need not walk the tree to find it.
+  uint32_t max_leaf_depth = kUnknownDepth;
+  static constexpr uint32_t kUnknownDepth = UINT32_MAX;
   // sbvh: axes of nodes whose spatial-split search ran, and those skipped by its lower bound.
   uint64_t spatial_axes_searched = 0, spatial_axes_bounded = 0;
 };

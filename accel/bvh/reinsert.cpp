@@ -298,6 +298,7 @@ ReinsertReport optimize_by_reinsertion(BuildTree& tree, const BuildSettings& s,
       !(s.traversal_cost > 0.0f))
     return report;
   renumber_depth_first(tree);
+  tree.max_leaf_depth = BuildTree::kUnknownDepth;  // moves change it
   Reinserter r(tree);
   r.refit_all();
   const double root_area = area(tree.nodes[tree.root].box);

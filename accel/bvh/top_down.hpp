@@ -1,11 +1,11 @@
 // The top-down recursion shared by the median, binned-SAH and LBVH builders: one array of
 // primitive positions is partitioned in place by a pluggable split rule and both halves
 // recurse — in parallel for large ranges (oneTBB). Each primitive's box and centroid are one
-// 48-byte row of 4-float vectors (one gather per primitive, SIMD min/max); no node allocates. Node
-// slots come from an atomic counter, so their numbering varies between runs, but the tree's shape
-// does not: each range is partitioned by the same deterministic rule, and the bounds of large
-// ranges are reduced over a fixed chunking (exact min/max), so the tree is the same for any thread
-// count.
+// 48-byte row of 4-float vectors (one gather per primitive, SIMD min/max). Node slots come from
+// an atomic counter (per node near the root, per serially built subtree below), so their
+// numbering varies between runs, but the tree's shape does not: each range is partitioned by the
+// same deterministic rule, and the bounds of large ranges are reduced over a fixed chunking
+// (exact min/max), so the tree is the same for any thread count.
 #pragma once
 
 #include <tbb/blocked_range.h>
@@ -215,6 +215,7 @@ class TopDownBuilder {
     build(tree_.root, 0, prims_.size(), 0, group);
     group.wait();
     tree_.nodes.resize(next_.load());
+    tree_.max_leaf_depth = max_leaf_depth_.load();
     reserve_huge(tree_.prim_order, order_.size());
     tree_.prim_order.resize(order_.size());
     for (std::size_t i = 0; i < order_.size(); ++i) tree_.prim_order[i] = prims_.id[order_[i]];
@@ -222,10 +223,56 @@ class TopDownBuilder {
   }
 
  private:
+  // A range that is split into parallel tasks takes its children's slots from the shared
+  // counter; a smaller one is built by one thread as a whole (grow), into a buffer of its own.
   void build(uint32_t index, uint32_t begin, uint32_t end, uint32_t depth, tbb::task_group& group) {
+    if (end - begin < kParallelBuildThreshold) return build_serially(index, begin, end, depth);
+    const uint32_t left = make_node(tree_.nodes[index], begin, end, depth);
+    if (left == 0) return;
+    const uint32_t c0 = next_.fetch_add(2), c1 = c0 + 1;
+    tree_.nodes[index].child[0] = c0;
+    tree_.nodes[index].child[1] = c1;
+    group.run([=, this, &group] { build(c0, begin, begin + left, depth + 1, group); });
+    build(c1, begin + left, end, depth + 1, group);
+  }
+
+  // The subtree is grown in a local buffer (its root at 0) and then moved to slot `index` and
+  // one block of the shared array, taken in one atomic step. Taking two slots per node from the
+  // counter instead cost a contended cache line per node: 13% of balls-s4's whole build.
+  void build_serially(uint32_t index, uint32_t begin, uint32_t end, uint32_t depth) {
+    std::vector<BuildNode> local;
+    local.reserve(2 * std::size_t(end - begin) - 1);  // a tree of at most end - begin leaves
+    local.emplace_back();
+    const uint32_t deepest = grow(local, 0, begin, end, depth);
+    for (uint32_t d = max_leaf_depth_.load(); d < deepest;)  // an atomic max, once per subtree
+      if (max_leaf_depth_.compare_exchange_weak(d, deepest)) break;
+    const uint32_t base = next_.fetch_add(uint32_t(local.size()) - 1);
+    const auto slot = [&](uint32_t i) { return i == 0 ? index : base + i - 1; };
+    for (uint32_t i = 0; i < local.size(); ++i) {
+      BuildNode& node = tree_.nodes[slot(i)];
+      node = local[i];
+      if (!node.leaf()) node.child[0] = slot(node.child[0]), node.child[1] = slot(node.child[1]);
+    }
+  }
+
+  // Returns the depth of the subtree's deepest leaf.
+  uint32_t grow(std::vector<BuildNode>& local, uint32_t at, uint32_t begin, uint32_t end,
+                uint32_t depth) {
+    const uint32_t left = make_node(local[at], begin, end, depth);  // no reallocation: reserved
+    if (left == 0) return depth;
+    const uint32_t c0 = uint32_t(local.size());
+    local.resize(c0 + 2);
+    local[at].child[0] = c0;
+    local[at].child[1] = c0 + 1;
+    const uint32_t d0 = grow(local, c0, begin, begin + left, depth + 1);
+    return std::max(d0, grow(local, c0 + 1, begin + left, end, depth + 1));
+  }
+
+  // Sets the node's box, and makes it a leaf (returning 0) or partitions its range and returns
+  // the size of the left part.
+  uint32_t make_node(BuildNode& node, uint32_t begin, uint32_t end, uint32_t depth) {
     std::span<uint32_t> range(order_.data() + begin, end - begin);
     const RangeBounds b = bounds_of(prims_, range);
-    BuildNode& node = tree_.nodes[index];
     node.box = b.box;
     const uint32_t n = end - begin;
     uint32_t left = 0;
@@ -236,21 +283,11 @@ class TopDownBuilder {
       if (n <= settings_.leaf_size) {
         node.first = begin;
         node.count = n;
-        return;
+        return 0;
       }
       left = split_at_median(prims_, range, b.centroids);
     }
-    // Both children from one atomic step: the counter is shared by the building threads.
-    const uint32_t c0 = next_.fetch_add(2), c1 = c0 + 1;
-    node.child[0] = c0;
-    node.child[1] = c1;
-    if (n >= kParallelBuildThreshold) {
-      group.run([=, this, &group] { build(c0, begin, begin + left, depth + 1, group); });
-      build(c1, begin + left, end, depth + 1, group);
-    } else {
-      build(c0, begin, begin + left, depth + 1, group);
-      build(c1, begin + left, end, depth + 1, group);
-    }
+    return left;
   }
 
   const PrimArrays& prims_;
@@ -259,6 +296,7 @@ class TopDownBuilder {
   std::vector<uint32_t> order_;  // positions into prims_, partitioned in place
   BuildTree tree_;
   std::atomic<uint32_t> next_{0};
+  std::atomic<uint32_t> max_leaf_depth_{0};
 };
 
 template <class SplitRule>

@@ -55,6 +55,22 @@ TEST(Bvh, TopDownBuildersGiveTheSameTreeForAnyThreadCount) {
   }
 }
 
+// The top-down builders report their deepest leaf (so that bound_depth need not walk the tree
+// to find it): the flattened tree's longest path, on a tree built in parallel subtrees.
+TEST(Bvh, TopDownBuildersReportTheirDeepestLeaf) {
+  GeneratorOptions o;
+  o.size = 20000;
+  const Scene scene = generate("terrain", o);
+  const PrimitiveSet prims(scene);
+  for (const char* builder : {"sah-binned", "median", "lbvh"}) {
+    BuildSettings s;
+    s.builder = builder;
+    const BuildTree t = build_tree(prims, s);
+    EXPECT_EQ(t.max_leaf_depth, flatten(t).depth) << builder;
+    EXPECT_GT(t.max_leaf_depth, 10u) << builder;
+  }
+}
+
 // The spatial-split builder refers to some primitives more than once, within its cap, and
 // every primitive at least once, on a terrain whose water polygon spans the scene (cutting it
 // pays, so the quality guard keeps the spatial splits).
