@@ -47,6 +47,9 @@ struct alignas(16) RawBox {
   float lo[4], hi[4];
   Box3 box3() const { return Box3{Vec3(lo[0], lo[1], lo[2]), Vec3(hi[0], hi[1], hi[2])}; }
 };
+// Ranges up to this size bin into LazyAxisBins.
+inline constexpr std::size_t kLazyRange = 64;
+
 template <uint32_t Cap>
 struct LazyAxisBins {
   std::array<std::array<RawBox, Cap>, 3> box;
@@ -104,29 +107,34 @@ SimdAxisBins<Cap> simd_bins(std::span<const E> elems, const Frame& f, Load load)
   return reduce_span<SimdAxisBins<Cap>>(elems, scan, merge);
 }
 
-// A bin's first element initialises it to the empty box before extending it, so every bin
-// touched holds exactly what the fully initialised pass gives it. Serial: for small ranges.
+// Only the bins some element falls in are initialised (to the empty box, then extended), so
+// every bin touched holds exactly what the fully initialised pass gives it. The bin numbers
+// come first, in one pass, so that the initialisation is by the occupied masks and the
+// accumulation has no data-dependent branch (a branch per element and axis on whether its bin
+// was seen before mispredicted about as often as not). Serial: for ranges up to kLazyRange.
 template <uint32_t Cap, class E, class Load>
 void lazy_bins(std::span<const E> elems, const Frame& f, Load load, LazyAxisBins<Cap>& bins,
                uint64_t mask[3]) {
+  alignas(16) uint32_t k[kLazyRange][4];
+  for (std::size_t e = 0; e < elems.size(); ++e) {
+    f.bin(load(elems[e]).c, k[e]);
+    for (int a = 0; a < 3; ++a) mask[a] |= uint64_t(1) << k[e][a];
+  }
   const __m128 inf = _mm_set1_ps(kInf), neg_inf = _mm_set1_ps(-kInf);
-  alignas(16) uint32_t k[4];
-  for (const E& e : elems) {
-    const Rows q = load(e);
-    f.bin(q.c, k);
+  for (int a = 0; a < 3; ++a)
+    for (uint64_t m = mask[a]; m; m &= m - 1) {
+      const int b = std::countr_zero(m);
+      _mm_store_ps(bins.box[a][b].lo, inf);
+      _mm_store_ps(bins.box[a][b].hi, neg_inf);
+      bins.count[a][b] = 0;
+    }
+  for (std::size_t e = 0; e < elems.size(); ++e) {
+    const Rows q = load(elems[e]);
     for (int a = 0; a < 3; ++a) {
-      RawBox& b = bins.box[a][k[a]];
-      const uint64_t bit = uint64_t(1) << k[a];
-      __m128 blo = inf, bhi = neg_inf;
-      uint32_t c = 0;
-      if (mask[a] & bit) {
-        blo = _mm_load_ps(b.lo), bhi = _mm_load_ps(b.hi);
-        c = bins.count[a][k[a]];
-      }
-      mask[a] |= bit;
-      _mm_store_ps(b.lo, _mm_min_ps(q.lo, blo));
-      _mm_store_ps(b.hi, _mm_max_ps(q.hi, bhi));
-      bins.count[a][k[a]] = c + 1;
+      RawBox& b = bins.box[a][k[e][a]];
+      _mm_store_ps(b.lo, _mm_min_ps(q.lo, _mm_load_ps(b.lo)));
+      _mm_store_ps(b.hi, _mm_max_ps(q.hi, _mm_load_ps(b.hi)));
+      bins.count[a][k[e][a]]++;
     }
   }
 }
@@ -141,6 +149,26 @@ struct Choice {
   uint32_t nl = 0, nr = 0;
 };
 
+// A box grown bin by bin in vector registers: extend is Box3::extend's pick and area
+// Box3::surface_area's arithmetic in its order (the build does not contract a * b + c), so
+// both are bit for bit the scalar ones.
+struct SweepBox {
+  __m128 lo = _mm_set1_ps(kInf), hi = _mm_set1_ps(-kInf);
+  template <class B>
+  void extend(const B& b) {
+    lo = _mm_min_ps(_mm_load_ps(b.lo), lo);
+    hi = _mm_max_ps(_mm_load_ps(b.hi), hi);
+  }
+  float area() const {
+    if (_mm_movemask_ps(_mm_cmpgt_ps(lo, hi)) & 7) return 0.0f;  // empty
+    const __m128 e = _mm_sub_ps(hi, lo);
+    alignas(16) float p[4];  // x·y, y·z, z·x
+    _mm_store_ps(p, _mm_mul_ps(e, _mm_shuffle_ps(e, e, _MM_SHUFFLE(3, 0, 2, 1))));
+    return 2.0f * (p[0] + p[1] + p[2]);
+  }
+  Box3 box3() const { return box_from(lo, hi); }
+};
+
 // The plane choice visiting only the occupied bins (bits of `mask`, bins < 64), in the order,
 // with the cost expression and the strict `<` of the all-bins sweeps: past an empty bin the
 // right side's area and count are those of the next occupied bin's, and an empty bin's plane
@@ -151,53 +179,52 @@ void choose_plane(const Bins& bins, const uint64_t mask[3], const bool live[3], 
                   const BuildSettings& s, Choice& best) {
   std::array<float, 64> right_area;  // by bin: the occupied bins from it on
   std::array<uint32_t, 64> right_count;
+  SweepBox left_box;
   for (int axis = 0; axis < 3; ++axis) {
     if (!live[axis]) continue;
     const uint64_t m = mask[axis];
-    Box3 acc;
+    SweepBox acc;
     uint32_t count = 0;
     for (uint64_t r = m; r & (r - 1);) {  // down to the second lowest occupied bin
       const int b = 63 - std::countl_zero(r);
       r &= ~(uint64_t(1) << b);
-      acc.extend(bins.box[axis][b].box3());
+      acc.extend(bins.box[axis][b]);
       count += bins.count[axis][b];
-      right_area[b] = acc.surface_area();
+      right_area[b] = acc.area();
       right_count[b] = count;
     }
-    acc = Box3{};
+    acc = SweepBox{};
     count = 0;
     for (uint64_t l = m; l & (l - 1);) {  // up to the second highest: the plane after each
       const int b = std::countr_zero(l);
       l &= l - 1;
       const int next = std::countr_zero(l);
-      acc.extend(bins.box[axis][b].box3());
+      acc.extend(bins.box[axis][b]);
       count += bins.count[axis][b];
       const double cost = s.traversal_cost + s.intersection_cost * inv_area *
-                                                 (double(acc.surface_area()) * count +
+                                                 (double(acc.area()) * count +
                                                   double(right_area[next]) * right_count[next]);
       if (cost < best.cost) {
         best.cost = cost;
         best.axis = axis;
         best.plane = uint32_t(b);
-        best.left = acc;
+        left_box = acc;
         best.nl = count;
         best.nr = right_count[next];
       }
     }
   }
   if (best.axis < 0) return;
+  best.left = left_box.box3();
   // The right box as the right sweep accumulated it: from the highest occupied bin down.
-  Box3 acc;
+  SweepBox acc;
   for (uint64_t r = mask[best.axis] & ~((uint64_t(2) << best.plane) - 1); r;) {
     const int b = 63 - std::countl_zero(r);
     r &= ~(uint64_t(1) << b);
-    acc.extend(bins.box[best.axis][b].box3());
+    acc.extend(bins.box[best.axis][b]);
   }
-  best.right = acc;
+  best.right = acc.box3();
 }
-
-// Ranges up to this size bin into LazyAxisBins.
-inline constexpr std::size_t kLazyRange = 64;
 
 // The best object split of `elems` (bins <= 64) with centroid bounds `cb` and node box area
 // `area`; axis -1 when every centroid falls in one bin on every axis.
