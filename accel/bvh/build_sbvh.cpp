@@ -126,6 +126,18 @@ struct SpatialBins {
   std::array<int32_t, Cap + 1> crossed{};  // lower bound only: differences of crossing counts
 };
 
+// Whether spatial splits cut build item `item` (sbvh_chop.hpp): triangles and polygons always,
+// by clipping; spheres and cones, whose parts are only their boxes cut by the planes, only
+// with cut_spheres_cones. Measured (results/build_time): cutting them by their boxes bought
+// no tracing speed on balls-s4, rings-s7 and tree-6 and made their builds 6-8x slower.
+bool cut_by_spatial_splits(const PrimitiveSet& set, const std::vector<BuildItem>& items,
+                           uint32_t item, const BuildSettings& s) {
+  if (s.cut_spheres_cones) return true;
+  if (!items.empty() && items[item].part != BuildItem::kWhole) return true;
+  const PrimType t = set.type(items.empty() ? item : items[item].prim);
+  return t == PrimType::triangle || t == PrimType::polygon;
+}
+
 template <uint32_t Cap>
 class SpatialSplitBuilder {
  public:
@@ -140,7 +152,8 @@ class SpatialSplitBuilder {
                : s.guard == "subtree" ? Guard::subtree
                                       : Guard::split) {
     clipped_.resize(prims_.size());
-    for (std::size_t i = 0; i < prims_.size(); ++i) clipped_[i] = clipped(prims_[i].id);
+    for (std::size_t i = 0; i < prims_.size(); ++i)
+      clipped_[i] = cut_by_spatial_splits(set_, items_, prims_[i].id, s_);
   }
 
   BuildTree run() {
@@ -177,17 +190,6 @@ class SpatialSplitBuilder {
     tbb::concurrent_vector<BuildNode>& nodes;
     uint32_t* order;
   };
-
-  // Whether spatial splits cut build item `item` (sbvh_chop.hpp): triangles and polygons always,
-  // by clipping; spheres and cones, whose parts are only their boxes cut by the planes, only
-  // with cut_spheres_cones. Measured (results/build_time): cutting them by their boxes bought
-  // no tracing speed on balls-s4, rings-s7 and tree-6 and made their builds 6-8x slower.
-  bool clipped(uint32_t item) const {
-    if (s_.cut_spheres_cones) return true;
-    if (!items_.empty() && items_[item].part != BuildItem::kWhole) return true;
-    const PrimType t = set_.type(items_.empty() ? item : items_[item].prim);
-    return t == PrimType::triangle || t == PrimType::polygon;
-  }
 
   static constexpr double kInfCost = std::numeric_limits<double>::infinity();
 
@@ -762,7 +764,7 @@ class SpatialSplitBuilder {
   enum class Guard { split, subtree, none };
   const Guard guard_;
   float min_overlap_ = 0.0f;
-  std::vector<uint8_t> clipped_;  // clipped(prims_[i].id), by builder input position
+  std::vector<uint8_t> clipped_;  // cut_by_spatial_splits, by builder input position
   // Room for every reference the duplication budget allows, left uninitialised: only the slots
   // a build uses are written, so only their pages are faulted in (the whole room was a fifth
   // of a sphere scene's build, which cuts nothing).
@@ -780,6 +782,13 @@ class SpatialSplitBuilder {
 
 BuildTree build_sbvh(const PrimitiveSet& set, const std::vector<BuildItem>& items,
                      std::vector<BuildPrim> prims, const BuildSettings& s) {
+  // Nothing to cut: every node takes its object split, which is binned SAH's, so the tree is
+  // binned SAH's tree (Sbvh.LeavesSpheresAndConesWholeUnlessAskedToCutThem), built faster by
+  // the binned builder itself (balls-s4, rings-s7, tree-6).
+  if (std::none_of(prims.begin(), prims.end(), [&](const BuildPrim& p) {
+        return cut_by_spatial_splits(set, items, p.id, s);
+      }))
+    return build_sah_binned(prims, s);
   if (s.bins <= 16) return SpatialSplitBuilder<16>(set, items, std::move(prims), s).run();
   if (s.bins <= 32) return SpatialSplitBuilder<32>(set, items, std::move(prims), s).run();
   if (s.bins <= 64) return SpatialSplitBuilder<64>(set, items, std::move(prims), s).run();

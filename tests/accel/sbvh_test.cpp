@@ -164,13 +164,6 @@ TEST(Sbvh, LeavesSpheresAndConesWholeUnlessAskedToCutThem) {
   s.split_overlap = 0.0f;
   const FlatBvh whole = built_with(1, prims, s);
   EXPECT_TRUE(same_tree(whole, binned));
-  s.adaptive_bins = true;  // both builders' object splits bin alike in any node
-  const FlatBvh whole_adaptive = built_with(1, prims, s);
-  s.builder = "sah-binned";
-  EXPECT_TRUE(same_tree(whole_adaptive, built_with(1, prims, s)));
-  EXPECT_FALSE(same_tree(whole_adaptive, binned));
-  s.builder = "sbvh";
-  s.adaptive_bins = false;
   s.cut_spheres_cones = true;
   s.refs_per_spatial_bin = 0;  // all 32 planes in every node (with fewer, this small tree's
                                // guard keeps none of the cuts)
@@ -184,6 +177,25 @@ TEST(Sbvh, LeavesSpheresAndConesWholeUnlessAskedToCutThem) {
                                      {"width", 8},
                                      {"leaf_triangles", "simd"},
                                      {"cut_spheres_cones", cut}}));
+}
+
+// The spatial-split builder's object splits are binned SAH's: where no spatial split is tried
+// (an overlap threshold no node reaches) its tree on triangles is binned SAH's tree, with
+// either bin rule. (A scene with nothing to cut is handed to the binned builder outright.)
+TEST(Sbvh, WithoutSpatialSplitsBuildsBinnedSahsTree) {
+  const Scene terrain = generated("terrain", 3000);
+  const PrimitiveSet prims(terrain);
+  for (bool adaptive : {false, true}) {
+    BuildSettings s;
+    s.adaptive_bins = adaptive;
+    s.builder = "sah-binned";
+    const FlatBvh binned = built_with(1, prims, s);
+    s.builder = "sbvh";
+    s.split_alpha = 1e30f;
+    EXPECT_TRUE(same_tree(built_with(1, prims, s), binned)) << "adaptive " << adaptive;
+    s.split_alpha = 0.0f;
+    EXPECT_FALSE(same_tree(built_with(1, prims, s), binned)) << "adaptive " << adaptive;
+  }
 }
 
 // split_overlap keeps spatial splits to nodes whose object split's children overlap by that
