@@ -180,6 +180,7 @@ class SpatialSplitBuilder {
     tree.root = 0;
     tree.spatial_axes_searched = axes_searched_;
     tree.spatial_axes_bounded = axes_bounded_;
+    tree.binned_subtrees = binned_subtrees_;
     return tree;
   }
 
@@ -207,6 +208,12 @@ class SpatialSplitBuilder {
     const double area = b.box.surface_area();
     if (out) out->nodes[index].box = b.box;
     if (n <= 1) return leaf(out, refs, begin, index, area, budget);
+    if (s_.binned_subtrees && n >= kBinnedSubtreeMin && depth < kMaxBuildDepth &&
+        std::none_of(refs.begin(), refs.end(),
+                     [&](const Ref& r) { return clipped_[r.pos & kPosMask]; })) {
+      const double cost = build_binned(out, refs, begin, depth, index, budget);
+      if (cost != kNotBinned) return cost;
+    }
     if (cap == n && n <= s_.leaf_size) {  // no room, so object splits only: binned SAH's test
       double summed = 0.0;
       for (const Ref& r : refs) summed += r.box.surface_area();
@@ -314,6 +321,41 @@ class SpatialSplitBuilder {
     return cost;
   }
 
+  // A subtree with nothing to cut takes an object split at every node, binned SAH's, so the
+  // binned builder builds it, faster, and it is grafted in place; the references are left in
+  // the order this builder's own partitioning leaves them (leaves list them in that order, and
+  // the guard's pricing passes build on it). Its cost is summed as build() sums it, leaves up.
+  // Returns kNotBinned where the subtree reaches kMaxBuildDepth, whose median fallback the two
+  // builders take differently; the caller then builds it itself.
+  static constexpr uint32_t kBinnedSubtreeMin = 16;
+  static constexpr double kNotBinned = -1.0;
+  double build_binned(Sink* out, std::span<Ref> refs, uint32_t begin, uint32_t depth,
+                      uint32_t index, double budget) {
+    const uint32_t n = uint32_t(refs.size());
+    std::vector<BuildPrim> prims(n);
+    for (uint32_t i = 0; i < n; ++i) prims[i] = {refs[i].box, refs[i].centre, i};
+    const BuildTree t = build_sah_binned(prims, s_);
+    if (depth + t.max_leaf_depth >= kMaxBuildDepth) return kNotBinned;
+    binned_subtrees_.fetch_add(1, std::memory_order_relaxed);
+    const std::vector<Ref> given(refs.begin(), refs.end());
+    for (uint32_t i = 0; i < n; ++i) refs[i] = given[t.prim_order[i]];
+    const double cost = binned_cost(t, t.root);
+    if (!(cost < budget)) return kInfCost;
+    if (out) {
+      std::vector<uint32_t> order(n);
+      for (uint32_t i = 0; i < n; ++i) order[i] = prims_[refs[i].pos].id;
+      graft(out, index, begin, t.nodes, order);
+    }
+    return cost;
+  }
+  double binned_cost(const BuildTree& t, uint32_t k) const {
+    const BuildNode& node = t.nodes[k];
+    const double area = node.box.surface_area();
+    if (node.leaf()) return area * s_.intersection_cost * double(node.count);
+    const double own = area * s_.traversal_cost;
+    return own + (binned_cost(t, node.child[0]) + binned_cost(t, node.child[1]));
+  }
+
   double leaf(Sink* out, std::span<const Ref> refs, uint32_t begin, uint32_t index, double area,
               double budget) {
     if (out) {
@@ -396,8 +438,8 @@ class SpatialSplitBuilder {
 
   // Puts `sub` (a subtree built aside for the references base[begin, +n), its root node 0) in
   // place of node `index` of `out`: its other nodes appended, its leaves moved to `begin`.
-  static void graft(Sink* out, uint32_t index, uint32_t begin,
-                    const tbb::concurrent_vector<BuildNode>& sub,
+  template <class Nodes>
+  static void graft(Sink* out, uint32_t index, uint32_t begin, const Nodes& sub,
                     const std::vector<uint32_t>& order) {
     std::copy(order.begin(), order.end(), out->order + begin);
     const uint32_t first =
@@ -776,6 +818,7 @@ class SpatialSplitBuilder {
   std::vector<uint32_t> order_;  // primitive ids by reference slot; leaves index into it
   tbb::concurrent_vector<BuildNode> nodes_;
   mutable std::atomic<uint64_t> axes_searched_{0}, axes_bounded_{0};  // BuildTree's counts
+  std::atomic<uint64_t> binned_subtrees_{0};
 };
 
 }  // namespace

@@ -40,6 +40,8 @@ struct BuildTree {
   static constexpr uint32_t kUnknownDepth = UINT32_MAX;
   // sbvh: axes of nodes whose spatial-split search ran, and those skipped by its lower bound.
   uint64_t spatial_axes_searched = 0, spatial_axes_bounded = 0;
+  // sbvh: subtrees handed to the binned builder (binned_subtrees), pricing passes included.
+  uint64_t binned_subtrees = 0;
 };
 
 struct BuildSettings {
@@ -58,6 +60,7 @@ struct BuildSettings {
   uint32_t refs_per_spatial_bin = 2;  // sbvh: a node's spatial bins: one per this many refs
   std::string guard = "split";        // sbvh: what a spatial split must beat (build_sbvh.cpp)
   bool spatial_bound = true;          // sbvh: skip spatial searches a lower bound shows lose
+  bool binned_subtrees = true;        // sbvh: the binned builder builds what has nothing to cut
   // Polygons of more triangles than this are built as their triangles (0: all; UINT32_MAX:
   // none).
   uint32_t split_polygons_over = UINT32_MAX;

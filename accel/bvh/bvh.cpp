@@ -45,6 +45,10 @@ std::vector<ParamSpec> builder_params() {
        "sbvh: each axis's spatial-split search is first bounded from below by its references' "
        "vertices, without chopping, and skipped where no plane can win: the same tree as "
        "without (build_sbvh.cpp), faster. false: always search"},
+      {"binned_subtrees", true,
+       "sbvh: a subtree with nothing to cut (only spheres and cones) is built by the binned "
+       "builder and grafted: the same tree as without (build_sbvh.cpp), faster. false: the "
+       "spatial-split builder's own object splits"},
       {"guard", "split",
        "sbvh: what a spatial split must beat to be kept, beside its own SAH estimate: the "
        "binned-SAH subtree of the node's references, priced against the finished spatial "
@@ -93,6 +97,7 @@ BuildSettings settings_from(const std::string& name, const Params& p) {
   s.cut_spheres_cones = p.get<bool>("cut_spheres_cones");
   s.guard = p.get<std::string>("guard");
   s.spatial_bound = p.get<bool>("spatial_bound");
+  s.binned_subtrees = p.get<bool>("binned_subtrees");
   const int refs_per_bin = p.get<int>("refs_per_spatial_bin");
   if (refs_per_bin < 0) throw UsageError(name + ": refs_per_spatial_bin must be >= 0");
   s.refs_per_spatial_bin = uint32_t(refs_per_bin);
@@ -154,6 +159,7 @@ Built build(const std::string& name, const PrimitiveSet& prims, const Params& p)
   if (s.builder == "sbvh")
     b.info["spatial_axes"] = {{"searched", b.tree.spatial_axes_searched},
                               {"skipped_by_bound", b.tree.spatial_axes_bounded}};
+  if (s.builder == "sbvh") b.info["binned_subtrees"] = b.tree.binned_subtrees;
   return b;
 }
 

@@ -282,6 +282,38 @@ TEST(Sbvh, SpatialBoundSkipsSearchesWithoutChangingTheTree) {
   }
 }
 
+// Subtrees of only spheres and cones are built by the binned builder and grafted: the same
+// tree as the spatial-split builder's own object splits give, leaf order included, with every
+// guard, on scenes that mix them with polygons (so the spatial-split builder runs above them)
+// and on a sphereflake large enough for parallel binned subtrees.
+TEST(Sbvh, BinnedSubtreesGiveTheSameTree) {
+  struct Case {
+    std::string name;
+    Scene scene;
+    bool grafts;  // whether some subtree has only spheres and cones (the stadium's are small)
+  };
+  const std::vector<Case> cases = {
+      {"balls 4", generated("balls", 4), true},
+      {"tree 5", generated("tree", 5), true},
+      {"stadium 1", generated("stadium", 1), false},
+  };
+  for (const Case& c : cases) {
+    const PrimitiveSet prims(c.scene);
+    for (const char* guard : {"split", "subtree", "none"}) {
+      BuildSettings s;
+      s.builder = "sbvh";
+      s.guard = guard;
+      const BuildTree grafted = build_tree(prims, s);
+      s.binned_subtrees = false;
+      const BuildTree own = build_tree(prims, s);
+      const std::string what = c.name + " guard=" + guard;
+      EXPECT_TRUE(same_tree(flatten(grafted), flatten(own))) << what;
+      EXPECT_EQ(grafted.binned_subtrees > 0, c.grafts) << what;
+      EXPECT_EQ(own.binned_subtrees, 0u) << what;
+    }
+  }
+}
+
 // Large enough (over 2^15 references at the root) that the bins are reduced in parallel
 // chunks, and subtrees (the guard's priced ones too) are built as parallel tasks, each against
 // its share of its parent's budget.
