@@ -284,7 +284,7 @@ Experiment parse_experiment(const nlohmann::json& doc, const std::string& file_l
                             const std::filesystem::path& source_dir) {
   const JsonAt root(doc, file_label);
   root.expect_keys({"name", "description", "scenes", "strategies", "workloads", "repetitions",
-                    "build_repetitions", "threads", "mode", "baseline", "reference", "budget",
+                    "build_repetitions", "build_warmup_ms", "threads", "mode", "baseline", "reference", "budget",
                     "min_time", "interleave"},
                    {"scenes", "strategies", "workloads"});
   Experiment e;
@@ -310,6 +310,11 @@ Experiment parse_experiment(const nlohmann::json& doc, const std::string& file_l
     const int64_t r = root["build_repetitions"].as_integer();
     if (r < 1 || r > 100) root["build_repetitions"].fail("expected 1..100");
     e.build_repetitions = int(r);
+  }
+  if (root.has("build_warmup_ms")) {
+    e.build_warmup_ms = root["build_warmup_ms"].as_number();
+    if (!(e.build_warmup_ms >= 0 && e.build_warmup_ms <= 60000))
+      root["build_warmup_ms"].fail("expected milliseconds in [0, 60000]");
   }
   if (root.has("threads")) {
     e.threads.clear();

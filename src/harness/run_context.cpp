@@ -84,6 +84,7 @@ nlohmann::json run_context(const Experiment& e) {
       {"mode", mode_name(e.mode)},
       {"repetitions", e.repetitions},
       {"build_repetitions", e.build_repetitions},
+      {"build_warmup_ms", e.build_warmup_ms},
       {"interleave", e.interleave},
       {"min_time_s", e.min_time},
   };

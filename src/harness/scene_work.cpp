@@ -33,6 +33,13 @@ BuiltStrategy build_cell_strategy(const Experiment& e, const Cell& cell, const P
   const StrategySpec& spec = e.strategies[cell.strategy];
   BuiltStrategy b;
   std::vector<double> ms;
+  if (e.build_warmup_ms > 0) {
+    const auto w0 = std::chrono::steady_clock::now();
+    do {
+      b.strategy.reset();
+      b.strategy = make_strategy(spec.name, spec.variants[cell.variant], prims);
+    } while (ms_since(w0) < e.build_warmup_ms);
+  }
   for (int k = 0; k < e.build_repetitions; ++k) {
     b.strategy.reset();  // the previous build's memory is the next one's
     const auto t0 = std::chrono::steady_clock::now();

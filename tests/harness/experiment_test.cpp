@@ -53,6 +53,19 @@ TEST(Experiment, BuildRepetitionsDefaultsToOneAndIsBounded) {
             "quick.json: /build_repetitions: expected an integer, got a number");
 }
 
+// Warm-up time before a cell's timed builds: none unless asked, milliseconds in [0, 60000].
+TEST(Experiment, BuildWarmupDefaultsToNoneAndIsBounded) {
+  nlohmann::json doc = tiny_experiment();
+  EXPECT_EQ(experiment_from(doc).build_warmup_ms, 0.0);
+  doc["build_warmup_ms"] = 150;
+  EXPECT_EQ(experiment_from(doc).build_warmup_ms, 150.0);
+  doc["build_warmup_ms"] = -1;
+  EXPECT_EQ(experiment_error(doc),
+            "quick.json: /build_warmup_ms: expected milliseconds in [0, 60000]");
+  doc["build_warmup_ms"] = "long";
+  EXPECT_EQ(experiment_error(doc), "quick.json: /build_warmup_ms: expected a number, got a string");
+}
+
 TEST(Experiment, WrongParameterTypeNamesTheJsonPath) {
   nlohmann::json doc = tiny_experiment();
   doc["strategies"].push_back({{"name", "bvh"}, {"params", {{"leaf_size", "big"}}}});
