@@ -309,8 +309,8 @@ class SpatialSplitBuilder {
   // grafted with one allocation in the shared vector. Taking its slots there node by node cost
   // a contended cache line each time (as in top_down.hpp). An unfinished subtree (over budget)
   // is not grafted: the caller's guard replaces it.
-  double build_apart(Sink* out, Ref* base, uint32_t begin, uint32_t n, uint32_t cap,
-                     uint32_t depth, uint32_t index, double budget, double binned_known) {
+  double build_apart(Sink* out, Ref* base, uint32_t begin, uint32_t n, uint32_t cap, uint32_t depth,
+                     uint32_t index, double budget, double binned_known) {
     tbb::concurrent_vector<BuildNode> nodes;
     nodes.reserve(2 * std::size_t(cap));  // one piece for the finished tree of at most cap leaves
     nodes.grow_by(1);
@@ -827,10 +827,10 @@ BuildTree build_sbvh(const PrimitiveSet& set, const std::vector<BuildItem>& item
                      std::vector<BuildPrim> prims, const BuildSettings& s) {
   // Nothing to cut: every node takes its object split, which is binned SAH's, so the tree is
   // binned SAH's tree (Sbvh.LeavesSpheresAndConesWholeUnlessAskedToCutThem), built faster by
-  // the binned builder itself (balls-s4, rings-s7, tree-6).
-  if (std::none_of(prims.begin(), prims.end(), [&](const BuildPrim& p) {
-        return cut_by_spatial_splits(set, items, p.id, s);
-      }))
+  // the binned builder itself. (The SPD sphere and cone scenes have a ground polygon: their
+  // subtrees without it take build_binned, below.)
+  if (std::none_of(prims.begin(), prims.end(),
+                   [&](const BuildPrim& p) { return cut_by_spatial_splits(set, items, p.id, s); }))
     return build_sah_binned(prims, s);
   if (s.bins <= 16) return SpatialSplitBuilder<16>(set, items, std::move(prims), s).run();
   if (s.bins <= 32) return SpatialSplitBuilder<32>(set, items, std::move(prims), s).run();

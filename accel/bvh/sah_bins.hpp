@@ -110,8 +110,9 @@ SimdAxisBins<Cap> simd_bins(std::span<const E> elems, const Frame& f, Load load)
 // Only the bins some element falls in are initialised (to the empty box, then extended), so
 // every bin touched holds exactly what the fully initialised pass gives it. The bin numbers
 // come first, in one pass, so that the initialisation is by the occupied masks and the
-// accumulation has no data-dependent branch (a branch per element and axis on whether its bin
-// was seen before mispredicted about as often as not). Serial: for ranges up to kLazyRange.
+// accumulation has no data-dependent branch (it had one per element and axis, on whether the
+// bin was seen before, which a small node's scattered bins make hard to predict). Serial: for
+// ranges up to kLazyRange.
 template <uint32_t Cap, class E, class Load>
 void lazy_bins(std::span<const E> elems, const Frame& f, Load load, LazyAxisBins<Cap>& bins,
                uint64_t mask[3]) {

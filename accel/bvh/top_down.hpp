@@ -224,7 +224,8 @@ class TopDownBuilder {
 
  private:
   // A range that is split into parallel tasks takes its children's slots from the shared
-  // counter; a smaller one is built by one thread as a whole (grow), into a buffer of its own.
+  // counter (it is never a leaf: leaf_size is at most 64); a smaller one is built by one thread
+  // as a whole (grow), into a buffer of its own.
   void build(uint32_t index, uint32_t begin, uint32_t end, uint32_t depth, tbb::task_group& group) {
     if (end - begin < kParallelBuildThreshold) return build_serially(index, begin, end, depth);
     const uint32_t left = make_node(tree_.nodes[index], begin, end, depth);

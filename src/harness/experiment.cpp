@@ -284,8 +284,8 @@ Experiment parse_experiment(const nlohmann::json& doc, const std::string& file_l
                             const std::filesystem::path& source_dir) {
   const JsonAt root(doc, file_label);
   root.expect_keys({"name", "description", "scenes", "strategies", "workloads", "repetitions",
-                    "build_repetitions", "build_warmup_ms", "threads", "mode", "baseline", "reference", "budget",
-                    "min_time", "interleave"},
+                    "build_repetitions", "build_warmup_ms", "threads", "mode", "baseline",
+                    "reference", "budget", "min_time", "interleave"},
                    {"scenes", "strategies", "workloads"});
   Experiment e;
   e.name = root.has("name") ? root["name"].as_string()
