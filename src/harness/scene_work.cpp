@@ -32,20 +32,20 @@ std::unique_ptr<SceneWork> prepare_scene(const Experiment& e, const SceneInstanc
 BuiltStrategy build_cell_strategy(const Experiment& e, const Cell& cell, const PrimitiveSet& prims) {
   const StrategySpec& spec = e.strategies[cell.strategy];
   BuiltStrategy b;
-  std::vector<double> ms;
-  if (e.build_warmup_ms > 0) {
-    const auto w0 = std::chrono::steady_clock::now();
-    do {
-      b.strategy.reset();
-      b.strategy = make_strategy(spec.name, spec.variants[cell.variant], prims);
-    } while (ms_since(w0) < e.build_warmup_ms);
-  }
-  for (int k = 0; k < e.build_repetitions; ++k) {
-    b.strategy.reset();  // the previous build's memory is the next one's
+  // Returns the build's wall-clock ms; the previous build's memory is the next one's.
+  const auto build_once = [&] {
+    b.strategy.reset();
     const auto t0 = std::chrono::steady_clock::now();
     b.strategy = make_strategy(spec.name, spec.variants[cell.variant], prims);
-    ms.push_back(ms_since(t0));
+    return ms_since(t0);
+  };
+  if (e.build_warmup_ms > 0) {
+    double spent = 0.0;
+    do spent += build_once();
+    while (spent < e.build_warmup_ms);
   }
+  std::vector<double> ms;
+  for (int k = 0; k < e.build_repetitions; ++k) ms.push_back(build_once());
   b.build_ms = median_of(ms);
   b.info = b.strategy->info();
   return b;
