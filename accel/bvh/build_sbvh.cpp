@@ -825,13 +825,6 @@ class SpatialSplitBuilder {
 
 BuildTree build_sbvh(const PrimitiveSet& set, const std::vector<BuildItem>& items,
                      std::vector<BuildPrim> prims, const BuildSettings& s) {
-  // Nothing to cut: every node takes its object split, which is binned SAH's, so the tree is
-  // binned SAH's tree (Sbvh.LeavesSpheresAndConesWholeUnlessAskedToCutThem), built faster by
-  // the binned builder itself. (The SPD sphere and cone scenes have a ground polygon: their
-  // subtrees without it take build_binned, below.)
-  if (std::none_of(prims.begin(), prims.end(),
-                   [&](const BuildPrim& p) { return cut_by_spatial_splits(set, items, p.id, s); }))
-    return build_sah_binned(prims, s);
   if (s.bins <= 16) return SpatialSplitBuilder<16>(set, items, std::move(prims), s).run();
   if (s.bins <= 32) return SpatialSplitBuilder<32>(set, items, std::move(prims), s).run();
   if (s.bins <= 64) return SpatialSplitBuilder<64>(set, items, std::move(prims), s).run();

@@ -181,7 +181,8 @@ TEST(Sbvh, LeavesSpheresAndConesWholeUnlessAskedToCutThem) {
 
 // The spatial-split builder's object splits are binned SAH's: where no spatial split is tried
 // (an overlap threshold no node reaches) its tree on triangles is binned SAH's tree, with
-// either bin rule. (A scene with nothing to cut is handed to the binned builder outright.)
+// either bin rule. (Subtrees with nothing to cut are handed to the binned builder, unless
+// binned_subtrees is off.)
 TEST(Sbvh, WithoutSpatialSplitsBuildsBinnedSahsTree) {
   const Scene terrain = generated("terrain", 3000);
   const PrimitiveSet prims(terrain);
