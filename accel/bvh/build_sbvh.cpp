@@ -138,6 +138,9 @@ bool cut_by_spatial_splits(const PrimitiveSet& set, const std::vector<BuildItem>
   return t == PrimType::triangle || t == PrimType::polygon;
 }
 
+// The nodes of a tree being built, appended to by several threads.
+using NodeVector = tbb::concurrent_vector<BuildNode, HugePageAllocator<BuildNode>>;
+
 template <uint32_t Cap>
 class SpatialSplitBuilder {
  public:
@@ -188,7 +191,7 @@ class SpatialSplitBuilder {
   // Where a subtree goes: its nodes (the subtree's root already allocated), and the ids of its
   // leaves' primitives by reference slot.
   struct Sink {
-    tbb::concurrent_vector<BuildNode>& nodes;
+    NodeVector& nodes;
     uint32_t* order;
   };
 
@@ -246,7 +249,7 @@ class SpatialSplitBuilder {
         // else it is built aside from the copy first (its shape does not depend on their
         // order) and grafted if it wins.
         double binned = binned_known >= 0.0 && binned_known < budget ? binned_known : kInfCost;
-        tbb::concurrent_vector<BuildNode> binned_nodes;
+        NodeVector binned_nodes;
         std::vector<uint32_t> binned_order;
         const bool aside = binned_known < 0.0;
         if (aside) {
@@ -311,7 +314,7 @@ class SpatialSplitBuilder {
   // is not grafted: the caller's guard replaces it.
   double build_apart(Sink* out, Ref* base, uint32_t begin, uint32_t n, uint32_t cap, uint32_t depth,
                      uint32_t index, double budget, double binned_known) {
-    tbb::concurrent_vector<BuildNode> nodes;
+    NodeVector nodes;
     nodes.reserve(2 * std::size_t(cap));  // one piece for the finished tree of at most cap leaves
     nodes.grow_by(1);
     std::vector<uint32_t> order(cap);
@@ -816,7 +819,7 @@ class SpatialSplitBuilder {
   std::unique_ptr<Ref[], Free> refs_;
   uint32_t ref_cap_ = 0;
   std::vector<uint32_t> order_;  // primitive ids by reference slot; leaves index into it
-  tbb::concurrent_vector<BuildNode> nodes_;
+  NodeVector nodes_;
   mutable std::atomic<uint64_t> axes_searched_{0}, axes_bounded_{0};  // BuildTree's counts
   std::atomic<uint64_t> binned_subtrees_{0};
 };

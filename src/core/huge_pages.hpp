@@ -10,6 +10,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
+#include <new>
 #include <vector>
 
 #if defined(__linux__)
@@ -40,5 +42,36 @@ void reserve_huge(std::vector<T>& v, std::size_t n) {
   v.reserve(n);
   advise_huge_pages(v.data(), n * sizeof(T));
 }
+
+// An allocator advising its large blocks as above, for containers that allocate by themselves
+// (sbvh's concurrent node vector: its reserved block, ~160 MB at 10^6 triangles, was faulted in
+// 4 KiB at a time, 13% of that build's profile). Blocks are aligned to a huge page, so the
+// advice covers all of them.
+template <class T>
+struct HugePageAllocator {
+  using value_type = T;
+  HugePageAllocator() = default;
+  template <class U>
+  HugePageAllocator(const HugePageAllocator<U>&) {}
+  T* allocate(std::size_t n) {
+    const std::size_t bytes = n * sizeof(T);
+    if (bytes < 2 * kHugePage) {
+      void* p = ::operator new(bytes, std::align_val_t(alignof(T) > 64 ? alignof(T) : 64));
+      return static_cast<T*>(p);
+    }
+    void* p = std::aligned_alloc(kHugePage, (bytes + kHugePage - 1) & ~(kHugePage - 1));
+    if (!p) throw std::bad_alloc();
+    advise_huge_pages(p, bytes);
+    return static_cast<T*>(p);
+  }
+  void deallocate(T* p, std::size_t n) {
+    if (n * sizeof(T) < 2 * kHugePage)
+      ::operator delete(p, std::align_val_t(alignof(T) > 64 ? alignof(T) : 64));
+    else
+      std::free(p);
+  }
+  template <class U>
+  bool operator==(const HugePageAllocator<U>&) const { return true; }
+};
 
 }  // namespace cb
