@@ -54,6 +54,7 @@ class BinnedSplit {
   uint32_t split(std::span<uint32_t> range, const RangeBounds& rb) const {
     const Box3& cb = rb.centroids;
     const uint32_t n = uint32_t(range.size());
+    if (n <= s_.min_leaf_size) return 0;  // a leaf: the builder takes n <= leaf_size as one
     const uint32_t nb = object_bins(s_, n);
     Vec3 lo = cb.lo, ext = cb.hi - cb.lo;
     bool live[3];

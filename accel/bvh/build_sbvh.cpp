@@ -210,7 +210,7 @@ class SpatialSplitBuilder {
     const Bounds b = bounds_of(refs);
     const double area = b.box.surface_area();
     if (out) out->nodes[index].box = b.box;
-    if (n <= 1) return leaf(out, refs, begin, index, area, budget);
+    if (n <= std::max(s_.min_leaf_size, 1u)) return leaf(out, refs, begin, index, area, budget);
     if (s_.binned_subtrees && n >= kBinnedSubtreeMin && depth < kMaxBuildDepth &&
         std::none_of(refs.begin(), refs.end(),
                      [&](const Ref& r) { return clipped_[r.pos & kPosMask]; })) {

@@ -47,6 +47,7 @@ struct BuildTree {
 struct BuildSettings {
   std::string builder = "sah-binned";
   uint32_t leaf_size = 4;           // max primitives per leaf
+  uint32_t min_leaf_size = 1;       // sah-binned and sbvh: nodes up to this size are leaves
   uint32_t bins = 32;               // sah-binned and sbvh object splits
   bool adaptive_bins = false;       // ... min(bins, 4 + n / 20) in a node of n (top_down.hpp)
   float traversal_cost = 1.0f;      // SAH constants

@@ -15,6 +15,10 @@ std::vector<ParamSpec> builder_params() {
       {"builder", "sah-binned", "hierarchy construction",
        {"median", "sah-binned", "sah-sweep", "goldsmith-salmon", "lbvh", "sbvh"}},
       {"leaf_size", 4, "maximum primitives per leaf (1..64)"},
+      {"min_leaf_size", 1,
+       "sah-binned and sbvh: a node of at most this many primitives is a leaf without a split "
+       "search (1..leaf_size; Embree's 8-wide triangle builders use 4). 1: the SAH decides "
+       "every node"},
       {"bins", 32, "sah-binned and sbvh object splits: bins per axis (2..256)"},
       {"adaptive_bins", false,
        "sah-binned and sbvh object splits: a node of n elements bins into min(bins, 4 + n/20) "
@@ -83,6 +87,10 @@ BuildSettings settings_from(const std::string& name, const Params& p) {
   if (leaf < 1 || leaf > 64) throw UsageError(name + ": leaf_size must be in [1, 64]");
   if (bins < 2 || bins > 256) throw UsageError(name + ": bins must be in [2, 256]");
   s.leaf_size = uint32_t(leaf);
+  const int min_leaf = p.get<int>("min_leaf_size");
+  if (min_leaf < 1 || min_leaf > leaf)
+    throw UsageError(name + ": min_leaf_size must be in [1, leaf_size]");
+  s.min_leaf_size = uint32_t(min_leaf);
   s.bins = uint32_t(bins);
   s.adaptive_bins = p.get<bool>("adaptive_bins");
   s.traversal_cost = p.get<float>("traversal_cost");

@@ -42,6 +42,7 @@ class ReferenceBinned {
   }
   uint32_t split(uint32_t begin, uint32_t end, const Box3& box, const Box3& centroids) {
     const uint32_t n = end - begin, nb = s_.adaptive_bins ? std::min(s_.bins, 4 + n / 20) : s_.bins;
+    if (n <= s_.min_leaf_size) return 0;
     const Vec3 lo = centroids.lo, ext = centroids.hi - centroids.lo;
     double best_cost = kInf;
     int best_axis = -1;
@@ -140,6 +141,15 @@ void expect_reference_tree(const char* generator, double size) {
         EXPECT_TRUE(test::same_tree(built, reference))
             << generator << " bins " << bins << " leaf_size " << leaf << " adaptive " << adaptive;
       }
+  // Embree's leaf rule: every node of at most min_leaf_size is a leaf, searched or not.
+  for (uint32_t min_leaf : {2u, 4u}) {
+    BuildSettings s;
+    s.builder = "sah-binned";
+    s.min_leaf_size = min_leaf;
+    const FlatBvh built = test::built_with(2, prims, s);
+    const FlatBvh reference = flatten(ReferenceBinned(build_prims(prims), s).tree());
+    EXPECT_TRUE(test::same_tree(built, reference)) << generator << " min_leaf_size " << min_leaf;
+  }
 }
 
 // The leaf shortcut the builders take before binning a small node: two unit cubes side by

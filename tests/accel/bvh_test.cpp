@@ -7,6 +7,7 @@
 
 #include "bvh/build_tree.hpp"
 #include "bvh/flat_bvh.hpp"
+#include "core/error.hpp"
 #include "gen/generators.hpp"
 #include "same_tree.hpp"
 
@@ -69,6 +70,37 @@ TEST(Bvh, TopDownBuildersReportTheirDeepestLeaf) {
     EXPECT_EQ(t.max_leaf_depth, flatten(t).depth) << builder;
     EXPECT_GT(t.max_leaf_depth, 10u) << builder;
   }
+}
+
+// min_leaf_size: no interior node of the binary tree holds that few references (without it
+// the SAH splits many), for both builders that take it; out of [1, leaf_size] it is an error.
+TEST(Bvh, MinLeafSizeMakesEverySmallNodeALeaf) {
+  GeneratorOptions o;
+  o.size = 5000;
+  const Scene scene = generate("terrain", o);
+  const PrimitiveSet prims(scene);
+  // The fewest references under an interior node reachable from the root.
+  const auto smallest_interior = [](const BuildTree& t) {
+    uint32_t smallest = UINT32_MAX;
+    const auto refs = [&](const auto& self, uint32_t k) -> uint32_t {
+      const BuildNode& n = t.nodes[k];
+      if (n.leaf()) return n.count;
+      const uint32_t below = self(self, n.child[0]) + self(self, n.child[1]);
+      smallest = std::min(smallest, below);
+      return below;
+    };
+    refs(refs, t.root);
+    return smallest;
+  };
+  for (const char* builder : {"sah-binned", "sbvh"}) {
+    BuildSettings s;
+    s.builder = builder;
+    EXPECT_LE(smallest_interior(build_tree(prims, s)), 2u) << builder;
+    s.min_leaf_size = 4;
+    EXPECT_GT(smallest_interior(build_tree(prims, s)), 4u) << builder;
+  }
+  for (int bad : {0, 5})
+    EXPECT_THROW(make_strategy("bvh", nlohmann::json({{"min_leaf_size", bad}}), prims), UsageError);
 }
 
 // The spatial-split builder refers to some primitives more than once, within its cap, and

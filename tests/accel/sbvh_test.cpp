@@ -186,17 +186,21 @@ TEST(Sbvh, LeavesSpheresAndConesWholeUnlessAskedToCutThem) {
 TEST(Sbvh, WithoutSpatialSplitsBuildsBinnedSahsTree) {
   const Scene terrain = generated("terrain", 3000);
   const PrimitiveSet prims(terrain);
-  for (bool adaptive : {false, true}) {
-    BuildSettings s;
-    s.adaptive_bins = adaptive;
-    s.builder = "sah-binned";
-    const FlatBvh binned = built_with(1, prims, s);
-    s.builder = "sbvh";
-    s.split_alpha = 1e30f;
-    EXPECT_TRUE(same_tree(built_with(1, prims, s), binned)) << "adaptive " << adaptive;
-    s.split_alpha = 0.0f;
-    EXPECT_FALSE(same_tree(built_with(1, prims, s), binned)) << "adaptive " << adaptive;
-  }
+  for (bool adaptive : {false, true})
+    for (uint32_t min_leaf : {1u, 4u}) {
+      BuildSettings s;
+      s.adaptive_bins = adaptive;
+      s.min_leaf_size = min_leaf;
+      s.builder = "sah-binned";
+      const FlatBvh binned = built_with(1, prims, s);
+      s.builder = "sbvh";
+      s.split_alpha = 1e30f;
+      EXPECT_TRUE(same_tree(built_with(1, prims, s), binned))
+          << "adaptive " << adaptive << " min_leaf_size " << min_leaf;
+      s.split_alpha = 0.0f;
+      EXPECT_FALSE(same_tree(built_with(1, prims, s), binned))
+          << "adaptive " << adaptive << " min_leaf_size " << min_leaf;
+    }
 }
 
 // split_overlap keeps spatial splits to nodes whose object split's children overlap by that

@@ -33,6 +33,8 @@ std::vector<Config> configs() {
   out.push_back({"bvh", {{"builder", "sah-binned"}, {"bins", 4}, {"width", 8}}});
   for (const char* b : {"sah-binned", "sbvh"})  // each node's own bin count
     out.push_back({"bvh", {{"builder", b}, {"adaptive_bins", true}, {"width", 8}}});
+  for (const char* b : {"sah-binned", "sbvh"})  // Embree's leaf rule
+    out.push_back({"bvh", {{"builder", b}, {"min_leaf_size", 4}, {"width", 8}}});
   for (const char* leaf_tris : {"inline", "simd"})
     for (int width : {4, 8})
       for (int leaf : {1, 8})
