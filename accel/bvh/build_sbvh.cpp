@@ -184,6 +184,7 @@ class SpatialSplitBuilder {
     tree.spatial_axes_searched = axes_searched_;
     tree.spatial_axes_bounded = axes_bounded_;
     tree.binned_subtrees = binned_subtrees_;
+    tree.max_leaf_depth = max_leaf_depth_;
     return tree;
   }
 
@@ -210,7 +211,7 @@ class SpatialSplitBuilder {
     const Bounds b = bounds_of(refs);
     const double area = b.box.surface_area();
     if (out) out->nodes[index].box = b.box;
-    if (n <= std::max(s_.min_leaf_size, 1u)) return leaf(out, refs, begin, index, area, budget);
+    if (n <= std::max(s_.min_leaf_size, 1u)) return leaf(out, refs, begin, index, depth, area, budget);
     if (s_.binned_subtrees && n >= kBinnedSubtreeMin && depth < kMaxBuildDepth &&
         std::none_of(refs.begin(), refs.end(),
                      [&](const Ref& r) { return clipped_[r.pos & kPosMask]; })) {
@@ -221,7 +222,7 @@ class SpatialSplitBuilder {
       double summed = 0.0;
       for (const Ref& r : refs) summed += r.box.surface_area();
       if (leaf_is_certain(summed, float(area), n, s_))
-        return leaf(out, refs, begin, index, area, budget);
+        return leaf(out, refs, begin, index, depth, area, budget);
     }
 
     const Split object = depth < kMaxBuildDepth ? object_split(refs, b) : Split{};
@@ -236,7 +237,7 @@ class SpatialSplitBuilder {
     auto leaf_wins = [&](const Split& sp) {
       return sp.axis >= 0 && n <= s_.leaf_size && sp.cost >= double(s_.intersection_cost) * n;
     };
-    if (leaf_wins(best)) return leaf(out, refs, begin, index, area, budget);
+    if (leaf_wins(best)) return leaf(out, refs, begin, index, depth, area, budget);
     if (best.spatial) {
       std::vector<Ref> saved(refs.begin(), refs.end());
       uint32_t nl = 0, nr = 0, spare = 0;
@@ -285,7 +286,7 @@ class SpatialSplitBuilder {
       best = object;
       // Where the spatial split had beaten the leaf, the object split may not: this node is
       // then binned SAH's leaf, as the guard's induction needs.
-      if (leaf_wins(best)) return leaf(out, refs, begin, index, area, budget);
+      if (leaf_wins(best)) return leaf(out, refs, begin, index, depth, area, budget);
     }
     uint32_t nl = 0;
     if (best.axis >= 0) {
@@ -295,7 +296,7 @@ class SpatialSplitBuilder {
       });
       nl = uint32_t(mid - refs.begin());
     } else {  // no split found: a leaf if it fits, else the object median
-      if (n <= s_.leaf_size) return leaf(out, refs, begin, index, area, budget);
+      if (n <= s_.leaf_size) return leaf(out, refs, begin, index, depth, area, budget);
       const int axis = max_dimension(b.centres.extent());
       nl = n / 2;
       std::nth_element(refs.begin(), refs.begin() + nl, refs.end(),
@@ -340,6 +341,7 @@ class SpatialSplitBuilder {
     const BuildTree t = build_sah_binned(prims, s_);
     if (depth + t.max_leaf_depth >= kMaxBuildDepth) return kNotBinned;
     binned_subtrees_.fetch_add(1, std::memory_order_relaxed);
+    if (out) note_leaf_depth(depth + t.max_leaf_depth);
     const std::vector<Ref> given(refs.begin(), refs.end());
     for (uint32_t i = 0; i < n; ++i) refs[i] = given[t.prim_order[i]];
     const double cost = binned_cost(t, t.root);
@@ -351,6 +353,14 @@ class SpatialSplitBuilder {
     }
     return cost;
   }
+  // The deepest leaf written so far, for BuildTree::max_leaf_depth (so that bound_depth need not
+  // walk the tree). Leaves of subtrees later dropped by the guard count too: the figure may be
+  // above the finished tree's depth, never below. Read before written: it rarely grows, and
+  // a write per leaf would move its cache line between the threads.
+  void note_leaf_depth(uint32_t depth) {
+    for (uint32_t d = max_leaf_depth_.load(std::memory_order_relaxed); d < depth;)
+      if (max_leaf_depth_.compare_exchange_weak(d, depth, std::memory_order_relaxed)) break;
+  }
   double binned_cost(const BuildTree& t, uint32_t k) const {
     const BuildNode& node = t.nodes[k];
     const double area = node.box.surface_area();
@@ -359,9 +369,10 @@ class SpatialSplitBuilder {
     return own + (binned_cost(t, node.child[0]) + binned_cost(t, node.child[1]));
   }
 
-  double leaf(Sink* out, std::span<const Ref> refs, uint32_t begin, uint32_t index, double area,
-              double budget) {
+  double leaf(Sink* out, std::span<const Ref> refs, uint32_t begin, uint32_t index,
+              uint32_t depth, double area, double budget) {
     if (out) {
+      note_leaf_depth(depth);
       out->nodes[index].first = begin;
       out->nodes[index].count = uint32_t(refs.size());
       for (std::size_t i = 0; i < refs.size(); ++i) out->order[begin + i] = prims_[refs[i].pos].id;
@@ -822,6 +833,7 @@ class SpatialSplitBuilder {
   NodeVector nodes_;
   mutable std::atomic<uint64_t> axes_searched_{0}, axes_bounded_{0};  // BuildTree's counts
   std::atomic<uint64_t> binned_subtrees_{0};
+  std::atomic<uint32_t> max_leaf_depth_{0};
 };
 
 }  // namespace

@@ -56,8 +56,8 @@ TEST(Bvh, TopDownBuildersGiveTheSameTreeForAnyThreadCount) {
   }
 }
 
-// The top-down builders report their deepest leaf (so that bound_depth need not walk the tree
-// to find it): the flattened tree's longest path, on a tree built in parallel subtrees.
+// The top-down builders and sbvh report their deepest leaf (so that bound_depth need not walk
+// the tree to find it): the flattened tree's longest path, on a tree built in parallel subtrees.
 TEST(Bvh, TopDownBuildersReportTheirDeepestLeaf) {
   GeneratorOptions o;
   o.size = 20000;
@@ -70,6 +70,13 @@ TEST(Bvh, TopDownBuildersReportTheirDeepestLeaf) {
     EXPECT_EQ(t.max_leaf_depth, flatten(t).depth) << builder;
     EXPECT_GT(t.max_leaf_depth, 10u) << builder;
   }
+  // sbvh counts the leaves of subtrees its guard dropped too: never below the tree's depth.
+  BuildSettings s;
+  s.builder = "sbvh";
+  const BuildTree t = build_tree(prims, s);
+  EXPECT_NE(t.max_leaf_depth, BuildTree::kUnknownDepth);
+  EXPECT_GE(t.max_leaf_depth, flatten(t).depth);
+  EXPECT_LE(t.max_leaf_depth, flatten(t).depth + 2);
 }
 
 // min_leaf_size: no interior node of the binary tree holds that few references (without it
