@@ -5,6 +5,19 @@
 
 namespace cb {
 
+bool is_mesh_item(const PrimitiveSet& prims, const std::vector<BuildItem>& items, uint32_t item) {
+  if (!items.empty() && items[item].part != BuildItem::kWhole) return true;
+  const PrimType t = prims.type(items.empty() ? item : items[item].prim);
+  return t == PrimType::triangle || t == PrimType::polygon;
+}
+
+std::vector<uint8_t> mesh_items(const PrimitiveSet& prims, const std::vector<BuildItem>& items,
+                                uint32_t count) {
+  std::vector<uint8_t> mesh(count);
+  for (uint32_t i = 0; i < count; ++i) mesh[i] = is_mesh_item(prims, items, i);
+  return mesh;
+}
+
 BuildInput build_input(const PrimitiveSet& prims, uint32_t split_over) {
   BuildInput in;
   auto split = [&](uint32_t id) {

@@ -23,4 +23,11 @@ struct BuildInput {
 inline constexpr uint32_t kNeverSplit = UINT32_MAX;
 BuildInput build_input(const PrimitiveSet& prims, uint32_t split_over);
 
+// Whether build item `item` is a triangle or a polygon (whole, or one triangle of a split one)
+// rather than a sphere or cone: what spatial splits clip, and what min_leaf_size groups.
+bool is_mesh_item(const PrimitiveSet& prims, const std::vector<BuildItem>& items, uint32_t item);
+// is_mesh_item of items 0..count-1, by item number.
+std::vector<uint8_t> mesh_items(const PrimitiveSet& prims, const std::vector<BuildItem>& items,
+                                uint32_t count);
+
 }  // namespace cb

@@ -40,7 +40,8 @@ struct LoadRow {
 
 class BinnedSplit {
  public:
-  BinnedSplit(const PrimArrays& prims, const BuildSettings& s) : p_(prims), s_(s) {}
+  BinnedSplit(const PrimArrays& prims, const BuildSettings& s, std::span<const uint8_t> mesh)
+      : p_(prims), s_(s), mesh_(mesh) {}
 
   uint32_t operator()(std::span<uint32_t> range, uint32_t, const RangeBounds& rb) const {
     if (s_.bins <= 16) return split<16>(range, rb);
@@ -54,7 +55,9 @@ class BinnedSplit {
   uint32_t split(std::span<uint32_t> range, const RangeBounds& rb) const {
     const Box3& cb = rb.centroids;
     const uint32_t n = uint32_t(range.size());
-    if (n <= s_.min_leaf_size) return 0;  // a leaf: the builder takes n <= leaf_size as one
+    if (n <= s_.min_leaf_size && !mesh_.empty() &&
+        std::all_of(range.begin(), range.end(), [&](uint32_t i) { return mesh_[p_.id[i]]; }))
+      return 0;  // a leaf: the builder takes n <= leaf_size as one
     const uint32_t nb = object_bins(s_, n);
     Vec3 lo = cb.lo, ext = cb.hi - cb.lo;
     bool live[3];
@@ -161,13 +164,15 @@ class BinnedSplit {
 
   const PrimArrays& p_;
   const BuildSettings& s_;
+  std::span<const uint8_t> mesh_;  // by item number: min_leaf_size groups these
 };
 
 }  // namespace
 
-BuildTree build_sah_binned(std::span<const BuildPrim> input, const BuildSettings& s) {
+BuildTree build_sah_binned(std::span<const BuildPrim> input, const BuildSettings& s,
+                           std::span<const uint8_t> mesh) {
   const PrimArrays prims(input);
-  return build_top_down(prims, s, BinnedSplit(prims, s));
+  return build_top_down(prims, s, BinnedSplit(prims, s, mesh));
 }
 
 }  // namespace cb

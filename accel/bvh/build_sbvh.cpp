@@ -58,6 +58,7 @@
 #include <optional>
 #include <vector>
 
+#include "bvh/build_items.hpp"
 #include "bvh/sah_bins.hpp"
 #include "bvh/sbvh_chop.hpp"
 #include "bvh/top_down.hpp"
@@ -132,10 +133,7 @@ struct SpatialBins {
 // no tracing speed on balls-s4, rings-s7 and tree-6 and made their builds 6-8x slower.
 bool cut_by_spatial_splits(const PrimitiveSet& set, const std::vector<BuildItem>& items,
                            uint32_t item, const BuildSettings& s) {
-  if (s.cut_spheres_cones) return true;
-  if (!items.empty() && items[item].part != BuildItem::kWhole) return true;
-  const PrimType t = set.type(items.empty() ? item : items[item].prim);
-  return t == PrimType::triangle || t == PrimType::polygon;
+  return s.cut_spheres_cones || is_mesh_item(set, items, item);
 }
 
 // The nodes of a tree being built, appended to by several threads.
@@ -155,8 +153,11 @@ class SpatialSplitBuilder {
                : s.guard == "subtree" ? Guard::subtree
                                       : Guard::split) {
     clipped_.resize(prims_.size());
-    for (std::size_t i = 0; i < prims_.size(); ++i)
+    mesh_.resize(prims_.size());
+    for (std::size_t i = 0; i < prims_.size(); ++i) {
       clipped_[i] = cut_by_spatial_splits(set_, items_, prims_[i].id, s_);
+      mesh_[i] = is_mesh_item(set_, items_, prims_[i].id);
+    }
   }
 
   BuildTree run() {
@@ -211,7 +212,9 @@ class SpatialSplitBuilder {
     const Bounds b = bounds_of(refs);
     const double area = b.box.surface_area();
     if (out) out->nodes[index].box = b.box;
-    if (n <= std::max(s_.min_leaf_size, 1u)) return leaf(out, refs, begin, index, depth, area, budget);
+    const auto mesh = [&](const Ref& r) { return mesh_[r.pos & kPosMask] != 0; };
+    if (n <= 1 || (n <= s_.min_leaf_size && std::all_of(refs.begin(), refs.end(), mesh)))
+      return leaf(out, refs, begin, index, depth, area, budget);
     if (s_.binned_subtrees && n >= kBinnedSubtreeMin && depth < kMaxBuildDepth &&
         std::none_of(refs.begin(), refs.end(),
                      [&](const Ref& r) { return clipped_[r.pos & kPosMask]; })) {
@@ -338,7 +341,7 @@ class SpatialSplitBuilder {
     const uint32_t n = uint32_t(refs.size());
     std::vector<BuildPrim> prims(n);
     for (uint32_t i = 0; i < n; ++i) prims[i] = {refs[i].box, refs[i].centre, i};
-    const BuildTree t = build_sah_binned(prims, s_);
+    const BuildTree t = build_sah_binned(prims, s_);  // no mesh items: min_leaf_size not at stake
     if (depth + t.max_leaf_depth >= kMaxBuildDepth) return kNotBinned;
     binned_subtrees_.fetch_add(1, std::memory_order_relaxed);
     if (out) note_leaf_depth(depth + t.max_leaf_depth);
@@ -821,6 +824,7 @@ class SpatialSplitBuilder {
   const Guard guard_;
   float min_overlap_ = 0.0f;
   std::vector<uint8_t> clipped_;  // cut_by_spatial_splits, by builder input position
+  std::vector<uint8_t> mesh_;     // is_mesh_item (min_leaf_size groups these), by position
   // Room for every reference the duplication budget allows, left uninitialised: only the slots
   // a build uses are written, so only their pages are faulted in (the whole room was a fifth
   // of a sphere scene's build, which cuts nothing).

@@ -24,8 +24,12 @@ BuildTree build_tree(const PrimitiveSet& prims, const BuildSettings& s) {
     t.nodes.push_back(BuildNode{});  // an empty leaf: count 0 and an empty box
     return t;
   }
+  const std::vector<uint8_t> mesh =  // what min_leaf_size groups; sbvh finds its own
+      s.min_leaf_size > 1 && s.builder == "sah-binned"
+          ? mesh_items(prims, in.items, uint32_t(input.size()))
+          : std::vector<uint8_t>{};
   if (s.builder == "median") t = build_median(input, s);
-  else if (s.builder == "sah-binned") t = build_sah_binned(input, s);
+  else if (s.builder == "sah-binned") t = build_sah_binned(input, s, mesh);
   else if (s.builder == "sah-sweep") t = build_sah_sweep(input, s);
   else if (s.builder == "goldsmith-salmon") t = build_goldsmith_salmon(input, s);
   else if (s.builder == "lbvh") t = build_lbvh(input, s);

@@ -47,7 +47,7 @@ struct BuildTree {
 struct BuildSettings {
   std::string builder = "sah-binned";
   uint32_t leaf_size = 4;           // max primitives per leaf
-  uint32_t min_leaf_size = 1;       // sah-binned and sbvh: nodes up to this size are leaves
+  uint32_t min_leaf_size = 1;       // sah-binned and sbvh: mesh nodes up to this size are leaves
   uint32_t bins = 32;               // sah-binned and sbvh object splits
   bool adaptive_bins = false;       // ... min(bins, 4 + n / 20) in a node of n (top_down.hpp)
   float traversal_cost = 1.0f;      // SAH constants
@@ -80,7 +80,10 @@ struct BuildPrim {
 std::vector<BuildPrim> build_prims(const PrimitiveSet& prims);
 
 BuildTree build_median(std::span<const BuildPrim> prims, const BuildSettings& s);
-BuildTree build_sah_binned(std::span<const BuildPrim> prims, const BuildSettings& s);
+// `mesh`: by item number, whether the item is a triangle or polygon (mesh_items); nodes of
+// only such items and at most min_leaf_size of them are leaves. Empty: no item is.
+BuildTree build_sah_binned(std::span<const BuildPrim> prims, const BuildSettings& s,
+                           std::span<const uint8_t> mesh = {});
 BuildTree build_sah_sweep(std::vector<BuildPrim> prims, const BuildSettings& s);
 BuildTree build_goldsmith_salmon(std::vector<BuildPrim> prims, const BuildSettings& s);
 BuildTree build_lbvh(std::vector<BuildPrim> prims, const BuildSettings& s);

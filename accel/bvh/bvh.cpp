@@ -16,9 +16,10 @@ std::vector<ParamSpec> builder_params() {
        {"median", "sah-binned", "sah-sweep", "goldsmith-salmon", "lbvh", "sbvh"}},
       {"leaf_size", 4, "maximum primitives per leaf (1..64)"},
       {"min_leaf_size", 1,
-       "sah-binned and sbvh: a node of at most this many primitives is a leaf without a split "
-       "search (1..leaf_size; Embree's 8-wide triangle builders use 4). 1: the SAH decides "
-       "every node"},
+       "sah-binned and sbvh: a node of at most this many triangles and polygons is a leaf "
+       "without a split search (1..leaf_size; Embree's 8-wide triangle builders use 4). Nodes "
+       "holding spheres or cones are split as the SAH decides: grouping those cost tracing "
+       "speed (results/ahead). 1: the SAH decides every node"},
       {"bins", 32, "sah-binned and sbvh object splits: bins per axis (2..256)"},
       {"adaptive_bins", false,
        "sah-binned and sbvh object splits: a node of n elements bins into min(bins, 4 + n/20) "

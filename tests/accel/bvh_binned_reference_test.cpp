@@ -20,7 +20,10 @@ namespace {
 
 class ReferenceBinned {
  public:
-  ReferenceBinned(const std::vector<BuildPrim>& p, const BuildSettings& s) : p_(p), s_(s) {
+  // `mesh`: by primitive, whether it is a triangle or polygon (min_leaf_size groups those).
+  ReferenceBinned(const std::vector<BuildPrim>& p, const BuildSettings& s,
+                  std::vector<bool> mesh = {})
+      : p_(p), s_(s), mesh_(std::move(mesh)) {
     for (uint32_t i = 0; i < p.size(); ++i) order_.push_back(i);
     t_.nodes.emplace_back();
     build(0, 0, uint32_t(p.size()), 0);
@@ -42,7 +45,9 @@ class ReferenceBinned {
   }
   uint32_t split(uint32_t begin, uint32_t end, const Box3& box, const Box3& centroids) {
     const uint32_t n = end - begin, nb = s_.adaptive_bins ? std::min(s_.bins, 4 + n / 20) : s_.bins;
-    if (n <= s_.min_leaf_size) return 0;
+    bool all_mesh = !mesh_.empty();
+    for (uint32_t k = begin; k < end && all_mesh; ++k) all_mesh = mesh_[p_[order_[k]].id];
+    if (n <= s_.min_leaf_size && all_mesh) return 0;
     const Vec3 lo = centroids.lo, ext = centroids.hi - centroids.lo;
     double best_cost = kInf;
     int best_axis = -1;
@@ -116,6 +121,7 @@ class ReferenceBinned {
 
   const std::vector<BuildPrim>& p_;
   const BuildSettings& s_;
+  std::vector<bool> mesh_;
   std::vector<uint32_t> order_;
   BuildTree t_;
 };
@@ -141,13 +147,17 @@ void expect_reference_tree(const char* generator, double size) {
         EXPECT_TRUE(test::same_tree(built, reference))
             << generator << " bins " << bins << " leaf_size " << leaf << " adaptive " << adaptive;
       }
-  // Embree's leaf rule: every node of at most min_leaf_size is a leaf, searched or not.
+  // Embree's leaf rule: every node of at most min_leaf_size triangles and polygons is a leaf,
+  // searched or not.
+  std::vector<bool> mesh(prims.size());
+  for (uint32_t i = 0; i < prims.size(); ++i)
+    mesh[i] = prims.type(i) == PrimType::triangle || prims.type(i) == PrimType::polygon;
   for (uint32_t min_leaf : {2u, 4u}) {
     BuildSettings s;
     s.builder = "sah-binned";
     s.min_leaf_size = min_leaf;
     const FlatBvh built = test::built_with(2, prims, s);
-    const FlatBvh reference = flatten(ReferenceBinned(build_prims(prims), s).tree());
+    const FlatBvh reference = flatten(ReferenceBinned(build_prims(prims), s, mesh).tree());
     EXPECT_TRUE(test::same_tree(built, reference)) << generator << " min_leaf_size " << min_leaf;
   }
 }

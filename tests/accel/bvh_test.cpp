@@ -79,8 +79,9 @@ TEST(Bvh, TopDownBuildersReportTheirDeepestLeaf) {
   EXPECT_LE(t.max_leaf_depth, flatten(t).depth + 2);
 }
 
-// min_leaf_size: no interior node of the binary tree holds that few references (without it
-// the SAH splits many), for both builders that take it; out of [1, leaf_size] it is an error.
+// min_leaf_size: no interior node of a mesh's binary tree holds that few references (without
+// it the SAH splits many), for both builders that take it, and spheres and cones are split as
+// before; out of [1, leaf_size] it is an error.
 TEST(Bvh, MinLeafSizeMakesEverySmallNodeALeaf) {
   GeneratorOptions o;
   o.size = 5000;
@@ -105,6 +106,18 @@ TEST(Bvh, MinLeafSizeMakesEverySmallNodeALeaf) {
     EXPECT_LE(smallest_interior(build_tree(prims, s)), 2u) << builder;
     s.min_leaf_size = 4;
     EXPECT_GT(smallest_interior(build_tree(prims, s)), 4u) << builder;
+  }
+  o.size = 4;  // cones and spheres
+  const Scene tree = generate("tree", o);
+  const PrimitiveSet tree_prims(tree);
+  for (const char* builder : {"sah-binned", "sbvh"}) {
+    BuildSettings s;
+    s.builder = builder;
+    const BuildTree sah = build_tree(tree_prims, s);
+    ASSERT_LE(smallest_interior(sah), 4u) << builder;  // so the rule had nodes to make leaves
+    const FlatBvh by_sah = flatten(sah);
+    s.min_leaf_size = 4;
+    EXPECT_TRUE(test::same_tree(flatten(build_tree(tree_prims, s)), by_sah)) << builder;
   }
   for (int bad : {0, 5})
     EXPECT_THROW(make_strategy("bvh", nlohmann::json({{"min_leaf_size", bad}}), prims), UsageError);
