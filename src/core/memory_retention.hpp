@@ -8,11 +8,12 @@
 // main thread's blocks all come from the heap (no block is mapped by itself, whatever its size)
 // and a free heap top is kept up to 1 GiB. With only blocks below 32 MiB kept (glibc's largest
 // mmap threshold) the terrain's 10^6-triangle arrays were mapped afresh every build, and its
-// sbvh build read 777-949 ms by what the cells before it had freed; with all kept, 490-500
-// (results/build_time, session 16). Blocks a worker thread allocates beyond its arena's
-// 64 MiB heaps may still be mapped by glibc. It changes only where memory comes from, never a result, and applies to Embree as to
-// ours (its terrain medium build read 146-306 ms by the same accident before); the price is
-// a larger peak (the build-time sweep: 0.9 -> 1.4 GB).
+// sbvh build read 777-949 ms by what the cells before it had freed; with all kept (and sbvh's
+// node vectors advised for huge pages) 478 ms, the median of three runs (results/build_time,
+// session 16). Blocks a worker thread allocates beyond its arena's 64 MiB heaps may still be
+// mapped by glibc. It changes only where memory comes from, never a result, and applies to
+// Embree as to ours (its terrain medium build read 146-306 ms by the same accident before);
+// the price is a larger peak (the build-time sweep: 0.9 -> 1.4 GB).
 #pragma once
 
 #if defined(__GLIBC__)
