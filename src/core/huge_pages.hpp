@@ -50,15 +50,14 @@ void reserve_huge(std::vector<T>& v, std::size_t n) {
 template <class T>
 struct HugePageAllocator {
   using value_type = T;
+  // Small blocks on cache lines, as TBB's cache-aligned allocator put them.
+  static constexpr std::align_val_t kSmallAlignment{alignof(T) > 64 ? alignof(T) : 64};
   HugePageAllocator() = default;
   template <class U>
   HugePageAllocator(const HugePageAllocator<U>&) {}
   T* allocate(std::size_t n) {
     const std::size_t bytes = n * sizeof(T);
-    if (bytes < 2 * kHugePage) {
-      void* p = ::operator new(bytes, std::align_val_t(alignof(T) > 64 ? alignof(T) : 64));
-      return static_cast<T*>(p);
-    }
+    if (bytes < 2 * kHugePage) return static_cast<T*>(::operator new(bytes, kSmallAlignment));
     void* p = std::aligned_alloc(kHugePage, (bytes + kHugePage - 1) & ~(kHugePage - 1));
     if (!p) throw std::bad_alloc();
     advise_huge_pages(p, bytes);
@@ -66,7 +65,7 @@ struct HugePageAllocator {
   }
   void deallocate(T* p, std::size_t n) {
     if (n * sizeof(T) < 2 * kHugePage)
-      ::operator delete(p, std::align_val_t(alignof(T) > 64 ? alignof(T) : 64));
+      ::operator delete(p, kSmallAlignment);
     else
       std::free(p);
   }
