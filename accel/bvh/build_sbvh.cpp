@@ -372,8 +372,8 @@ class SpatialSplitBuilder {
     return own + (binned_cost(t, node.child[0]) + binned_cost(t, node.child[1]));
   }
 
-  double leaf(Sink* out, std::span<const Ref> refs, uint32_t begin, uint32_t index,
-              uint32_t depth, double area, double budget) {
+  double leaf(Sink* out, std::span<const Ref> refs, uint32_t begin, uint32_t index, uint32_t depth,
+              double area, double budget) {
     if (out) {
       note_leaf_depth(depth);
       out->nodes[index].first = begin;
