@@ -127,15 +127,6 @@ struct SpatialBins {
   std::array<int32_t, Cap + 1> crossed{};  // lower bound only: differences of crossing counts
 };
 
-// Whether spatial splits cut build item `item` (sbvh_chop.hpp): triangles and polygons always,
-// by clipping; spheres and cones, whose parts are only their boxes cut by the planes, only
-// with cut_spheres_cones. Measured (results/build_time): cutting them by their boxes bought
-// no tracing speed on balls-s4, rings-s7 and tree-6 and made their builds 6-8x slower.
-bool cut_by_spatial_splits(const PrimitiveSet& set, const std::vector<BuildItem>& items,
-                           uint32_t item, const BuildSettings& s) {
-  return s.cut_spheres_cones || is_mesh_item(set, items, item);
-}
-
 // The nodes of a tree being built, appended to by several threads.
 using NodeVector = tbb::concurrent_vector<BuildNode, HugePageAllocator<BuildNode>>;
 
@@ -155,8 +146,12 @@ class SpatialSplitBuilder {
     clipped_.resize(prims_.size());
     mesh_.resize(prims_.size());
     for (std::size_t i = 0; i < prims_.size(); ++i) {
-      clipped_[i] = cut_by_spatial_splits(set_, items_, prims_[i].id, s_);
       mesh_[i] = is_mesh_item(set_, items_, prims_[i].id);
+      // Spatial splits cut triangles and polygons always, by clipping (sbvh_chop.hpp); spheres
+      // and cones, whose parts are only their boxes cut by the planes, only with
+      // cut_spheres_cones. Measured (results/build_time): cutting them by their boxes bought
+      // no tracing speed on balls-s4, rings-s7 and tree-6 and made their builds 6-8x slower.
+      clipped_[i] = s_.cut_spheres_cones || mesh_[i];
     }
   }
 
@@ -823,7 +818,7 @@ class SpatialSplitBuilder {
   enum class Guard { split, subtree, none };
   const Guard guard_;
   float min_overlap_ = 0.0f;
-  std::vector<uint8_t> clipped_;  // cut_by_spatial_splits, by builder input position
+  std::vector<uint8_t> clipped_;  // cut by spatial splits, by builder input position
   std::vector<uint8_t> mesh_;     // is_mesh_item (min_leaf_size groups these), by position
   // Room for every reference the duplication budget allows, left uninitialised: only the slots
   // a build uses are written, so only their pages are faulted in (the whole room was a fifth
