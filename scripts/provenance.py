@@ -49,9 +49,10 @@ def thread_count():
     return len(os.sched_getaffinity(0))
 
 
-def header(name, commit, commands, output, seconds, kept=()):
+def header(name, commit, commands, output, seconds, kept=(), load=None):
     """The header lines of a result made now by `scripts/reproduce NAME` at COMMIT in SECONDS;
-    KEPT are the patterns of the old result's files that were copied in before the commands ran."""
+    KEPT are the patterns of the old result's files that were copied in before the commands ran;
+    LOAD is the (lowest, highest) one-minute load average seen while the commands ran."""
     date = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     lines = [HEADER_NOTE,
              f"* command: `scripts/reproduce {name}` "
@@ -61,6 +62,7 @@ def header(name, commit, commands, output, seconds, kept=()):
              f"* cpu: {cpu_model()}",
              f"* threads: {thread_count()}",
              f"* run time: {seconds:.0f} s",
+             *([load_line(load)] if load else []),
              f"* commands, run from the repository's root with OUT a temporary {output_kind(output)}"
              f" that then replaces {output} and WORK a scratch folder:",
              ""]
@@ -69,6 +71,12 @@ def header(name, commit, commands, output, seconds, kept=()):
         names = ", ".join(f"`{k}`" for k in kept)
         lines += ["", f"  with the old result's {names} copied into OUT first."]
     return "\n".join(lines) + "\n\n" + MARKER + "\n"
+
+
+def load_line(load):
+    low, high = load
+    return (f"* load: one-minute load average {low:.1f} to {high:.1f} during the run "
+            f"(the run's own busy threads count; above them, other work shared the machine)")
 
 
 def output_kind(output):

@@ -149,6 +149,7 @@ class MadeUpRepositoryTest(unittest.TestCase):
         self.assertIn("scripts/reproduce r", head)
         self.assertEqual(self.read("results/r/data.txt"), "1\n")
         self.assertIsNotNone(provenance.recorded_seconds(readme))
+        self.assertRegex(head, r"\* load: one-minute load average \d+\.\d to \d+\.\d during the run")
         self.assertIn("(its last run, from its README)", self.run_r("--list").stdout)
         git(self.repo, "commit", "-q", "-am", "result")
         self.assertIn(" current", self.run_r("--status").stdout)
