@@ -1,0 +1,202 @@
+#!/usr/bin/python3
+"""How far a sweep's counts explain its times: fits a cost per counted operation by least squares
+and reports how well the model reproduces the measured time per ray.
+
+    scripts/cost_model.py results/density [results/params ...] [-o report.md] [--profile costs.json]
+
+The model of one cell is  time per ray = c0 + sum_k c_k * (counter k per ray)  with every c >= 0
+(non-negative least squares), fitted once over all cells (one cost per operation, whatever the
+strategy: a machine profile) and once per strategy (the node of an octree and of a bvh cost what
+their own code costs). The fit minimises the relative error, so that a brute-force cell of a
+million primitives does not outweigh a bvh cell of 50 ns. Cells without counts (embree, whose
+operations cullbench cannot see) and cells of more than one thread are left out; the report
+names them. With several sweeps the report starts with a line per sweep and the profile holds one
+fit per sweep."""
+
+import argparse
+import json
+import math
+import os
+import sys
+
+import numpy as np
+from scipy.optimize import nnls
+from scipy.stats import spearmanr
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import results_csv as rc  # noqa: E402
+
+# The counted operations a cell's time is made of, in the order the report lists them.
+OPERATIONS = ("bound_box", "bound_sphere", "node", "leaf", "empty_leaf", "cell_step",
+              "mailbox_skip", "prim_sphere", "prim_polygon", "prim_triangle", "prim_cone",
+              "hit_sphere", "hit_polygon", "hit_triangle", "hit_cone", "fragment", "fallback")
+
+
+class Cell:
+    def __init__(self, row, operations):
+        self.name = row["cell"]
+        self.strategy = row["strategy"]
+        self.group = (row["scene"], row["workload"], row["threads"])
+        self.primitives = row["primitives"]
+        self.time = rc.time_per_ray_ns(row)
+        self.counts = np.array([float(row.get(k) or 0) / row["rays"] for k in operations])
+
+
+def cells_of(rows, threads):
+    """(modelled cells, operations seen, names of the strategies left out for lack of counts)."""
+    usable = [r for r in rc.ok(rows) if r["threads"] == threads and rc.time_per_ray_ns(r)]
+    operations = [k for k in OPERATIONS if any(float(r.get(k) or 0) > 0 for r in usable)]
+    counted = [r for r in usable if any(float(r.get(k) or 0) > 0 for k in operations)]
+    uncounted = sorted({r["strategy"] for r in usable} - {r["strategy"] for r in counted})
+    return [Cell(r, operations) for r in counted], operations, uncounted
+
+
+def fit(cells, n_operations):
+    """Costs (intercept first) minimising the squared relative error, every cost >= 0."""
+    a = np.array([np.concatenate(([1.0], c.counts)) for c in cells])
+    t = np.array([c.time for c in cells])
+    weighted = a / t[:, None]
+    scale = weighted.max(axis=0)
+    scale[scale == 0] = 1.0
+    costs, _ = nnls(weighted / scale, np.ones(len(cells)))
+    return costs / scale
+
+
+def modelled(costs, cell):
+    return costs[0] + float(costs[1:] @ cell.counts)
+
+
+def r_squared(measured, model):
+    spread = ((measured - measured.mean()) ** 2).sum()
+    return 1 - ((measured - model) ** 2).sum() / spread if spread > 0 else float("nan")
+
+
+def quality(costs, cells):
+    """(R^2 of modelled against measured time, R^2 of their logarithms, median |relative error|,
+    the worst cells). Times span four decades, so the plain R^2 weighs the slowest cells most."""
+    t = np.array([c.time for c in cells])
+    m = np.array([modelled(costs, c) for c in cells])
+    rel = (m - t) / t
+    worst = sorted(zip(rel, cells), key=lambda x: -abs(x[0]))[:5]
+    r2_log = r_squared(np.log(t), np.log(m)) if (m > 0).all() else float("nan")
+    return r_squared(t, m), r2_log, float(np.median(np.abs(rel))), worst
+
+
+def error_by_size(costs, cells):
+    """Median signed relative error per decade of scene primitives: where the model runs low."""
+    decades = {}
+    for c in cells:
+        d = int(math.floor(math.log10(max(c.primitives or 1, 1))))
+        decades.setdefault(d, []).append((modelled(costs, c) - c.time) / c.time)
+    return [(d, len(e), float(np.median(e))) for d, e in sorted(decades.items())]
+
+
+def fmt_r2(x):
+    return f"{x:.3f}" if math.isfinite(x) else "-"
+
+
+def ranking(costs, cells):
+    """Per scene, workload and thread count: Spearman's rho of modelled against measured time
+    across strategies (each strategy's fastest variant), and whether the model names the fastest."""
+    groups = {}
+    for c in cells:
+        best = groups.setdefault(c.group, {})
+        if c.strategy not in best or c.time < best[c.strategy].time:
+            best[c.strategy] = c
+    rhos, right = [], 0
+    for best in groups.values():
+        if len(best) < 3:
+            continue
+        chosen = list(best.values())
+        measured = [c.time for c in chosen]
+        model = [modelled(costs, c) for c in chosen]
+        rhos.append(spearmanr(measured, model).statistic)
+        right += measured.index(min(measured)) == model.index(min(model))
+    return rhos, right
+
+
+def fmt_ns(x):
+    return f"{x:.3g}" if x else "0"
+
+
+def report(path, cells, operations, uncounted, threads):
+    pooled = fit(cells, len(operations))
+    r2, r2_log, med, worst = quality(pooled, cells)
+    name = os.path.splitext(os.path.basename(path))[0]
+    out = [f"## {name}", "",
+           f"{len(cells)} cells at {threads:g} thread(s); time per ray = c0 + sum of cost x count "
+           "per ray, costs >= 0, fitted by least squares on the relative error "
+           "(scripts/cost_model.py)." +
+           (f" Left out for lack of counts: {', '.join(uncounted)}." if uncounted else ""), "",
+           "### One cost per operation, every strategy", "",
+           f"R^2 {fmt_r2(r2)} (of log time {fmt_r2(r2_log)}), median |error| {100 * med:.1f} %.", "",
+           "| operation | ns |", "|---|---|", f"| per ray (c0) | {fmt_ns(pooled[0])} |"]
+    out += [f"| {k} | {fmt_ns(c)} |" for k, c in zip(operations, pooled[1:])]
+    out += ["", "Worst cells:", ""]
+    out += [f"* {c.name}: measured {c.time:.4g} ns, modelled {modelled(pooled, c):.4g} ns "
+            f"({100 * e:+.0f} %)" for e, c in worst]
+    out += ["", "Median error by scene size:", "", "| primitives | cells | median error |", "|---|---|---|"]
+    out += [f"| 10^{d} | {n} | {100 * e:+.0f} % |" for d, n, e in error_by_size(pooled, cells)]
+    rhos, right = ranking(pooled, cells)
+    summary = (f"| {name} | {len(cells)} | {fmt_r2(r2)} | {fmt_r2(r2_log)} | {100 * med:.1f} % | " +
+               (f"{np.median(rhos):.2f} | {right} of {len(rhos)} |" if rhos else "- | - |"))
+    if rhos:
+        out += ["", f"Ranking strategies by modelled time, per scene and workload ({len(rhos)} "
+                f"groups of 3 or more strategies): median Spearman rho {np.median(rhos):.2f}, "
+                f"lowest {min(rhos):.2f}; the model names the fastest strategy in {right} of them."]
+    out += ["", "### Costs per strategy", "",
+            "| strategy | cells | R^2 | R^2 of log time | median error | worst cell | costs (ns) |",
+            "|---|---|---|---|---|---|---|"]
+    profile = {"threads": threads, "operations": ["per_ray"] + operations,
+               "pooled": {"costs": pooled.tolist(), "r2": r2, "r2_log": r2_log}, "strategies": {}}
+    for strategy in rc.unique(c.strategy for c in cells):
+        mine = [c for c in cells if c.strategy == strategy]
+        costs = fit(mine, len(operations))
+        r2s, r2s_log, meds, worsts = quality(costs, mine)
+        e, c = worsts[0]
+        terms = ", ".join(f"{k} {fmt_ns(v)}" for k, v in zip(["c0"] + operations, costs) if v > 0)
+        out.append(f"| {strategy} | {len(mine)} | {fmt_r2(r2s)} | {fmt_r2(r2s_log)} | {100 * meds:.1f} % | "
+                   f"{c.name} ({100 * e:+.0f} %) | {terms} |")
+        profile["strategies"][strategy] = {"costs": costs.tolist(), "r2": r2s, "r2_log": r2s_log}
+    return "\n".join(out) + "\n", profile, summary
+
+
+SUMMARY_NOTE = ("Per sweep, one cost per counted operation fitted over all its cells at one thread "
+                "(scripts/cost_model.py): how well that model reproduces each cell's time per ray, and "
+                "how well it ranks the strategies of each scene and workload against their measured "
+                "times (Spearman's rho; in how many groups it names the fastest).")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("results", nargs="+", help="sweeps' folders or CSVs")
+    ap.add_argument("-o", "--out", help="write the report here (default: standard output)")
+    ap.add_argument("--profile", help="write the fitted costs as JSON here")
+    ap.add_argument("--threads", type=float, default=1, help="the thread count to model (default 1)")
+    args = ap.parse_args()
+    sections, profiles, summaries = [], {}, []
+    for results in args.results:
+        path, rows = rc.load(results)
+        cells, operations, uncounted = cells_of(rows, args.threads)
+        if len(cells) <= len(operations):
+            sys.exit(f"{path}: {len(cells)} counted cells at {args.threads:g} thread(s), too few to "
+                     f"fit {len(operations) + 1} costs")
+        section, profile, summary = report(path, cells, operations, uncounted, args.threads)
+        sections.append(section)
+        profiles[os.path.basename(path)] = profile
+        summaries.append(summary)
+    text = "\n".join(["# Counts against time", "", SUMMARY_NOTE, "",
+                      "| sweep | cells | R^2 | R^2 of log time | median error | median Spearman rho "
+                      "| fastest named |", "|---|---|---|---|---|---|---|", *summaries, ""] + sections)
+    if args.out:
+        with open(args.out, "w") as f:
+            f.write(text)
+    else:
+        sys.stdout.write(text)
+    if args.profile:
+        with open(args.profile, "w") as f:
+            json.dump(profiles, f, indent=1)
+
+
+if __name__ == "__main__":
+    main()
