@@ -10,6 +10,7 @@ SAH over Embree medium, sbvh (each of its variants) over Embree high."""
 import collections
 import csv
 import math
+import re
 import statistics
 import sys
 
@@ -19,9 +20,27 @@ NEUTRAL = ("seed=", "packet=")
 REFERENCE = {"sah-binned": "embree:", "sbvh": "embree:quality=high"}
 
 
+def top_level(variant):
+    """A variant's top-level `key=value` parts: commas inside a nested builder's parentheses
+    (builder=sbvh(min_leaf_size=4,max_duplication=2)) do not split."""
+    parts, depth, start = [], 0, 0
+    for i, c in enumerate(variant + ","):
+        depth += (c == "(") - (c == ")")
+        if c == "," and depth == 0:
+            parts.append(variant[start:i])
+            start = i + 1
+    return [p for p in parts if p]
+
+
 def label(row):
-    kept = [x for x in row["variant"].split(",") if x and not x.startswith(NEUTRAL)]
+    kept = [x for x in top_level(row["variant"]) if not x.startswith(NEUTRAL)]
     return row["strategy"] + ":" + ",".join(kept)
+
+
+def builder_of(label_text):
+    """The bvh builder a label names (`builder=sbvh` or `builder=sbvh(...)`), or None."""
+    m = re.match(r"bvh:(?:.*,)?builder=([a-z-]+)(?:\(|,|$)", label_text)
+    return m.group(1) if m else None
 
 
 def main(paths):
@@ -32,8 +51,10 @@ def main(paths):
                 builds[(row["scene"], label(row))].append(float(row["build_ms"]))
     median = {k: statistics.median(v) for k, v in builds.items()}
     scenes = sorted({scene for scene, _ in median})
-    pairs = sorted({(ours, REFERENCE[builder]) for _, ours in median
-                    for builder in REFERENCE if ours.startswith(f"bvh:builder={builder},")})
+    pairs = sorted({(ours, REFERENCE[builder_of(ours)]) for _, ours in median
+                    if builder_of(ours) in REFERENCE})
+    if not pairs:
+        sys.exit(f"{paths[0]}: no bvh builder of {sorted(REFERENCE)} beside its Embree reference")
     for ours, ref in pairs:
         ratios, cells = [], []
         for s in scenes:
