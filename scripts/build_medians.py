@@ -53,8 +53,7 @@ def main(paths):
     scenes = sorted({scene for scene, _ in median})
     pairs = sorted({(ours, REFERENCE[builder_of(ours)]) for _, ours in median
                     if builder_of(ours) in REFERENCE})
-    if not pairs:
-        sys.exit(f"{paths[0]}: no bvh builder of {sorted(REFERENCE)} beside its Embree reference")
+    printed = 0
     for ours, ref in pairs:
         ratios, cells = [], []
         for s in scenes:
@@ -67,6 +66,9 @@ def main(paths):
             print(f"{ours} over {ref}: geometric mean {g:.2f}x over {len(ratios)} scenes, "
                   f"{len(builds[(scenes[0], ours)])} builds each")
             print("    " + "; ".join(cells))
+            printed += 1
+    if not printed:
+        sys.exit(f"{paths[0]}: no bvh builder of {sorted(REFERENCE)} beside its Embree reference")
 
 
 if __name__ == "__main__":
