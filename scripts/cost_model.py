@@ -51,7 +51,7 @@ def cells_of(rows, threads):
     return [Cell(r, operations) for r in counted], operations, uncounted
 
 
-def fit(cells, n_operations):
+def fit(cells):
     """Costs (intercept first) minimising the squared relative error, every cost >= 0."""
     a = np.array([np.concatenate(([1.0], c.counts)) for c in cells])
     t = np.array([c.time for c in cells])
@@ -120,7 +120,7 @@ def fmt_ns(x):
 
 
 def report(path, cells, operations, uncounted, threads):
-    pooled = fit(cells, len(operations))
+    pooled = fit(cells)
     r2, r2_log, med, worst = quality(pooled, cells)
     name = os.path.splitext(os.path.basename(path))[0]
     out = [f"## {name}", "",
@@ -151,7 +151,7 @@ def report(path, cells, operations, uncounted, threads):
                "pooled": {"costs": pooled.tolist(), "r2": r2, "r2_log": r2_log}, "strategies": {}}
     for strategy in rc.unique(c.strategy for c in cells):
         mine = [c for c in cells if c.strategy == strategy]
-        costs = fit(mine, len(operations))
+        costs = fit(mine)
         r2s, r2s_log, meds, worsts = quality(costs, mine)
         e, c = worsts[0]
         terms = ", ".join(f"{k} {fmt_ns(v)}" for k, v in zip(["c0"] + operations, costs) if v > 0)
