@@ -45,6 +45,12 @@ cb_test_dir(regression golden)
 add_subdirectory(layers)
 
 # The result scripts' own tests (unittest; python3 is one of scripts/setup's packages).
+# The scripts run under Debian's interpreter, the one scripts/setup installs numpy, scipy and
+# matplotlib for (their shebang and results_manifest.json name /usr/bin/python3); an interpreter
+# found first on PATH (pyenv, a virtualenv) would lack those packages.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME scripts COMMAND Python3::Interpreter -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/scripts -p "*_test.py")
 set_tests_properties(scripts PROPERTIES LABELS smoke TIMEOUT 120)
