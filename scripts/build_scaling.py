@@ -10,8 +10,12 @@ linear, 11-12x N log N)."""
 
 import argparse
 import json
+import os
 import re
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from text_out import write_text  # noqa: E402
 
 NAME = re.compile(r"^build/([^/]+)/([^/]+)/(\d+)/")
 
@@ -68,11 +72,7 @@ def main():
             "`x Embree`: over Embree's build of the same terrain in the same iteration (medium "
             "quality for the object-split builders, high for sbvh). scripts/build_scaling.py.\n\n"
             + table(medians(args.json)))
-    if args.out:
-        with open(args.out, "w") as f:
-            f.write(text)
-    else:
-        sys.stdout.write(text)
+    write_text(text, args.out)
 
 
 if __name__ == "__main__":

@@ -25,6 +25,7 @@ from scipy.stats import spearmanr
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import results_csv as rc  # noqa: E402
+from text_out import write_text  # noqa: E402
 
 # The counted operations a cell's time is made of, in the order the report lists them.
 OPERATIONS = ("bound_box", "bound_sphere", "node", "leaf", "empty_leaf", "cell_step",
@@ -188,11 +189,7 @@ def main():
     text = "\n".join(["# Counts against time", "", SUMMARY_NOTE, "",
                       "| sweep | cells | R^2 | R^2 of log time | median error | median Spearman rho "
                       "| fastest named |", "|---|---|---|---|---|---|---|", *summaries, ""] + sections)
-    if args.out:
-        with open(args.out, "w") as f:
-            f.write(text)
-    else:
-        sys.stdout.write(text)
+    write_text(text, args.out)
     if args.profile:
         with open(args.profile, "w") as f:
             json.dump(profiles, f, indent=1)

@@ -19,6 +19,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import results_csv as rc  # noqa: E402
+from text_out import write_text  # noqa: E402
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 
@@ -111,11 +112,7 @@ def main():
     if not rows:
         sys.exit(f"{path}: no timed cells at {args.threads:g} thread(s)")
     text = report(path, rows, load_defaults(args.accels), args.threads)
-    if args.out:
-        with open(args.out, "w") as f:
-            f.write(text)
-    else:
-        sys.stdout.write(text)
+    write_text(text, args.out)
 
 
 if __name__ == "__main__":
