@@ -113,6 +113,15 @@ struct OctreeBuilder {
     return nonempty > 1 && fewest > leaf_size && fewest + leaf_size >= count;
   }
 
+  // Whether one child keeps every one of the node's `count` primitives while the children
+  // together hold at least twice as many references as the node: rays through that child gain
+  // nothing, and the copies in the others multiply level after level.
+  bool one_keeps_all(const std::vector<uint32_t> (&child_lists)[8], std::size_t count) const {
+    std::size_t most = 0, total = 0;
+    for (const auto& l : child_lists) most = std::max(most, l.size()), total += l.size();
+    return most == count && total >= 2 * count;
+  }
+
   void build(uint32_t n, const Box3& box, int depth, std::vector<uint32_t> list) {
     // Children smaller than the padding of their boxes cannot separate anything: their padded
     // boxes nearly coincide (far from the origin the padding can exceed a small scene).
@@ -128,6 +137,10 @@ struct OctreeBuilder {
       split = box.center();
       separable = distribute(box, split, list, child_lists);
     }
+    // A pile of primitives through one point (a crowd of triangles through the origin) stops
+    // here, where splitting on would copy it towards max_refs.
+    if (cost_split && one_keeps_all(child_lists, list.size()))
+      return make_leaf(n, list, depth);
     // A split separates only the primitives that miss some child; those reaching all eight
     // would be in every leaf below. With no more than leaf_size separable ones left, splitting
     // further only multiplies references (with bounding boxes, a few large primitives over a
