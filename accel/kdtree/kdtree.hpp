@@ -23,33 +23,15 @@ class KdTree final : public MailboxedStrategy<KdTree> {
  private:
   friend class MailboxedStrategy<KdTree>;
 
-  template <class Stats>
-  void count_leaf(const KdLeaf& l, Stats& stats) const {
-    if constexpr (Stats::counting) {
-      stats.add(Counter::leaf);
-      if (l.count == 0) stats.add(Counter::empty_leaf);
-    }
-  }
   template <class Mailbox, class Stats>
   bool closest_with(const PreparedRay& r, Hit& hit, Stats& stats) const {
-    Mailbox mb;
-    bool found = false;
-    walk(r, hit.t, stats, [&](const KdLeaf& l, float t_exit) {
-      count_leaf(l, stats);
-      found |= test_closest(prims_, tree_.ids.data() + l.begin, l.count, r, hit, mb, stats);
-      // A primitive of this leaf may be hit beyond it, where a later leaf may hold a nearer
-      // one: the hit is kept as a bound and accepted once the walk has passed it.
-      return hit.t <= t_exit;
-    });
-    return found;
+    const auto along = [&](float tmax, auto&& visit) { return walk(r, tmax, stats, visit); };
+    return closest_in_leaves<Mailbox>(prims_, tree_.ids.data(), r, hit, stats, along);
   }
   template <class Mailbox, class Stats>
   bool any_with(const PreparedRay& r, Stats& stats) const {
-    Mailbox mb;
-    return walk(r, r.tmax, stats, [&](const KdLeaf& l, float) {
-      count_leaf(l, stats);
-      return test_any(prims_, tree_.ids.data() + l.begin, l.count, r, mb, stats);
-    });
+    const auto along = [&](float tmax, auto&& visit) { return walk(r, tmax, stats, visit); };
+    return any_in_leaves<Mailbox>(prims_, tree_.ids.data(), r, stats, along);
   }
 
   // The ray's origin and reciprocal direction as plain arrays (glm's operator[] is a switch),

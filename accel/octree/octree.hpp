@@ -37,31 +37,15 @@ class Octree final : public MailboxedStrategy<Octree> {
  private:
   friend class MailboxedStrategy<Octree>;
 
-  template <class Stats>
-  void count_leaf(const OctLeaf& l, Stats& stats) const {
-    if constexpr (Stats::counting) {
-      stats.add(Counter::leaf);
-      if (l.count == 0) stats.add(Counter::empty_leaf);
-    }
-  }
   template <class Mailbox, class Stats>
   bool closest_with(const PreparedRay& r, Hit& hit, Stats& stats) const {
-    Mailbox mb;
-    bool found = false;
-    walk(r, hit.t, stats, [&](const OctLeaf& l, float, float t_exit) {
-      count_leaf(l, stats);
-      found |= test_closest(prims_, ids_.data() + l.begin, l.count, r, hit, mb, stats);
-      return hit.t <= t_exit;  // accept a hit only once the walk has passed it
-    });
-    return found;
+    const auto along = [&](float tmax, auto&& visit) { return walk(r, tmax, stats, visit); };
+    return closest_in_leaves<Mailbox>(prims_, ids_.data(), r, hit, stats, along);
   }
   template <class Mailbox, class Stats>
   bool any_with(const PreparedRay& r, Stats& stats) const {
-    Mailbox mb;
-    return walk(r, r.tmax, stats, [&](const OctLeaf& l, float, float) {
-      count_leaf(l, stats);
-      return test_any(prims_, ids_.data() + l.begin, l.count, r, mb, stats);
-    });
+    const auto along = [&](float tmax, auto&& visit) { return walk(r, tmax, stats, visit); };
+    return any_in_leaves<Mailbox>(prims_, ids_.data(), r, stats, along);
   }
 
   // The split planes' distances along the ray; a parallel axis gets -inf when the origin is
@@ -73,7 +57,7 @@ class Octree final : public MailboxedStrategy<Octree> {
                                                                : kInf;
   }
 
-  // Visits the leaves along [r.tmin, tmax] in order: visit(leaf, t_enter, t_exit) -> stop.
+  // Visits the leaves along [r.tmin, tmax] in order: visit(leaf, t_exit) -> stop.
   template <class Stats, class Visit>
   bool walk(const PreparedRay& r, float tmax, Stats& stats, Visit&& visit) const {
     float t0, t1;
@@ -86,7 +70,7 @@ class Octree final : public MailboxedStrategy<Octree> {
   bool walk_parametric(uint32_t n, const PreparedRay& r, float ts, float te, Stats& stats,
                        Visit& visit) const {
     const OctNode& node = nodes_[n];
-    if (node.child & kOctLeaf) return visit(leaves_[node.child & ~kOctLeaf], ts, te);
+    if (node.child & kOctLeaf) return visit(leaves_[node.child & ~kOctLeaf], te);
     if constexpr (Stats::counting) stats.add(Counter::node);
     float tm[3];
     split_distances(node, r, tm);
@@ -132,7 +116,7 @@ class Octree final : public MailboxedStrategy<Octree> {
         }
         n = nodes_[n].child + bits;
       }
-      if (visit(leaves_[nodes_[n].child & ~kOctLeaf], t, exit)) return true;
+      if (visit(leaves_[nodes_[n].child & ~kOctLeaf], exit)) return true;
       if (!(exit < te)) return false;
       t = exit;
     }
