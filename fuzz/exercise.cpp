@@ -31,11 +31,11 @@ const std::vector<Config>& configs() {
       {"bvh-sphere", nlohmann::json::object()},
       {"grid", {{"mailbox", false}}},
       {"grid", {{"assign", "bbox"}, {"mailbox", true}}},
-      {"kdtree", {{"mailbox", false}}},
+      {"kdtree", {{"builder", {{"name", "sah"}, {"empty_bonus", 0.2}}}, {"mailbox", false}}},
       {"kdtree", {{"builder", {{"name", "median"}, {"leaf_size", 1}}}, {"mailbox", true}}},
       {"octree", {{"leaf_size", 2}, {"split", "midpoint"}, {"mailbox", false}}},
       {"octree", {{"traversal", "point"}, {"split", "cost"}, {"assign", "bbox"}, {"mailbox", true}}},
-      {"hybrid", nlohmann::json::object()},
+      {"hybrid", {{"mailbox", false}}},
       {"hybrid", {{"assign", "bbox"}, {"mailbox", true}, {"threshold", 2}}},
   };
   return list;

@@ -221,7 +221,7 @@ StrategyEntry hybrid_entry() {
            {"threshold", 8, "a cell holding more than this many primitives is refined"},
            {"max_depth", 3, "levels below the top grid (0: a plain uniform grid)"},
            assign_spec("cell"),
-           mailbox_spec(false),
+           mailbox_spec(true),
            {"max_cells", kDefaultMaxCells,
             "cap on cells over all levels (8 B each): the top lambda rule is clamped to it, a "
             "build exceeding it stops with an error"},

@@ -22,7 +22,7 @@ struct KdLimits {
 
 struct SahCosts {
   double traversal = 1.0, intersection = 1.5;
-  double empty_bonus = 0.2;  // a split with an empty side costs (1 - empty_bonus) times as much
+  double empty_bonus = 0.0;  // a split with an empty side costs (1 - empty_bonus) times as much
 };
 
 struct MedianSettings {

@@ -84,9 +84,9 @@ StrategyEntry kdtree_entry() {
        "Havran 2006); a node stays a leaf when no plane beats its cost",
        {{"traversal_cost", 1.0, "cost of visiting an interior node (>= 0)"},
         {"intersection_cost", 1.5, "cost of one primitive test (> 0), relative to traversal_cost"},
-        {"empty_bonus", 0.2,
+        {"empty_bonus", 0.0,
          "a split with one empty side costs (1 - empty_bonus) times the estimate, in [0, 1) "
-         "(Wald & Havran's lambda = 0.8)"}}},
+         "(Wald & Havran use 0.2, their lambda = 0.8)"}}},
       {"median",
        "spatial median of the node's box (Kaplan 1985), the baseline",
        {{"leaf_size", 4, "subdivide a node holding more than this many primitives"},

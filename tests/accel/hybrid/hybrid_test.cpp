@@ -44,7 +44,7 @@ TEST(Hybrid, DepthZeroIsExactlyTheUniformGrid) {
   const Scene s = test::random_scene(2, 300);
   const PrimitiveSet p(s);
   const auto h = make_strategy("hybrid", {{"lambda", 4.0}, {"max_depth", 0}}, p);
-  const auto g = make_strategy("grid", {{"lambda", 4.0}, {"mailbox", false}}, p);
+  const auto g = make_strategy("grid", {{"lambda", 4.0}}, p);
   EXPECT_EQ(h->info()["top_resolution"], g->info()["resolution"]);
   EXPECT_EQ(h->info()["references"], g->info()["references"]);
   for (const Ray& r : test::random_rays(s, 3, 1000)) {
