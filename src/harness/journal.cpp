@@ -20,30 +20,39 @@ nlohmann::json header(const Experiment& e) {
 
 }  // namespace
 
+JournalContents read_journal(const std::filesystem::path& path, const Experiment& e) {
+  JournalContents out;
+  if (!std::filesystem::exists(path)) return out;
+  const std::string text = read_text_file(path);
+  std::size_t pos = 0;
+  bool first = true;
+  while (pos < text.size()) {
+    const std::size_t nl = text.find('\n', pos);
+    if (nl == std::string::npos) break;  // torn last line: the cell it held is redone
+    const nlohmann::json line = nlohmann::json::parse(text.substr(pos, nl - pos), nullptr, false);
+    if (line.is_discarded())
+      throw InputError(path.string() + ": line " + std::to_string(std::count(text.begin(), text.begin() + pos, '\n') + 1) +
+                       ": not a JSON record (delete the journal or run without --resume)");
+    if (first) {
+      if (line.value("experiment_hash", "") != e.hash)
+        throw UsageError(path.string() + ": written for a different version of " + e.file.string() +
+                         " (hash " + line.value("experiment_hash", "?") + ", now " + e.hash +
+                         "); run without --resume to start again");
+      first = false;
+    } else {
+      out.finished[line.at("cell").get<std::string>()] = line;
+    }
+    pos = out.complete_bytes = nl + 1;
+  }
+  return out;
+}
+
 Journal::Journal(const std::filesystem::path& path, const Experiment& e, bool resume) : path_(path) {
   std::size_t keep = 0;  // bytes of complete lines to keep
-  if (resume && std::filesystem::exists(path)) {
-    const std::string text = read_text_file(path);
-    std::size_t pos = 0;
-    bool first = true;
-    while (pos < text.size()) {
-      const std::size_t nl = text.find('\n', pos);
-      if (nl == std::string::npos) break;  // torn last line: the cell it held is redone
-      const nlohmann::json line = nlohmann::json::parse(text.substr(pos, nl - pos), nullptr, false);
-      if (line.is_discarded())
-        throw InputError(path.string() + ": line " + std::to_string(std::count(text.begin(), text.begin() + pos, '\n') + 1) +
-                         ": not a JSON record (delete the journal or run without --resume)");
-      if (first) {
-        if (line.value("experiment_hash", "") != e.hash)
-          throw UsageError(path.string() + ": written for a different version of " + e.file.string() +
-                           " (hash " + line.value("experiment_hash", "?") + ", now " + e.hash +
-                           "); run without --resume to start again");
-        first = false;
-      } else {
-        finished_[line.at("cell").get<std::string>()] = line;
-      }
-      pos = keep = nl + 1;
-    }
+  if (resume) {
+    JournalContents kept = read_journal(path, e);
+    finished_ = std::move(kept.finished);
+    keep = kept.complete_bytes;
   }
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT, 0644);
   if (fd_ < 0) throw InputError(path.string() + ": cannot open journal: " + std::strerror(errno));

@@ -13,6 +13,15 @@
 
 namespace cb {
 
+// A journal's finished cells (cell name -> record) and the bytes of its complete lines; a torn
+// last line is not counted. InputError on a line that is not JSON; UsageError when the header
+// names a different experiment file hash than `e`'s. A missing file reads as empty.
+struct JournalContents {
+  std::map<std::string, nlohmann::json> finished;
+  std::size_t complete_bytes = 0;
+};
+JournalContents read_journal(const std::filesystem::path& path, const Experiment& e);
+
 class Journal {
  public:
   // resume = false starts a new journal (header line: experiment name and file hash);

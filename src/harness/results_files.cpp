@@ -132,7 +132,8 @@ std::string results_by_query_csv(const std::vector<nlohmann::json>& records) {
   return out.str();
 }
 
-nlohmann::json results_benchmark_json(const Experiment& e, const std::vector<nlohmann::json>& records) {
+nlohmann::json results_benchmark_json(const Experiment& e, const std::vector<nlohmann::json>& records,
+                                      const nlohmann::json& extra_context) {
   nlohmann::json benchmarks = nlohmann::json::array();
   for (const auto& r : records) {
     if (r.value("status", "") != "ok") {
@@ -146,18 +147,20 @@ nlohmann::json results_benchmark_json(const Experiment& e, const std::vector<nlo
       benchmarks.push_back(std::move(run));
     }
   }
-  return {{"context", run_context(e)}, {"benchmarks", benchmarks}};
+  nlohmann::json context = run_context(e);
+  if (extra_context.is_object()) context.update(extra_context);
+  return {{"context", context}, {"benchmarks", benchmarks}};
 }
 
 void write_results(const std::filesystem::path& dir, const Experiment& e,
-                   std::vector<nlohmann::json> records) {
+                   std::vector<nlohmann::json> records, const nlohmann::json& extra_context) {
   add_derived_figures(e, records);
   write_file_atomically(dir / (e.name + ".csv"), results_csv(records));
   const bool renders = std::any_of(records.begin(), records.end(), [](const nlohmann::json& r) {
     return r.contains("counters_by_query");
   });
   if (renders) write_file_atomically(dir / (e.name + ".by_query.csv"), results_by_query_csv(records));
-  write_file_atomically(dir / (e.name + ".json"), results_benchmark_json(e, records).dump(2) + "\n");
+  write_file_atomically(dir / (e.name + ".json"), results_benchmark_json(e, records, extra_context).dump(2) + "\n");
 }
 
 }  // namespace cb

@@ -21,11 +21,12 @@ void add_derived_figures(const Experiment& e, std::vector<nlohmann::json>& recor
 
 std::string results_csv(const std::vector<nlohmann::json>& records);
 std::string results_by_query_csv(const std::vector<nlohmann::json>& records);
-nlohmann::json results_benchmark_json(const Experiment& e, const std::vector<nlohmann::json>& records);
+nlohmann::json results_benchmark_json(const Experiment& e, const std::vector<nlohmann::json>& records,
+                                      const nlohmann::json& extra_context = {});
 
 // Writes <dir>/<name>.json, <dir>/<name>.csv and (render workloads) <dir>/<name>.by_query.csv
-// atomically.
+// atomically; `extra_context` (an object, or null) is merged into the JSON's context.
 void write_results(const std::filesystem::path& dir, const Experiment& e,
-                   std::vector<nlohmann::json> records);
+                   std::vector<nlohmann::json> records, const nlohmann::json& extra_context = {});
 
 }  // namespace cb

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <ctime>
 #include <fstream>
+#include <iterator>
 
 #ifndef CB_CXX_FLAGS
 #define CB_CXX_FLAGS "unknown"
@@ -48,6 +49,18 @@ std::string cpu_model() {
   return "unknown";
 }
 
+std::string host_name() {
+  char host[256] = "unknown";
+  gethostname(host, sizeof host - 1);
+  return host;
+}
+
+std::string executable_hash() {
+  std::ifstream in("/proc/self/exe", std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return bytes.empty() ? "unknown" : fnv1a_hex(bytes);
+}
+
 std::string utc_now_iso() {
   const std::time_t now = std::time(nullptr);
   std::tm tm{};
@@ -59,15 +72,13 @@ std::string utc_now_iso() {
 
 nlohmann::json run_context(const Experiment& e) {
   const benchmark::CPUInfo& cpu = benchmark::CPUInfo::Get();
-  char host[256] = "unknown";
-  gethostname(host, sizeof host - 1);
   nlohmann::json caches = nlohmann::json::array();
   for (const auto& c : cpu.caches)
     caches.push_back({{"type", c.type}, {"level", c.level}, {"size", c.size}, {"num_sharing", c.num_sharing}});
   nlohmann::json threads = e.threads;
   return {
       {"date", utc_now_iso()},
-      {"host_name", host},
+      {"host_name", host_name()},
       {"executable", "cullbench sweep"},
       {"num_cpus", cpu.num_cpus},
       {"mhz_per_cpu", int(cpu.cycles_per_second / 1e6)},

@@ -13,6 +13,8 @@ nlohmann::json run_context(const Experiment& e);
 
 std::string git_revision();  // "<sha>[-dirty]" of the source tree, or "unknown"
 std::string cpu_model();     // /proc/cpuinfo's model name, or "unknown"
+std::string host_name();
+std::string executable_hash();  // FNV-1a 64 of the running binary's bytes (/proc/self/exe), hex
 std::string utc_now_iso();
 
 }  // namespace cb

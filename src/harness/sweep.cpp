@@ -222,8 +222,11 @@ void list_cells(const Experiment& e, const std::string& filter, std::ostream& ou
 }
 
 SweepSummary run_sweep(const Experiment& e, const SweepOptions& options) {
+  return run_sweep_cells(e, filter_cells(expand_cells(e).cells, options.filter), options);
+}
+
+SweepSummary run_sweep_cells(const Experiment& e, const std::vector<Cell>& selected, const SweepOptions& options) {
   const CellPlan plan = expand_cells(e);
-  const std::vector<Cell> selected = filter_cells(plan.cells, options.filter);
   const std::filesystem::path dir = options.out_dir.empty() ? std::filesystem::path("results") / e.name
                                                             : options.out_dir;
   std::filesystem::create_directories(dir);
@@ -278,8 +281,17 @@ SweepSummary run_sweep(const Experiment& e, const SweepOptions& options) {
     time_group(e, alone, origin, show);
     finish(c.record);
   }, hooks);
+  SweepSummary end = finish_sweep(e, selected, journal.finished(), dir);
+  end.selected = summary.selected, end.ran = summary.ran, end.resumed = summary.resumed;
+  return end;
+}
+
+SweepSummary finish_sweep(const Experiment& e, const std::vector<Cell>& selected,
+                          const std::map<std::string, nlohmann::json>& finished,
+                          const std::filesystem::path& dir, const nlohmann::json& extra_context) {
+  SweepSummary summary;
   for (const Cell& c : selected) {  // resumed cells too: a kept mismatch still fails the sweep
-    const nlohmann::json& r = journal.finished().at(c.name);
+    const nlohmann::json& r = finished.at(c.name);
     if (r.value("status", "") == "skipped") ++summary.skipped;
     if (r.value("mismatches", 0) + r.value("t_mismatches", 0) == 0) continue;
     if (find_strategy(e.strategies[c.strategy].name).exact) {
@@ -288,12 +300,11 @@ SweepSummary run_sweep(const Experiment& e, const SweepOptions& options) {
       ++summary.inexact_mismatching;
     }
   }
-
-  std::vector<nlohmann::json> records;
-  for (const auto& [name, r] : journal.finished()) records.push_back(r);
+  std::vector<nlohmann::json> records;  // every journaled cell, also those outside the filter
+  for (const auto& [name, r] : finished) records.push_back(r);
   std::sort(records.begin(), records.end(),
             [](const nlohmann::json& a, const nlohmann::json& b) { return a["index"] < b["index"]; });
-  write_results(dir, e, std::move(records));
+  write_results(dir, e, std::move(records), extra_context);
   summary.json = dir / (e.name + ".json");
   summary.csv = dir / (e.name + ".csv");
   return summary;

@@ -5,10 +5,14 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <ostream>
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "harness/cells.hpp"
 #include "harness/experiment.hpp"
 
 namespace cb {
@@ -29,6 +33,16 @@ struct SweepSummary {
 };
 
 SweepSummary run_sweep(const Experiment& e, const SweepOptions& options);
+// The same over exactly `cells` (a shard's), whatever options.filter says.
+SweepSummary run_sweep_cells(const Experiment& e, const std::vector<Cell>& cells, const SweepOptions& options);
+
+// The end of a sweep: flags the cells whose hits differ from the reference's and writes the
+// results files into `dir` from every record in `finished` (cell name -> record; it holds
+// `selected`), in cell order; `extra_context` is merged into the JSON's context. A merge of shards ends the
+// same way.
+SweepSummary finish_sweep(const Experiment& e, const std::vector<Cell>& selected,
+                          const std::map<std::string, nlohmann::json>& finished,
+                          const std::filesystem::path& dir, const nlohmann::json& extra_context = {});
 
 // `--list`: one line per selected cell, then a count.
 void list_cells(const Experiment& e, const std::string& filter, std::ostream& out);

@@ -2,8 +2,12 @@
 // *_test.cpp files): a parsed experiment from inline JSON, and a temporary folder.
 #pragma once
 
+#include <algorithm>
 #include <filesystem>
+#include <set>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -11,6 +15,7 @@
 
 #include "core/error.hpp"
 #include "harness/experiment.hpp"
+#include "io/scene_io.hpp"
 
 namespace cb::test {
 
@@ -60,6 +65,51 @@ inline TempDir::TempDir() {
 inline TempDir::~TempDir() {
   std::error_code ec;
   std::filesystem::remove_all(path, ec);
+}
+
+// A results CSV as rows of fields (quoted fields unquoted).
+inline std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& p) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(read_text_file(p));
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> row;
+    std::string field;
+    bool quoted = false;
+    for (char c : line) {
+      if (c == '"') quoted = !quoted;
+      else if (c == ',' && !quoted) row.push_back(std::exchange(field, {}));
+      else field += c;
+    }
+    row.push_back(field);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// Columns that legitimately differ between two runs of the same cells.
+inline const std::set<std::string> kTimingColumns = {"build_ms", "time_ms", "time_ms_min", "time_ms_max", "time_ms_stddev",
+                                              "mrays_per_s", "speedup_brute", "speedup_baseline", "count_ms",
+                                              "count_overhead"};
+
+inline std::vector<std::vector<std::string>> without_timing_columns(std::vector<std::vector<std::string>> rows) {
+  std::vector<std::size_t> drop;
+  for (std::size_t i = 0; i < rows[0].size(); ++i)
+    if (kTimingColumns.count(rows[0][i])) drop.push_back(i);
+  for (auto& r : rows)
+    for (auto it = drop.rbegin(); it != drop.rend(); ++it) r.erase(r.begin() + long(*it));
+  return rows;
+}
+
+inline nlohmann::json benchmark_entries_without_timings(const std::filesystem::path& p) {
+  nlohmann::json gb = nlohmann::json::parse(read_text_file(p))["benchmarks"];
+  // start_s is when a repetition ran; family_index is the cell's place in its timing round,
+  // which a resume changes (only the unfinished cells of a group are timed together).
+  for (auto& b : gb)
+    for (const char* k : {"real_time", "cpu_time", "iterations", "items_per_second", "build_ms", "count_overhead",
+                          "mrays_per_s", "speedup_brute", "speedup_baseline", "start_s", "family_index"})
+      b.erase(k);
+  return gb;
 }
 
 }  // namespace cb::test

@@ -23,25 +23,6 @@
 namespace cb {
 namespace {
 
-std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& p) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream in(read_text_file(p));
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> row;
-    std::string field;
-    bool quoted = false;
-    for (char c : line) {
-      if (c == '"') quoted = !quoted;
-      else if (c == ',' && !quoted) row.push_back(std::exchange(field, {}));
-      else field += c;
-    }
-    row.push_back(field);
-    rows.push_back(row);
-  }
-  return rows;
-}
-
 std::size_t line_count(const std::filesystem::path& p) {
   std::ifstream in(p);
   return std::size_t(std::count(std::istreambuf_iterator<char>(in), {}, '\n'));
@@ -60,7 +41,7 @@ TEST(Sweep, ABuildStoppedAtACapIsRecordedAndTheSweepGoesOn) {
   EXPECT_EQ(s.selected, 6u);
   EXPECT_EQ(s.skipped, 2u);  // octree max_nodes=9: eye and shadow
   EXPECT_EQ(s.ran, 4u);
-  const auto rows = read_csv(s.csv);
+  const auto rows = test::read_csv(s.csv);
   const auto& head = rows[0];
   const auto col = [&](const std::string& n) { return std::size_t(std::find(head.begin(), head.end(), n) - head.begin()); };
   for (std::size_t i = 1; i < rows.size(); ++i) {
@@ -79,7 +60,7 @@ TEST(Sweep, BudgetSkipsAreRecordedWithAReason) {
   const SweepSummary s = run_sweep(e, {dir.path, "", false});
   EXPECT_EQ(s.selected, 12u);
   EXPECT_GE(s.skipped, 1u);  // uniform-400 brute eye (256 × 400 > budget); shadow if it has enough rays
-  const auto rows = read_csv(s.csv);
+  const auto rows = test::read_csv(s.csv);
   const auto& head = rows[0];
   const auto col = [&](const std::string& n) { return std::size_t(std::find(head.begin(), head.end(), n) - head.begin()); };
   std::size_t skipped = 0;
@@ -105,7 +86,7 @@ TEST(Sweep, FilterRunsOnlyMatchingCells) {
   const SweepSummary s = run_sweep(test::experiment_from(doc), {dir.path, "leaf_size=4/eye", false});
   EXPECT_EQ(s.selected, 1u);
   EXPECT_EQ(s.ran, 1u);
-  const auto rows = read_csv(s.csv);
+  const auto rows = test::read_csv(s.csv);
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[1][0], "uniform-50/bvh:leaf_size=4/eye-8x8/t1");
 }
@@ -142,31 +123,6 @@ TEST(Sweep, AnExactStrategyThatDisagreesWithTheReferenceFailsTheSweep) {
   EXPECT_NE(resumed.err.find("error: 1 cells of exact strategies"), std::string::npos) << resumed.err;
   EXPECT_NE(resumed.err.find(cell), std::string::npos) << resumed.err;
   EXPECT_TRUE(std::filesystem::exists(out / "disagree.csv"));  // results first, then the failure
-}
-
-// Columns that legitimately differ between two runs of the same cells.
-const std::set<std::string> kTimingColumns = {"build_ms", "time_ms", "time_ms_min", "time_ms_max", "time_ms_stddev",
-                                              "mrays_per_s", "speedup_brute", "speedup_baseline", "count_ms",
-                                              "count_overhead"};
-
-std::vector<std::vector<std::string>> without_timing_columns(std::vector<std::vector<std::string>> rows) {
-  std::vector<std::size_t> drop;
-  for (std::size_t i = 0; i < rows[0].size(); ++i)
-    if (kTimingColumns.count(rows[0][i])) drop.push_back(i);
-  for (auto& r : rows)
-    for (auto it = drop.rbegin(); it != drop.rend(); ++it) r.erase(r.begin() + long(*it));
-  return rows;
-}
-
-nlohmann::json benchmark_entries_without_timings(const std::filesystem::path& p) {
-  nlohmann::json gb = nlohmann::json::parse(read_text_file(p))["benchmarks"];
-  // start_s is when a repetition ran; family_index is the cell's place in its timing round,
-  // which a resume changes (only the unfinished cells of a group are timed together).
-  for (auto& b : gb)
-    for (const char* k : {"real_time", "cpu_time", "iterations", "items_per_second", "build_ms", "count_overhead",
-                          "mrays_per_s", "speedup_brute", "speedup_baseline", "start_s", "family_index"})
-      b.erase(k);
-  return gb;
 }
 
 pid_t spawn_sweep(const std::filesystem::path& experiment, const std::filesystem::path& out, bool resume) {
@@ -232,10 +188,10 @@ TEST(Sweep, KilledSweepResumesWithoutLoss) {
   while (std::getline(lines, line)) names.insert(nlohmann::json::parse(line)["cell"].get<std::string>());
   EXPECT_EQ(names.size(), cells);
 
-  EXPECT_EQ(without_timing_columns(read_csv(killed / "resume.csv")),
-            without_timing_columns(read_csv(whole / "resume.csv")));
-  EXPECT_EQ(benchmark_entries_without_timings(killed / "resume.json"),
-            benchmark_entries_without_timings(whole / "resume.json"));
+  EXPECT_EQ(test::without_timing_columns(test::read_csv(killed / "resume.csv")),
+            test::without_timing_columns(test::read_csv(whole / "resume.csv")));
+  EXPECT_EQ(test::benchmark_entries_without_timings(killed / "resume.json"),
+            test::benchmark_entries_without_timings(whole / "resume.json"));
 }
 
 TEST(Sweep, ResumeRefusesAChangedExperiment) {
