@@ -54,3 +54,10 @@ endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME scripts COMMAND Python3::Interpreter -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/scripts -p "*_test.py")
 set_tests_properties(scripts PROPERTIES LABELS smoke TIMEOUT 120)
+
+# The Snakemake workflow (scripts/workflow/Snakefile) on experiments/quick.json with local
+# execution, killed mid-run and restarted, its merged counts against a plain sweep's (label
+# `workflow`; skipped, exit 77, when snakemake is absent).
+add_test(NAME workflow COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/workflow/workflow_test.py
+  $<TARGET_FILE:cullbench> ${PROJECT_SOURCE_DIR})
+set_tests_properties(workflow PROPERTIES LABELS workflow TIMEOUT 900 SKIP_RETURN_CODE 77)
