@@ -55,9 +55,22 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME scripts COMMAND Python3::Interpreter -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/scripts -p "*_test.py")
 set_tests_properties(scripts PROPERTIES LABELS smoke TIMEOUT 120)
 
-# The Snakemake workflow (scripts/workflow/Snakefile) on experiments/quick.json with local
-# execution, killed mid-run and restarted, its merged counts against a plain sweep's (label
-# `workflow`; skipped, exit 77, when snakemake is absent).
-add_test(NAME workflow COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/workflow/workflow_test.py
-  $<TARGET_FILE:cullbench> ${PROJECT_SOURCE_DIR})
-set_tests_properties(workflow PROPERTIES LABELS workflow TIMEOUT 900 SKIP_RETURN_CODE 77)
+# The workflow tests orchestrate real sweeps of quick.json; a sanitizer build would run them
+# many times slower and check nothing the harness tests do not (the shard and merge code runs
+# in test_harness), so they exist in unsanitized builds only.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" cb_build_type)
+if(NOT "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${cb_build_type}}" MATCHES "-fsanitize")
+  # The Snakemake workflow (scripts/workflow/Snakefile) on experiments/quick.json with local
+  # execution, killed mid-run and restarted, its merged counts against a plain sweep's (label
+  # `workflow`; skipped, exit 77, when snakemake is absent).
+  add_test(NAME workflow COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/workflow/workflow_test.py
+    $<TARGET_FILE:cullbench> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(workflow PROPERTIES LABELS workflow TIMEOUT 900 SKIP_RETURN_CODE 77)
+
+  # The same through the workflow's SLURM profile (scripts/workflow/profiles/slurm), jobs
+  # submitted with sbatch and found again in sacct (label `slurm`; skipped, exit 77, unless a
+  # cluster answers: scripts/slurm-local start makes one on this machine).
+  add_test(NAME workflow_slurm COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/workflow/workflow_test.py
+    $<TARGET_FILE:cullbench> ${PROJECT_SOURCE_DIR} --profile scripts/workflow/profiles/slurm)
+  set_tests_properties(workflow_slurm PROPERTIES LABELS slurm TIMEOUT 1200 SKIP_RETURN_CODE 77)
+endif()
