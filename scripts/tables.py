@@ -7,6 +7,7 @@ table per parameter sweep (a strategy with several variants), and the counting o
 <experiment>.by_query.csv beside the CSV, the tests per ray of each query type of each render."""
 
 import argparse
+import json
 import os
 import statistics
 import sys
@@ -83,6 +84,23 @@ def scene_order(rows):
     return [s for _, _, s in sorted(keyed, key=lambda k: (k[0], k[1]))]
 
 
+def hardware_note(csv_file):
+    """A warning when the shards merged into this sweep ran on more than one CPU model (the
+    JSON beside the CSV lists them, docs/cluster.md): times are then comparable within a row,
+    each row being one shard, and not across rows."""
+    path = os.path.splitext(csv_file)[0] + ".json"
+    try:
+        with open(path) as f:
+            models = json.load(f).get("context", {}).get("shard_cpu_models", [])
+    except (OSError, ValueError):
+        return []
+    if len(models) < 2:
+        return []
+    return [f"**Mixed hardware:** the shards ran on {len(models)} CPU models ({'; '.join(models)}). "
+            "Ratios within a row come from one shard and one node; absolute times across rows may "
+            "come from different CPUs (the JSON's context lists each shard's host and CPU).", ""]
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("results", help="results/<experiment>/ or its CSV")
@@ -96,6 +114,7 @@ def main():
           "Cells: time relative to the fastest strategy in the row (1.00× = fastest), then "
           "primitive tests per ray. `skipped` cells are over the experiment's budget or need "
           "files that are absent (the CSV says why).", ""]
+    md += hardware_note(path)
     for wl in rc.unique(r["workload"] for r in rows):
         for th in rc.unique(r["threads"] for r in rows):
             sub = [r for r in rows if r["workload"] == wl and r["threads"] == th]

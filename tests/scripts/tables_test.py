@@ -1,9 +1,11 @@
 #!/usr/bin/python3
 """scripts/tables.py on a made-up render sweep: with <experiment>.by_query.csv beside the CSV it
 adds the bound, node and primitive tests per ray of each query type and strategy (shadow
-segments counted as shadow rays); without it, no such table; a bad row names its file and line."""
+segments counted as shadow rays); without it, no such table; a bad row names its file and line;
+shards merged from several CPU models are flagged."""
 
 import csv
+import json
 import os
 import subprocess
 import sys
@@ -71,6 +73,18 @@ class TablesByQueryTest(unittest.TestCase):
         self.assertIn("| scene / query | bvh | brute |", r.stdout)
         self.assertEqual(row(r.stdout, "balls-s1 / eye"), "| balls-s1 / eye | 3 · 5 · 2 | 0 · 0 · 3000 |")
         self.assertEqual(row(r.stdout, "balls-s1 / shadow"), "| balls-s1 / shadow | 1 · 2 · 0.5 |  |")
+
+    def test_shards_on_several_cpu_models_are_flagged(self):
+        write_sweep(self.folder, None)
+        json_file = os.path.join(self.folder, "sweep.json")
+        with open(json_file, "w") as f:
+            json.dump({"context": {"shard_cpu_models": ["AMD EPYC"]}, "benchmarks": []}, f)
+        self.assertNotIn("Mixed hardware", tables(self.folder).stdout)
+        with open(json_file, "w") as f:
+            json.dump({"context": {"shard_cpu_models": ["AMD EPYC", "Intel Xeon"]}, "benchmarks": []}, f)
+        r = tables(self.folder)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("**Mixed hardware:** the shards ran on 2 CPU models (AMD EPYC; Intel Xeon)", r.stdout)
 
     def test_no_split_no_table(self):
         write_sweep(self.folder, None)
