@@ -52,8 +52,8 @@ CommandRunner setup_sweep(CLI::App& sub) {
   return [a] {
     const int modes = int(a->list) + int(a->plan) + int(!a->shard.empty()) + int(!a->merge.empty());
     if (modes > 1) throw UsageError("--list, --plan, --shard and --merge exclude each other");
-    if ((!a->shard.empty() || !a->merge.empty()) && (!a->filter.empty() || a->resume))
-      throw UsageError("--shard and --merge take neither --filter nor --resume");
+    if ((a->plan || !a->shard.empty() || !a->merge.empty()) && (!a->filter.empty() || a->resume))
+      throw UsageError("--plan, --shard and --merge take neither --filter nor --resume");
     if ((!a->shard.empty() || !a->merge.empty()) && a->out.empty())
       throw UsageError((a->shard.empty() ? "--merge" : "--shard") + std::string(" needs --out DIR"));
     if (a->experiment.empty() && a->merge.empty()) throw UsageError("experiment file required");

@@ -71,6 +71,10 @@ TEST(CliSweep, BadShardInputIsOneLineAndANonZeroExit) {
   EXPECT_EQ(lines(unknown.err), 1u) << unknown.err;
   EXPECT_NE(unknown.err.find("--shard 'uniform-90.t1'"), std::string::npos) << unknown.err;
 
+  const CliResult filtered = run_cli("sweep " + exp + " --plan --filter bvh");
+  EXPECT_EQ(filtered.exit_code, 2);
+  EXPECT_NE(filtered.err.find("take neither --filter nor --resume"), std::string::npos) << filtered.err;
+
   const std::string a = (dir.path / "a").string(), o = (dir.path / "o").string();
   ASSERT_EQ(run_cli("sweep " + exp + " --shard uniform-30.t1 --out " + a).exit_code, 0);
   ASSERT_EQ(run_cli("sweep " + other + " --shard uniform-60.t1 --out " + o).exit_code, 0);
