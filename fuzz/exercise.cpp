@@ -35,6 +35,7 @@ const std::vector<Config>& configs() {
       {"kdtree", {{"builder", {{"name", "median"}, {"leaf_size", 1}}}, {"mailbox", true}}},
       {"octree", {{"leaf_size", 2}, {"split", "midpoint"}, {"mailbox", false}}},
       {"octree", {{"traversal", "point"}, {"split", "cost"}, {"assign", "bbox"}, {"mailbox", true}}},
+      {"octree", {{"traversal", "neighbour"}, {"leaf_size", 1}}},
       {"hybrid", {{"mailbox", false}}},
       {"hybrid", {{"assign", "bbox"}, {"mailbox", true}, {"threshold", 2}}},
   };

@@ -1,9 +1,11 @@
 // `octree` construction (midpoint or cost-chosen split planes, exact or bounding-box
-// assignment, caps on nodes and references), its figures and its registry entry.
+// assignment, caps on nodes and references, the leaves' neighbour links), its figures and its
+// registry entry.
 #include "accel/octree/octree.hpp"
 
 #include <algorithm>
 #include <chrono>
+#include <iterator>
 #include <numeric>
 
 #include "accel/common/cell_params.hpp"
@@ -162,13 +164,43 @@ struct OctreeBuilder {
   }
 };
 
+// The leaves' neighbour links under node `n` with box `box`: a child's faces inside the node
+// link to its siblings, those on the node's boundary take the node's own links.
+void link_neighbours(const std::vector<OctNode>& nodes, uint32_t n, const Box3& box,
+                     const uint32_t (&across)[6], std::vector<OctLeafLinks>& links) {
+  const OctNode& node = nodes[n];
+  if (node.child & kOctLeaf) {
+    OctLeafLinks& l = links[node.child & ~kOctLeaf];
+    l.box = box;
+    std::copy(std::begin(across), std::end(across), l.across);
+    return;
+  }
+  for (uint32_t c = 0; c < 8; ++c) {
+    uint32_t child[6];
+    for (int a = 0; a < 3; ++a) {
+      const bool high = (c >> a) & 1;
+      const uint32_t sibling = node.child + (c ^ (1u << a));
+      child[2 * a] = high ? sibling : across[2 * a];
+      child[2 * a + 1] = high ? across[2 * a + 1] : sibling;
+    }
+    link_neighbours(nodes, node.child + c, OctreeBuilder::child_box(box, node.split, c), child,
+                    links);
+  }
+}
+
+OctTraversal parse_traversal(const std::string& name) {
+  if (name == "point") return OctTraversal::point;
+  if (name == "neighbour") return OctTraversal::neighbour;
+  return OctTraversal::parametric;
+}
+
 }  // namespace
 
 Octree::Octree(const PrimitiveSet& prims, const Params& params)
     : MailboxedStrategy(params.get<bool>("mailbox")),
       prims_(prims),
       params_(params.json()),
-      point_location_(params.get<std::string>("traversal") == "point") {
+      traversal_(parse_traversal(params.get<std::string>("traversal"))) {
   const auto start = std::chrono::steady_clock::now();
   pad_ = overlap_pad(prims.scene_bounds());
   box_ = padded(prims.scene_bounds(), pad_);
@@ -190,6 +222,12 @@ Octree::Octree(const PrimitiveSet& prims, const Params& params)
     nodes_.resize(1);
     b.waiting = all.size();
     b.build(0, box_, 0, std::move(all));
+    if (traversal_ == OctTraversal::neighbour) {
+      links_.resize(leaves_.size());
+      const uint32_t none[6] = {kOctNoNeighbour, kOctNoNeighbour, kOctNoNeighbour,
+                                kOctNoNeighbour, kOctNoNeighbour, kOctNoNeighbour};
+      link_neighbours(nodes_, 0, box_, none, links_);
+    }
   }
   build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                   .count();
@@ -201,13 +239,13 @@ nlohmann::json Octree::info() const {
   std::vector<uint64_t> histogram(depth + 1, 0);
   for (const uint32_t d : leaf_depth_) ++histogram[d];
   for (const OctLeaf& l : leaves_) empty += l.count == 0;
-  const uint64_t bytes = nodes_.size() * sizeof(OctNode) + leaves_.size() * sizeof(OctLeaf) +
-                         ids_.size() * sizeof(uint32_t);
+  const uint64_t structure = nodes_.size() * sizeof(OctNode) +
+                            leaves_.size() * sizeof(OctLeaf) + links_.size() * sizeof(OctLeafLinks);
+  const uint64_t bytes = structure + ids_.size() * sizeof(uint32_t);
   nlohmann::json info = cell_info({"octree", params_, nodes_.size(), bytes, depth, build_ms_,
                                    ids_.size(), prims_.size(), pad_});
   add_memory_info(info,
-                  {nodes_.size() * sizeof(OctNode) + leaves_.size() * sizeof(OctLeaf),
-                   ids_.size() * sizeof(uint32_t), 0},
+                  {structure, ids_.size() * sizeof(uint32_t), 0},
                   prims_.size());
   info.update({{"interior_nodes", nodes_.size() - leaves_.size()},
                {"leaves", leaves_.size()},
@@ -218,8 +256,8 @@ nlohmann::json Octree::info() const {
 
 StrategyEntry octree_entry() {
   return {"octree",
-          "octree (Glassner 1984): midpoint or cost-chosen splits, parametric or point-location "
-          "traversal",
+          "octree (Glassner 1984): midpoint or cost-chosen splits, parametric, point-location or "
+          "neighbour-link traversal",
           {{"leaf_size", 8, "subdivide a node holding more than this many primitives"},
            {"max_depth", 10, "never subdivide below this depth (the root is depth 0)"},
            {"split", "cost",
@@ -227,9 +265,10 @@ StrategyEntry octree_entry() {
             "(Octree-R style)",
             {"midpoint", "cost"}},
            {"traversal", "parametric",
-            "parametric (Revelles, Urena & Lastra 2000) or point (Glassner: locate the next leaf "
-            "from the root at every step)",
-            {"parametric", "point"}},
+            "parametric (Revelles, Urena & Lastra 2000), point (Glassner: locate the next leaf "
+            "from the root at every step) or neighbour (from the node across the exit face, by "
+            "the leaves' links; 48 B more per leaf)",
+            {"parametric", "point", "neighbour"}},
            assign_spec("node"),
            mailbox_spec(true),
            {"max_nodes", int64_t(1) << 24,

@@ -1,8 +1,11 @@
 // `octree`: hierarchical subdivision (Glassner 1984), each node split into eight at its centre
-// or at cost-chosen planes (in the spirit of Octree-R, Whang et al. 1995). Two traversals:
+// or at cost-chosen planes (in the spirit of Octree-R, Whang et al. 1995). Three traversals:
 // `parametric` (top-down, children ordered by the parametric distances of the split planes,
-// Revelles, Ureña & Lastra 2000) and `point` (Glassner: locate the leaf past the current exit
-// from the root, every step). Layout: 16 B per node (split point + child link), 8 B per leaf.
+// Revelles, Ureña & Lastra 2000), `point` (Glassner: locate the leaf past the current exit
+// from the root, every step) and `neighbour` (each leaf face links to the node across it, of
+// the same size or larger, where point location resumes: MacDonald & Booth's ropes, 1990).
+// Layout: 16 B per node (split point + child link), 8 B per leaf, and with neighbour links
+// 48 B more per leaf (its box and six links).
 #pragma once
 
 #include <vector>
@@ -25,6 +28,16 @@ inline constexpr uint32_t kOctLeaf = 0x80000000u;
 struct OctLeaf {
   uint32_t begin, count;  // into the primitive-id array
 };
+
+// A leaf's box and, per face (2 * axis + 1 on the high side), the node across it, or
+// kOctNoNeighbour on the root box's boundary.
+struct OctLeafLinks {
+  Box3 box;
+  uint32_t across[6];
+};
+inline constexpr uint32_t kOctNoNeighbour = 0xffffffffu;
+
+enum class OctTraversal { parametric, point, neighbour };
 
 class Octree final : public MailboxedStrategy<Octree> {
  public:
@@ -62,8 +75,11 @@ class Octree final : public MailboxedStrategy<Octree> {
   bool walk(const PreparedRay& r, float tmax, Stats& stats, Visit&& visit) const {
     float t0, t1;
     if (ids_.empty() || !clip_to_box(box_, r, tmax, t0, t1)) return false;
-    return point_location_ ? walk_point(r, t0, t1, stats, visit)
-                           : walk_parametric(0, r, t0, t1, stats, visit);
+    switch (traversal_) {
+      case OctTraversal::point: return walk_point(r, t0, t1, stats, visit);
+      case OctTraversal::neighbour: return walk_neighbour(r, t0, t1, stats, visit);
+      default: return walk_parametric(0, r, t0, t1, stats, visit);
+    }
   }
 
   template <class Stats, class Visit>
@@ -123,14 +139,60 @@ class Octree final : public MailboxedStrategy<Octree> {
     return false;
   }
 
+  // Point location from node `n` down: the leaf the ray is in just past `t` (at a plane, the
+  // side it goes on to).
+  template <class Stats>
+  uint32_t locate(uint32_t n, const PreparedRay& r, float t, Stats& stats) const {
+    while (!(nodes_[n].child & kOctLeaf)) {
+      if constexpr (Stats::counting) stats.add(Counter::node);
+      float tm[3];
+      split_distances(nodes_[n], r, tm);
+      uint32_t bits = 0;
+      for (int a = 0; a < 3; ++a) bits |= uint32_t((tm[a] <= t) != bool(r.sign[a])) << a;
+      n = nodes_[n].child + bits;
+    }
+    return nodes_[n].child & ~kOctLeaf;
+  }
+
+  // Leaf to leaf through the faces' links: the exit is the nearest far face that has a
+  // neighbour (the nearest unpassed split plane, as in point location), and point location
+  // resumes at the node across it. An exit through an edge or corner (two faces at one t)
+  // resumes from the root, so both visit the same leaves.
+  template <class Stats, class Visit>
+  bool walk_neighbour(const PreparedRay& r, float ts, float te, Stats& stats, Visit& visit) const {
+    float t = ts;
+    uint32_t from = 0;
+    for (std::size_t step = 0; step <= leaves_.size(); ++step) {
+      const uint32_t leaf = locate(from, r, t, stats);
+      const OctLeafLinks& l = links_[leaf];
+      float exit = te;
+      int face = -1;
+      bool tie = false;
+      for (int a = 0; a < 3; ++a) {
+        const int f = 2 * a + (r.sign[a] ? 0 : 1);
+        if (!crosses_planes(r, a) || l.across[f] == kOctNoNeighbour) continue;
+        const float plane = r.sign[a] ? l.box.lo[a] : l.box.hi[a];
+        const float tf = (plane - r.org[a]) * r.inv_dir[a];
+        if (tf < exit) exit = tf, face = f, tie = false;
+        else if (tf == exit && face >= 0) tie = true;
+      }
+      if (visit(leaves_[leaf], exit)) return true;
+      if (!(exit < te)) return false;
+      t = exit;
+      from = tie ? 0 : l.across[face];
+    }
+    return false;
+  }
+
   const PrimitiveSet& prims_;
   nlohmann::json params_;
-  bool point_location_ = false;
+  OctTraversal traversal_ = OctTraversal::parametric;
   float pad_ = 0.0f;
   double build_ms_ = 0.0;
   Box3 box_;
   std::vector<OctNode> nodes_;
   std::vector<OctLeaf> leaves_;
+  std::vector<OctLeafLinks> links_;  // per leaf, for the neighbour traversal only
   std::vector<uint32_t> ids_;
   std::vector<uint32_t> leaf_depth_;  // per leaf, for the histogram
 };

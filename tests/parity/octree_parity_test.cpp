@@ -29,13 +29,14 @@ void sweep(const char* traversal) {
 
 TEST(OctreeParity, ParametricSplitLeafSizeDepth) { sweep("parametric"); }
 TEST(OctreeParity, PointSplitLeafSizeDepth) { sweep("point"); }
+TEST(OctreeParity, NeighbourSplitLeafSizeDepth) { sweep("neighbour"); }
 
 TEST(OctreeParity, AssignmentAndMailbox) {
   const Scene s = random_scene(23, 400);
   const auto rays = random_rays(s, 24, 1200);
   for (const char* assign : {"exact", "bbox"})
     for (bool mailbox : {false, true})
-      for (const char* traversal : {"parametric", "point"})
+      for (const char* traversal : {"parametric", "point", "neighbour"})
         CB_EXPECT_PARITY(s, rays, "octree",
                          (nlohmann::json{{"assign", assign},
                                          {"mailbox", mailbox},
@@ -49,7 +50,7 @@ TEST(OctreeParity, RaysOnSplitPlanes) {
   const Scene s = random_scene(25, 300);
   const PrimitiveSet prims(s);
   for (const char* split : {"midpoint", "cost"})
-    for (const char* traversal : {"parametric", "point"}) {
+    for (const char* traversal : {"parametric", "point", "neighbour"}) {
       const nlohmann::json params = {{"split", split}, {"traversal", traversal}, {"leaf_size", 4}};
       const Octree o(prims, Params("octree", octree_entry().params, params));
       std::array<std::vector<float>, 3> planes;
@@ -67,7 +68,7 @@ TEST(OctreeParity, PrimitivesSpanningManyCellsAndGrazingRays) {
   auto rays = grazing_rays(28, 1500);
   const auto more = random_rays(s, 29, 1500);
   rays.insert(rays.end(), more.begin(), more.end());
-  for (const char* traversal : {"parametric", "point"})
+  for (const char* traversal : {"parametric", "point", "neighbour"})
     for (bool mailbox : {false, true})
       CB_EXPECT_PARITY(s, rays, "octree",
                        (nlohmann::json{{"traversal", traversal}, {"mailbox", mailbox},
@@ -87,18 +88,18 @@ TEST(OctreeParity, PrimitivesJustBeyondASplitPlane) {
   ASSERT_EQ(s.bounds().lo, box.lo);
   ASSERT_EQ(s.bounds().hi, box.hi);
   const auto rays = near_plane_rays(s, first, 48, 44, 6000);
-  for (const char* traversal : {"parametric", "point"})
+  for (const char* traversal : {"parametric", "point", "neighbour"})
     CB_EXPECT_PARITY(s, rays, "octree", (nlohmann::json{{"traversal", traversal}}));
 }
 
 TEST(OctreeParity, SpdScenes) {
   CB_REQUIRE_SPD(spd);
-  expect_spd_parity(spd, "octree", {nlohmann::json::object(), {{"traversal", "point"}, {"split", "cost"}}, {{"split", "cost"}, {"mailbox", true}}}, false);
+  expect_spd_parity(spd, "octree", {nlohmann::json::object(), {{"traversal", "point"}, {"split", "cost"}}, {{"traversal", "neighbour"}, {"split", "midpoint"}}, {{"split", "cost"}, {"mailbox", true}}}, false);
 }
 
 TEST(OctreeParity, SpdScenesAtStandardSize) {
   CB_REQUIRE_SPD(spd);
-  expect_spd_parity(spd, "octree", {nlohmann::json::object(), {{"traversal", "point"}}}, true);
+  expect_spd_parity(spd, "octree", {nlohmann::json::object(), {{"traversal", "point"}}, {{"traversal", "neighbour"}}}, true);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
-// `octree`: figures in info(), the early-acceptance scene, the two traversals visiting the same
-// leaves (point location paying in interior nodes), the mailbox's exact savings and the caps.
+// `octree`: figures in info(), the early-acceptance scene, the three traversals visiting the
+// same leaves (point location paying in interior nodes, neighbour links saving most of them),
+// the mailbox's exact savings and the caps.
 #include "accel/octree/octree.hpp"
 
 #include <gtest/gtest.h>
@@ -38,7 +39,7 @@ TEST(Octree, InfoFigures) {
 TEST(Octree, AcceptsAHitOnlyOnceTheWalkHasPassedIt) {
   const Scene s = test::early_hit_scene();
   const PrimitiveSet p(s);
-  for (const char* traversal : {"parametric", "point"})
+  for (const char* traversal : {"parametric", "point", "neighbour"})
     for (const char* split : {"midpoint", "cost"}) {
       const auto o = make_strategy(
           "octree", {{"traversal", traversal}, {"split", split}, {"leaf_size", 1}}, p);
@@ -74,6 +75,60 @@ TEST(Octree, PointLocationVisitsTheSameLeavesAtTheCostOfMoreNodes) {
       nodes_pt += b[Counter::node];
     }
     EXPECT_GT(nodes_pt, nodes_par) << split;
+  }
+}
+
+// Rays from random points, along the axes and through the midpoint octree's corners (exits
+// through an edge or corner), on a scene of primitives spanning many leaves.
+std::vector<Ray> neighbour_case_rays(const Scene& s) {
+  std::vector<Ray> rays = test::random_rays(s, 5, 2000);
+  const Box3 b = s.bounds();
+  const Vec3 c = b.center(), e = b.extent();
+  for (int i = 0; i < 200; ++i) {
+    const float u = float(i) / 200.0f;
+    Ray r;
+    r.org = Vec3(b.lo.x - e.x, b.lo.y + e.y * u, c.z);
+    r.dir = Vec3(1, 0, 0);
+    rays.push_back(r);
+    r.org = b.lo - e * 0.5f;
+    r.dir = glm::normalize(Vec3(1.0f, 1.0f, 1.0f + 0.01f * float(i % 3)));
+    rays.push_back(r);
+    r.org = Vec3(c.x, c.y, b.hi.z + e.z);
+    r.dir = glm::normalize(Vec3(u - 0.5f, 0.5f - u, -1.0f));
+    rays.push_back(r);
+  }
+  return rays;
+}
+
+TEST(Octree, NeighbourLinksVisitTheSameLeavesAsPointLocationWithFewerNodes) {
+  const Scene s = test::spanning_scene(3);
+  const PrimitiveSet p(s);
+  for (const char* split : {"midpoint", "cost"}) {
+    const json base = {{"split", split}, {"leaf_size", 2}, {"traversal", "point"}};
+    json links = base;
+    links["traversal"] = "neighbour";
+    const auto pt = make_strategy("octree", base, p);
+    const auto nb = make_strategy("octree", links, p);
+    uint64_t nodes_pt = 0, nodes_nb = 0;
+    for (const Ray& r : neighbour_case_rays(s)) {
+      Counters a, b;
+      Hit ha, hb;
+      ASSERT_EQ(pt->intersect(r, ha, a), nb->intersect(r, hb, b));
+      ASSERT_EQ(ha.prim, hb.prim);
+      ASSERT_EQ(ha.t, hb.t);
+      ASSERT_EQ(a[Counter::leaf], b[Counter::leaf]);
+      ASSERT_EQ(a[Counter::empty_leaf], b[Counter::empty_leaf]);
+      ASSERT_EQ(a.prim_tests(), b.prim_tests());
+      ASSERT_EQ(a[Counter::mailbox_skip], b[Counter::mailbox_skip]);
+      ASSERT_LE(b[Counter::node], a[Counter::node]);
+      ASSERT_EQ(pt->occluded(r), nb->occluded(r));
+      nodes_pt += a[Counter::node];
+      nodes_nb += b[Counter::node];
+    }
+    EXPECT_LT(nodes_nb * 2, nodes_pt) << split;  // most steps resume next to the last leaf
+    const json info = nb->info(), plain = pt->info();
+    EXPECT_EQ(info["bytes"].get<uint64_t>(),
+              plain["bytes"].get<uint64_t>() + info["leaves"].get<uint64_t>() * 48);
   }
 }
 
