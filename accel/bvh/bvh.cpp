@@ -208,7 +208,8 @@ StrategyEntry bvh_entry() {
   params.push_back({"packet", 1,
                     "width 4/8, batch queries (the harness; single-ray queries such as the "
                     "renderer's stay ray by ray): rays traversed together as one packet of that "
-                    "many consecutive rays, SIMD over the rays per child box, leaves ray by ray, "
+                    "many consecutive rays, SIMD over the rays per child box, leaves SIMD over the "
+                    "rays in AVX-512VL builds and ray by ray in others, "
                     "a subtree entered by few of them (1; 4 for any-hit queries; 3 where the "
                     "rays' direction signs differ) by each ray alone (1: no packets). Same "
                     "answers; counts: node once per packet visit, bound_box per child box and "
