@@ -118,21 +118,8 @@ class Octree final : public MailboxedStrategy<Octree> {
     float t = ts;
     // Each step enters a new leaf (its exit lies strictly beyond t), so the leaves bound it.
     for (std::size_t step = 0; step <= leaves_.size(); ++step) {
-      uint32_t n = 0;
       float exit = te;
-      while (!(nodes_[n].child & kOctLeaf)) {
-        if constexpr (Stats::counting) stats.add(Counter::node);
-        float tm[3];
-        split_distances(nodes_[n], r, tm);
-        uint32_t bits = 0;
-        for (int a = 0; a < 3; ++a) {
-          const bool passed = tm[a] <= t;  // at a plane: the side the ray goes on to
-          bits |= uint32_t(passed != bool(r.sign[a])) << a;
-          if (!passed) exit = std::min(exit, tm[a]);
-        }
-        n = nodes_[n].child + bits;
-      }
-      if (visit(leaves_[nodes_[n].child & ~kOctLeaf], exit)) return true;
+      if (visit(leaves_[locate(0, r, t, stats, exit)], exit)) return true;
       if (!(exit < te)) return false;
       t = exit;
     }
@@ -140,15 +127,19 @@ class Octree final : public MailboxedStrategy<Octree> {
   }
 
   // Point location from node `n` down: the leaf the ray is in just past `t` (at a plane, the
-  // side it goes on to).
+  // side it goes on to), lowering `exit` to the nearest split plane on the way not yet passed.
   template <class Stats>
-  uint32_t locate(uint32_t n, const PreparedRay& r, float t, Stats& stats) const {
+  uint32_t locate(uint32_t n, const PreparedRay& r, float t, Stats& stats, float& exit) const {
     while (!(nodes_[n].child & kOctLeaf)) {
       if constexpr (Stats::counting) stats.add(Counter::node);
       float tm[3];
       split_distances(nodes_[n], r, tm);
       uint32_t bits = 0;
-      for (int a = 0; a < 3; ++a) bits |= uint32_t((tm[a] <= t) != bool(r.sign[a])) << a;
+      for (int a = 0; a < 3; ++a) {
+        const bool passed = tm[a] <= t;
+        bits |= uint32_t(passed != bool(r.sign[a])) << a;
+        if (!passed) exit = std::min(exit, tm[a]);
+      }
       n = nodes_[n].child + bits;
     }
     return nodes_[n].child & ~kOctLeaf;
@@ -163,7 +154,8 @@ class Octree final : public MailboxedStrategy<Octree> {
     float t = ts;
     uint32_t from = 0;
     for (std::size_t step = 0; step <= leaves_.size(); ++step) {
-      const uint32_t leaf = locate(from, r, t, stats);
+      float below = te;  // the planes under `from` only: the exit is taken from the faces
+      const uint32_t leaf = locate(from, r, t, stats, below);
       const OctLeafLinks& l = links_[leaf];
       float exit = te;
       int face = -1;
