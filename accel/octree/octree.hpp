@@ -119,7 +119,8 @@ class Octree final : public MailboxedStrategy<Octree> {
     // Each step enters a new leaf (its exit lies strictly beyond t), so the leaves bound it.
     for (std::size_t step = 0; step <= leaves_.size(); ++step) {
       float exit = te;
-      if (visit(leaves_[locate(0, r, t, stats, exit)], exit)) return true;
+      const uint32_t leaf = locate(0, r, t, stats, exit);  // lowers exit: before visit reads it
+      if (visit(leaves_[leaf], exit)) return true;
       if (!(exit < te)) return false;
       t = exit;
     }
