@@ -15,8 +15,10 @@ namespace cb {
 enum class Counter : uint8_t {
   // rays: traced, by why they were spawned. `shadow` and `light_sample` count one ray per light
   // (or light sample) per shaded point; `shadow_segment` counts each further segment of such a
-  // ray, traced past a transmissive blocker.
+  // ray, traced past a transmissive blocker; `formfactor` counts the visibility rays between
+  // two radiosity patches.
   eye, eye_hit, shadow, reflection, refraction, light_sample, glossy, diffuse, shadow_segment,
+  formfactor,
   // tests: bounding volumes and traversal work
   bound_box, bound_sphere, node, leaf, empty_leaf, cell_step,
   // tests: exact ray/primitive tests and their hits. A test is counted by the kernel it runs:
