@@ -42,6 +42,12 @@ set_source_files_properties(${dir}/render/image.cpp PROPERTIES
   COMPILE_DEFINITIONS "CB_IMAGE_MODULE=\"$<TARGET_FILE:cullbench_image_io>\"")
 add_dependencies(cullbench_render cullbench_image_io)
 
+# Radiosity: meshing, form factors through the strategies, solvers, saved solutions, and the
+# radiance field the second pass renders from.
+cb_layer(radiosity ${dir}/radiosity)
+target_link_libraries(cullbench_radiosity PUBLIC cullbench_accel cullbench_core cullbench_render
+  cullbench_scene PRIVATE cullbench_io TBB::tbb)
+
 # Experiments, sweeps, golden counts; every sweep cell is a Google Benchmark at run time.
 cb_layer(harness ${dir}/harness)
 target_link_libraries(cullbench_harness PUBLIC cullbench_accel cullbench_core cullbench_render
@@ -58,10 +64,10 @@ file(GLOB_RECURSE CB_CLI_SOURCES CONFIGURE_DEPENDS ${dir}/cli/*.cpp)
 add_executable(cullbench ${CB_CLI_SOURCES})
 cb_layer_headers(cullbench cli ${dir}/cli PRIVATE)
 target_link_libraries(cullbench PRIVATE cullbench_accel cullbench_core cullbench_gen
-  cullbench_harness cullbench_io cullbench_render CLI11::CLI11 TBB::tbb)
+  cullbench_harness cullbench_io cullbench_radiosity cullbench_render CLI11::CLI11 TBB::tbb)
 set_target_properties(cullbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # Every layer but the command line, for the tests, micro-benchmarks and fuzzers.
 add_library(cullbench_lib INTERFACE)
 target_link_libraries(cullbench_lib INTERFACE cullbench_core cullbench_scene cullbench_accel
-  cullbench_io cullbench_gen cullbench_render cullbench_harness)
+  cullbench_io cullbench_gen cullbench_render cullbench_radiosity cullbench_harness)

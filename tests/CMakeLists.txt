@@ -30,6 +30,7 @@ cb_test_dir(gen smoke)
 cb_test_dir(render smoke)
 # The image tests read the written files back with OpenImageIO itself, not through the module.
 target_link_libraries(test_render PRIVATE PkgConfig::OIIO)
+cb_test_dir(radiosity smoke)
 cb_test_dir(accel smoke)
 cb_test_dir(cli smoke)
 # The render summary's formatting is tested on its own: the command line's stats code, built in.

@@ -42,6 +42,9 @@ void check_settings(const RenderSettings& s) {
   if (s.reflection_map_width < 2) throw UsageError("render: reflection_map_width must be >= 2");
   if (s.spd && (s.integrator != IntegratorKind::whitted || s.spp != 1))
     throw UsageError("render: SPD mode is Whitted with one ray per pixel corner");
+  if (s.diffuse_radiance && (s.integrator != IntegratorKind::whitted || s.spd))
+    throw UsageError("render: a radiosity solution is rendered by the Whitted integrator, "
+                     "without SPD mode");
 }
 
 // Whitted through the same pixel samples as the others (one sample: the pixel centre).

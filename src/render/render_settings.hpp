@@ -8,6 +8,8 @@
 
 namespace cb {
 
+class DiffuseRadiance;
+
 enum class IntegratorKind : uint8_t {
   whitted,      // recursive ray tracing, one ray per pixel centre (SPD: four corners)
   distributed,  // Cook et al. 1984: pixel, area-light, lobe and lens sampling
@@ -32,6 +34,9 @@ struct RenderSettings {
   bool count = true;     // counting variant of the strategy (needed for the heat map)
   bool progress = true;  // only shown when stderr is a terminal
   bool depth_image = false, prim_image = false, heat_image = false;
+  // The radiosity second pass (Whitted only): diffuse light from this solution in place of the
+  // ambient and diffuse terms; highlights, mirrors and refraction traced as usual. Not owned.
+  const DiffuseRadiance* diffuse_radiance = nullptr;
 };
 
 // The settings a render runs with: SPD's standard procedure fixes the ray tree at depth 5 with

@@ -24,7 +24,8 @@ WhittedIntegrator::WhittedIntegrator(const Scene& scene, const SurfaceGeometry& 
       spd_(settings.spd),
       cutoff_(with_spd_rules(settings).cutoff),
       lights_(scene.lights),
-      ambient_(scene.ambient) {
+      ambient_(scene.ambient),
+      diffuse_(settings.diffuse_radiance) {
   if (spd_ && !lights_.empty()) {
     // SPD's suggested relative intensity for each of the L lights and for the ambient term.
     const float n = float(lights_.size());
@@ -68,9 +69,21 @@ Vec3 WhittedIntegrator::shade(const Ray& ray, const Hit& hit, Path path,
   const Vec3 n = s.ns;
   const Vec3 v = -d;
 
-  Vec3 color = m.ka * ambient_ * m.color;
+  Vec3 color(0.0f);
   const ShadowContext shadows{scene_, surfaces_, tracer_, plan_.transmissive_shadows};
-  add_point_lights(shadows, lights_, plan_.shadow, s, m, v, color, counters);
+  if (diffuse_) {
+    // Radiosity's second pass: the solution holds the diffuse light (direct, interreflected
+    // and emitted); point lights add only their highlights.
+    color = diffuse_->radiance(s, hit);
+    if (m.ks > 0.0f) {
+      Material highlight_only = m;
+      highlight_only.kd = 0.0f;
+      add_point_lights(shadows, lights_, plan_.shadow, s, highlight_only, v, color, counters);
+    }
+  } else {
+    color = m.ka * ambient_ * m.color;
+    add_point_lights(shadows, lights_, plan_.shadow, s, m, v, color, counters);
+  }
 
   if (!m.raytrace) return color;  // selective ray tracing: local illumination only
 

@@ -9,6 +9,7 @@
 
 #include "accel/strategy.hpp"
 #include "core/query_counters.hpp"
+#include "render/diffuse_radiance.hpp"
 #include "render/effects_plan.hpp"
 #include "render/integrator_base.hpp"
 #include "render/render_settings.hpp"
@@ -61,6 +62,7 @@ class WhittedIntegrator : public IntegratorBase {
   float cutoff_;
   std::vector<PointLight> lights_;  // with the SPD intensities applied
   Vec3 ambient_;
+  const DiffuseRadiance* diffuse_;  // the radiosity second pass, or nullptr
 };
 
 // Mirror direction of `d` about unit normal `n`.

@@ -39,6 +39,9 @@ cb_layer_probe(cullbench_gen io forbidden)
 cb_layer_probe(cullbench_render io forbidden)
 cb_layer_probe(cullbench_render harness forbidden)
 cb_layer_probe(cullbench_harness cli forbidden)
+# Radiosity sits on the renderer: the renderer does not see it.
+cb_layer_probe(cullbench_render radiosity forbidden)
+cb_layer_probe(cullbench_radiosity render allowed)
 # What the image module sees: its own C interface, nothing of the renderer that loads it.
 cb_layer_probe(cullbench_image_io render forbidden)
 # A layer's PRIVATE dependencies stay its own: a user of the harness does not see gen.
