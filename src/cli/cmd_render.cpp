@@ -2,7 +2,7 @@
 // [--cutoff X] [--threads N] [-o image.png] [--stats stats.json] [--depth F] [--prim-id F]
 // [--heat F] [--no-count] [--integrator whitted|distributed|path] [--spp N] [--light-samples N]
 // [--uniform] [--disable EFFECT ...] [--reference IMAGE] [--max-prims N] [--max-file-mb N]
-// [--max-pixels N]`:
+// [--max-pixels N] [--radiosity SOLUTION [--radiosity-flat]]`:
 // one render, its counts printed and optionally saved; with a reference image, its error too.
 #include <chrono>
 #include <iostream>
@@ -23,6 +23,8 @@
 #include "render/effects_plan.hpp"
 #include "render/image_error.hpp"
 #include "render/render.hpp"
+#include "radiosity/radiance_field.hpp"
+#include "radiosity/solution_file.hpp"
 #include "run_stats.hpp"
 
 namespace cb {
@@ -51,7 +53,8 @@ void check_image_flags(const std::vector<int>& res, const RenderSettings& s,
 
 CommandRunner setup_render(CLI::App& sub) {
   struct Options {
-    std::string scene, accel = "bvh", output, stats, depth, prim_id, heat, reference;
+    std::string scene, accel = "bvh", output, stats, depth, prim_id, heat, reference, radiosity;
+    bool radiosity_flat = false;
     std::vector<std::string> params;
     std::vector<int> res;
     RenderSettings settings;  // the flags of render_options, and the rest filled in below
@@ -72,6 +75,11 @@ CommandRunner setup_render(CLI::App& sub) {
   sub.add_option("--prim-id", o->prim_id, "write the primitive-id image");
   sub.add_option("--heat", o->heat, "write the per-pixel intersection-test heat map");
   sub.add_option("--reference", o->reference, "reference image: report the error against it");
+  sub.add_option("--radiosity", o->radiosity,
+                 "solution of `cullbench radiosity`: its diffuse light, with highlights, mirrors "
+                 "and refraction traced (Whitted)");
+  sub.add_flag("--radiosity-flat", o->radiosity_flat,
+               "with --radiosity: one value per patch, not interpolated");
   return [o] {
     using Clock = std::chrono::steady_clock;
     const nlohmann::json params = params_from_flags(o->params);
@@ -96,6 +104,17 @@ CommandRunner setup_render(CLI::App& sub) {
     for (const std::string* out : {&o->output, &o->depth, &o->prim_id, &o->heat})
       if (!out->empty()) check_image_output(*out);  // so does an output no writer can write
     if (s.threads < 0) throw UsageError("--threads must be >= 0");
+    if (o->radiosity_flat && o->radiosity.empty())
+      throw UsageError("--radiosity-flat: needs --radiosity");
+    std::optional<SavedSolution> solution;
+    std::optional<Mesh> mesh;
+    std::optional<RadianceField> field;
+    if (!o->radiosity.empty()) {
+      solution = read_solution(o->radiosity);
+      mesh = mesh_for_solution(scene, *solution, o->radiosity);
+      field.emplace(scene, *mesh, solution->radiance, !o->radiosity_flat);
+      s.diffuse_radiance = &*field;
+    }
     std::unique_ptr<tbb::global_control> limit;
     if (s.threads > 0)
       limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
@@ -123,6 +142,7 @@ CommandRunner setup_render(CLI::App& sub) {
     if (r.prim_id) write_image(*r.prim_id, o->prim_id);
     if (r.heat) write_image(*r.heat, o->heat);
     nlohmann::json j = to_json(stats);
+    if (solution) j["radiosity"] = {{"solution", o->radiosity}, {"patches", solution->patches}};
     if (reference) {
       const ImageError e = image_error(r.image, *reference);
       j["error"] = to_json(e);

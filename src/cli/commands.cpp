@@ -10,6 +10,7 @@ const std::vector<CommandSpec>& command_list() {
       {"gen", "write a generated scene (NFF or JSON)", setup_gen},
       {"accels", "list the strategies with their parameters and defaults", setup_accels},
       {"sweep", "run an experiment file: every cell as a Google Benchmark, counts and times", setup_sweep},
+      {"radiosity", "solve a scene's diffuse interreflection and save the solution", setup_radiosity},
       {"check", "recompute the golden counts and report every counter that moved", setup_check},
   };
   return list;

@@ -27,5 +27,6 @@ CommandRunner setup_gen(CLI::App& sub);
 CommandRunner setup_accels(CLI::App& sub);
 CommandRunner setup_sweep(CLI::App& sub);
 CommandRunner setup_check(CLI::App& sub);
+CommandRunner setup_radiosity(CLI::App& sub);
 
 }  // namespace cb
