@@ -51,7 +51,7 @@ target_link_libraries(cullbench_radiosity PUBLIC cullbench_accel cullbench_core 
 # Experiments, sweeps, golden counts; every sweep cell is a Google Benchmark at run time.
 cb_layer(harness ${dir}/harness)
 target_link_libraries(cullbench_harness PUBLIC cullbench_accel cullbench_core cullbench_render
-  cullbench_scene PRIVATE cullbench_gen cullbench_io TBB::tbb Threads::Threads benchmark::benchmark)
+  cullbench_scene PRIVATE cullbench_radiosity cullbench_gen cullbench_io TBB::tbb Threads::Threads benchmark::benchmark)
 target_compile_definitions(cullbench_harness PUBLIC CB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Results files record the flags they were built with (harness/run_context.cpp only, so that a
 # flag change rebuilds one file).

@@ -233,7 +233,8 @@ std::vector<SceneSpec> parse_scene(const JsonAt& s, const std::filesystem::path&
 }
 
 WorkloadSpec parse_workload(const JsonAt& w) {
-  w.expect_keys({"type", "resolution", "samples", "seed", "max_depth", "cutoff"}, {"type", "resolution"});
+  w.expect_keys({"type", "resolution", "samples", "seed", "max_depth", "cutoff", "patches", "shots"},
+                {"type"});
   WorkloadSpec out;
   const std::string type = w["type"].as_string();
   if (type == "eye") out.type = WorkloadType::eye;
@@ -241,8 +242,22 @@ WorkloadSpec parse_workload(const JsonAt& w) {
   else if (type == "diffuse") out.type = WorkloadType::diffuse;
   else if (type == "whitted") out.type = WorkloadType::whitted;
   else if (type == "spd") out.type = WorkloadType::spd;
+  else if (type == "formfactor") out.type = WorkloadType::formfactor;
   else
-    w["type"].fail("unknown workload '" + printable(type) + "' (known: eye, shadow, diffuse, whitted, spd)");
+    w["type"].fail("unknown workload '" + printable(type) +
+                   "' (known: eye, shadow, diffuse, whitted, spd, formfactor)");
+  if (out.type == WorkloadType::formfactor) {
+    if (w.has("resolution") || w.has("seed") || w.has("max_depth") || w.has("cutoff"))
+      w.fail("a formfactor workload takes 'patches', 'shots' and 'samples' only");
+    if (w.has("patches")) out.patches = int(w["patches"].as_integer_in(1, 1 << 20));
+    if (w.has("shots")) out.shots = int(w["shots"].as_integer_in(1, 4096));
+    if (w.has("samples")) out.samples = int(w["samples"].as_integer_in(1, 1024));
+    out.name = "formfactor-p" + std::to_string(out.patches) + "-x" + std::to_string(out.shots) +
+               "-s" + std::to_string(out.samples);
+    return out;
+  }
+  if (w.has("patches") || w.has("shots")) w.fail("'patches' and 'shots' are for formfactor workloads");
+  if (!w.has("resolution")) w.fail("missing 'resolution'");
   const JsonAt res = w["resolution"];
   const std::vector<JsonAt> wh = res.as_array();
   if (wh.size() != 2) res.fail("expected [width, height]");

@@ -40,16 +40,20 @@ struct StrategySpec {
   std::vector<nlohmann::json> variants;
 };
 
-enum class WorkloadType { eye, shadow, diffuse, whitted, spd };
+enum class WorkloadType { eye, shadow, diffuse, whitted, spd, formfactor };
 
 struct WorkloadSpec {
   WorkloadType type = WorkloadType::eye;
   int width = 64, height = 64;
-  int samples = 1;  // diffuse: rays per eye hit
+  int samples = 1;  // diffuse: rays per eye hit; formfactor: rays per patch pair
   uint64_t seed = 1;
   int max_depth = 5;    // whitted: deepest ray (the eye ray is depth 1)
   double cutoff = 0.0;  // whitted: adaptive depth control
-  std::string name;  // "eye-64x64", "shadow-64x64", "diffuse-64x64-s1", "whitted-64x64-d5", "spd-512x512"
+  // formfactor: the visibility rays of progressive radiosity's first `shots` shots on a mesh of
+  // about `patches` patches: from each shooting patch (spread evenly over the mesh) to every other.
+  int patches = 400, shots = 8;
+  std::string name;  // "eye-64x64", "shadow-64x64", "diffuse-64x64-s1", "whitted-64x64-d5", "spd-512x512",
+                     // "formfactor-p400-x8-s4"
 };
 
 enum class Mode { count, time, both };

@@ -3,7 +3,10 @@
 #include <map>
 #include <thread>
 
+#include "core/error.hpp"
 #include "gen/random.hpp"
+#include "io/scene_limits.hpp"
+#include "radiosity/form_factors.hpp"
 #include "render/spawn.hpp"
 #include "render/surface.hpp"
 #include "scene/camera.hpp"
@@ -58,6 +61,34 @@ RaySet diffuse_rays(const SurfaceGeometry& geometry, const RaySet& eye, const Wo
     for (int s = 0; s < w.samples; ++s)
       set.rays.push_back(spawn_ray(sp, cosine_direction(sp.nf, w.seed, i, uint64_t(s))));
   });
+  return set;
+}
+
+// The visibility rays of progressive radiosity's first shots: from each of `shots` patches,
+// spread evenly over the mesh, to every other patch, the rays radiosity's coupling traces.
+RaySet formfactor_rays(const Scene& scene, const WorkloadSpec& w) {
+  MeshOptions options;
+  options.patches = uint32_t(w.patches);
+  options.max_patches = uint32_t(SceneLimits{}.max_pixels);
+  const Mesh mesh = mesh_scene(scene, options);
+  const std::size_t n = mesh.patches.size();
+  const std::size_t shots = std::min<std::size_t>(std::size_t(w.shots), n);
+  if (const uint64_t cap = SceneLimits{}.max_pixels; uint64_t(shots) * n * uint64_t(w.samples) > cap)
+    throw InputError("workload " + w.name + ": " + std::to_string(shots) + " shots x " +
+                     std::to_string(n) + " patches x " + std::to_string(w.samples) +
+                     " samples is past the ray-set limit of " + std::to_string(cap));
+  RaySet set;
+  set.query = Query::any;
+  set.ray_type = Counter::formfactor;
+  std::vector<PairSample> samples;
+  for (std::size_t k = 0; k < shots; ++k) {
+    const uint32_t shooter = uint32_t((2 * k + 1) * n / (2 * shots));
+    for (uint32_t j = 0; j < n; ++j) {
+      pair_samples(mesh, shooter, j, uint32_t(w.samples), samples);
+      for (const PairSample& sample : samples)
+        if (sample.ray) set.rays.push_back(pair_ray(sample));
+    }
+  }
   return set;
 }
 
@@ -133,6 +164,10 @@ std::vector<RaySet> make_ray_sets(const std::vector<WorkloadSpec>& workloads, co
         break;
       case WorkloadType::diffuse:
         set = diffuse_rays(geometry, eye_at(w.width, w.height), w);
+        fill_reference(set, reference);
+        break;
+      case WorkloadType::formfactor:
+        set = formfactor_rays(scene, w);
         fill_reference(set, reference);
         break;
       case WorkloadType::whitted:

@@ -71,29 +71,29 @@ std::span<const DVec3> corners(const Patch& p, std::array<DVec3, 4>& out) {
 
 }  // namespace
 
-double PatchCoupling::coupling(uint32_t i, uint32_t j, QueryCounters& counters) const {
+double pair_samples(const Mesh& mesh, uint32_t i, uint32_t j, uint32_t k,
+                    std::vector<PairSample>& out) {
+  out.clear();
   if (i == j) return 0.0;  // planar and convex patches do not see themselves
   // The points are sampled on one patch; a planar other patch is then integrated exactly from
   // each point, leaving only visibility to the rays. Two curved patches fall back to pairs.
   uint32_t from_index = std::min(i, j), to_index = std::max(i, j);
   std::array<DVec3, 4> storage;
-  std::span<const DVec3> exact = corners(mesh_.patches[to_index], storage);
+  std::span<const DVec3> exact = corners(mesh.patches[to_index], storage);
   if (exact.empty()) {
-    exact = corners(mesh_.patches[from_index], storage);
+    exact = corners(mesh.patches[from_index], storage);
     if (!exact.empty()) std::swap(from_index, to_index);
   }
-  const Patch& from = mesh_.patches[from_index];
-  const Patch& to = mesh_.patches[to_index];
-  const uint32_t k = options_.rays;
+  const Patch& from = mesh.patches[from_index];
+  const Patch& to = mesh.patches[to_index];
   const double disc = 0.5 * (double(from.area) + double(to.area)) / k;
   Rng rng(RngKey{std::min(i, j), std::max(i, j), 0, kPurposePair});
   const uint32_t shuffle = uint32_t(rng.bits());
-  double sum = 0.0;
   for (uint32_t s = 0; s < k; ++s) {
     const Vec2 jx(rng.uniform(), rng.uniform()), jy(rng.uniform(), rng.uniform());
     const PatchPoint x = from.at(stratified(s, k, jx));
     const PatchPoint y = to.at(shuffled_stratum(s, k, shuffle, jy));
-    double weight;  // the point-to-patch factor this ray's visibility scales
+    double weight;
     if (!exact.empty()) {
       if (!(glm::dot(DVec3(to.normal), DVec3(x.p) - exact[0]) > 0.0)) continue;  // behind it
       weight = point_to_polygon(DVec3(x.p), DVec3(x.n), exact);
@@ -106,18 +106,26 @@ double PatchCoupling::coupling(uint32_t i, uint32_t j, QueryCounters& counters) 
     }
     if (!(weight > 0.0)) continue;
     const Vec3 w = y.p - x.p;
-    // A ray only where the sampled target point is in front of x (a target across x's plane,
-    // where the clipped polygon is integrated, is taken as seen).
-    float visible = 1.0f;
-    if (glm::dot(x.n, w) > 0.0f && glm::dot(y.n, w) < 0.0f) {
-      // The target leaves its own surface toward x, so that the ray stops short of it.
-      const Vec3 target = offset_ray_origin(y.p, y.err, y.n, -w);
-      visible = shadow_transmittance(shadows_, surface_point(x), target, QueryType::formfactor,
-                                     counters);
-    }
-    sum += visible * weight;
+    // The target leaves its own surface toward x, so that the ray stops short of it.
+    out.push_back({x, offset_ray_origin(y.p, y.err, y.n, -w), weight,
+                   glm::dot(x.n, w) > 0.0f && glm::dot(y.n, w) < 0.0f});
   }
-  return double(from.area) * sum / k;
+  return double(from.area);
+}
+
+Ray pair_ray(const PairSample& s) { return spawn_ray_to(surface_point(s.from), s.target); }
+
+double PatchCoupling::coupling(uint32_t i, uint32_t j, QueryCounters& counters) const {
+  thread_local std::vector<PairSample> samples;
+  const double area = pair_samples(mesh_, i, j, options_.rays, samples);
+  double sum = 0.0;
+  for (const PairSample& s : samples) {
+    const float visible = s.ray ? shadow_transmittance(shadows_, surface_point(s.from), s.target,
+                                                       QueryType::formfactor, counters)
+                                : 1.0f;
+    sum += visible * s.weight;
+  }
+  return area * sum / options_.rays;
 }
 
 Vec3 PatchCoupling::point_light_term(uint32_t i, std::span<const PointLight> lights, bool shadows,

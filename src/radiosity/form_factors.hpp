@@ -44,6 +44,23 @@ class PatchCoupling {
   FormFactorOptions options_;
 };
 
+// One sample of a patch pair: the point it starts from, the point it aims at (off the target's
+// surface, toward `from`), and the point-to-patch factor its visibility scales. `ray` is false
+// where the aimed-at point lies behind `from`'s plane (the target straddles it; its clipped part
+// is integrated exactly and taken as seen).
+struct PairSample {
+  PatchPoint from;
+  Vec3 target{0.0f};
+  double weight = 0.0;
+  bool ray = true;
+};
+// Fills `out` with pair (i, j)'s samples out of k (those that carry weight) and returns the
+// area of the patch they start from: G_ij = area · Σ weight · visibility / k.
+double pair_samples(const Mesh& mesh, uint32_t i, uint32_t j, uint32_t k,
+                    std::vector<PairSample>& out);
+// The visibility ray of a sample, as a shadow ray toward its target.
+Ray pair_ray(const PairSample& s);
+
 // The factor from a differential area at `x` (unit normal `n`) to a planar polygon.
 double point_to_polygon(DVec3 x, DVec3 n, std::span<const DVec3> polygon);
 

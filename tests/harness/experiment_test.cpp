@@ -86,6 +86,15 @@ TEST(Experiment, UnknownKeysAreErrors) {
   doc["workloads"][0]["samples"] = 2;
   EXPECT_EQ(experiment_error(doc), "quick.json:1: /workloads/0: 'samples' and 'seed' are for diffuse workloads");
   doc = tiny_experiment();
+  doc["workloads"][0]["patches"] = 100;
+  EXPECT_EQ(experiment_error(doc), "quick.json:1: /workloads/0: 'patches' and 'shots' are for formfactor workloads");
+  doc = tiny_experiment();
+  doc["workloads"][0] = {{"type", "formfactor"}, {"resolution", {8, 8}}};
+  EXPECT_EQ(experiment_error(doc), "quick.json:1: /workloads/0: a formfactor workload takes 'patches', 'shots' and 'samples' only");
+  doc = tiny_experiment();
+  doc["workloads"][0] = {{"type", "eye"}};
+  EXPECT_EQ(experiment_error(doc), "quick.json:1: /workloads/0: missing 'resolution'");
+  doc = tiny_experiment();
   doc["scenes"][0]["colour"] = "red";
   EXPECT_NE(experiment_error(doc).find("quick.json:1: /scenes/0/colour: unknown key"), std::string::npos);
 }

@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include "accel/registry.hpp"
 #include "harness/cells.hpp"
+#include "io/scene_limits.hpp"
+#include "radiosity/form_factors.hpp"
 #include "harness/scene_work.hpp"
 #include "harness_fixtures.hpp"
 
@@ -55,6 +58,38 @@ TEST(RaySets, SharedWorkloadsAreConsistent) {
       ASSERT_EQ(work->ray_sets[w].rays[i].org, again->ray_sets[w].rays[i].org);
       ASSERT_EQ(work->ray_sets[w].rays[i].dir, again->ray_sets[w].rays[i].dir);
     }
+}
+
+// The formfactor workload is the rays radiosity's coupling traces for the shots it names: as
+// many, and answered alike by the reference.
+TEST(RaySets, FormFactorWorkloadIsTheCouplingsRays) {
+  nlohmann::json doc = test::tiny_experiment({300}, 24);
+  doc["workloads"] = {{{"type", "formfactor"}, {"patches", 150}, {"shots", 3}, {"samples", 2}}};
+  const Experiment e = test::experiment_from(doc);
+  EXPECT_EQ(e.workloads[0].name, "formfactor-p150-x3-s2");
+  const auto work = prepare_scene(e, expand_cells(e).scenes[0]);
+  const RaySet& set = work->ray_sets[0];
+  EXPECT_EQ(set.query, Query::any);
+  EXPECT_EQ(set.ray_type, Counter::formfactor);
+  ASSERT_GT(set.rays.size(), 0u);
+
+  MeshOptions options;
+  options.patches = 150;
+  options.max_patches = uint32_t(SceneLimits{}.max_pixels);
+  const Mesh mesh = mesh_scene(work->scene, options);
+  const PrimitiveSet prims(work->scene);
+  const auto brute = make_strategy("brute", nlohmann::json::object(), prims);
+  const SurfaceGeometry surfaces(work->scene);
+  const ShadowContext shadows{work->scene, surfaces, Tracer{*brute, true}, false};
+  const PatchCoupling coupling(mesh, shadows, FormFactorOptions{2});
+  QueryCounters counters;
+  const std::size_t n = mesh.patches.size();
+  for (std::size_t k = 0; k < 3; ++k)
+    for (uint32_t j = 0; j < n; ++j) coupling.coupling(uint32_t((2 * k + 1) * n / 6), j, counters);
+  EXPECT_EQ(counters[QueryType::formfactor][Counter::formfactor], set.rays.size());
+  uint64_t blocked = 0;
+  for (const uint8_t b : set.expected_blocked) blocked += b;
+  EXPECT_GT(blocked, 0u);  // the tiny scene's primitives hide patches from one another
 }
 
 }  // namespace
