@@ -1,5 +1,5 @@
 // `cullbench radiosity SCENE -o solution.json [--accel NAME] [--param k=v ...] [--patches N]
-// [--patch-area A] [--max-patches N] [--rays K] [--solver auto|gauss-seidel|progressive]
+// [--patch-area A] [--max-patches N] [--rays K] [--hemicube R] [--solver auto|gauss-seidel|progressive]
 // [--tolerance X] [--max-iterations N] [--max-shots N] [--max-matrix-mb N] [--no-ambient]
 // [--threads N] [--no-count] [--stats F] [--max-prims N] [--max-file-mb N]`:
 // meshes the scene, computes form factors through the strategy, solves, and saves the solution
@@ -46,6 +46,10 @@ CommandRunner setup_radiosity(CLI::App& sub) {
   sub.add_option("--max-patches", o->mesh.max_patches, "refuse meshes with more patches")
       ->capture_default_str();
   sub.add_option("--rays", o->ff.rays, "visibility rays per form factor")->capture_default_str();
+  sub.add_option("--hemicube", o->ff.hemicube,
+                 "form factors by hemicubes of this resolution (even; 0: ray casting; the "
+                 "zbuffer strategy draws them from its item buffer)")
+      ->capture_default_str();
   sub.add_option("--solver", o->solver, "auto, gauss-seidel or progressive")->capture_default_str();
   sub.add_option("--tolerance", o->solve.tolerance,
                  "stop at this residual (Gauss-Seidel: change / brightest; progressive: unshot / "
@@ -103,6 +107,7 @@ CommandRunner setup_radiosity(CLI::App& sub) {
     saved.mesh = o->mesh;
     saved.patches = mesh.patches.size();
     saved.rays = o->ff.rays;
+    saved.hemicube = o->ff.hemicube;
     saved.accel = o->accel;
     saved.params = strategy->info().value("params", params);
     saved.solver = solver_name(r.solver);
@@ -127,6 +132,7 @@ CommandRunner setup_radiosity(CLI::App& sub) {
         {"light_patches", mesh.patches.size() - mesh.light_patches_begin},
         {"patch_area", mesh.target_area},
         {"rays_per_form_factor", o->ff.rays},
+        {"hemicube", o->ff.hemicube},
         {"solver",
          {{"kind", saved.solver}, {"iterations", r.iterations}, {"residual", r.residual},
           {"converged", r.converged}, {"tolerance", o->solve.tolerance}}},

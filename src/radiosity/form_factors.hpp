@@ -20,7 +20,8 @@
 namespace cb {
 
 struct FormFactorOptions {
-  uint32_t rays = 16;  // sample pairs (visibility rays at most) per patch pair
+  uint32_t rays = 16;     // ray casting: samples (visibility rays at most) per patch pair
+  uint32_t hemicube = 0;  // > 0: form factors by hemicubes of this resolution instead
 };
 
 class PatchCoupling {

@@ -82,7 +82,8 @@ std::string solution_json(const SavedSolution& s) {
       {"scene", {{"name", s.scene_name}, {"primitives", s.primitives}, {"fingerprint", s.fingerprint}}},
       {"mesh", to_json(s.mesh)},
       {"patches", s.patches},
-      {"form_factors", {{"rays", s.rays}, {"accel", s.accel}, {"params", s.params}}},
+      {"form_factors",
+       {{"rays", s.rays}, {"hemicube", s.hemicube}, {"accel", s.accel}, {"params", s.params}}},
       {"solver",
        {{"kind", s.solver}, {"iterations", s.iterations}, {"residual", s.residual},
         {"tolerance", s.tolerance}, {"converged", s.converged},
@@ -125,6 +126,7 @@ SavedSolution read_solution(const std::filesystem::path& path) {
   {
     JsonFields ff(root.get("form_factors"));
     s.rays = uint32_t(ff.get("rays").as_integer_in(1, UINT32_MAX));
+    s.hemicube = uint32_t(ff.get("hemicube").as_integer_in(0, 4096));
     s.accel = ff.get("accel").as_string();
     s.params = to_nlohmann(ff.get("params"));
     ff.finish();

@@ -5,7 +5,7 @@
 //   {"format": "cullbench-radiosity", "version": 1,
 //    "scene": {"name": ..., "primitives": N, "fingerprint": "16 hex digits"},
 //    "mesh": {MeshOptions}, "patches": P,
-//    "form_factors": {"rays": k, "accel": ..., "params": {...}},
+//    "form_factors": {"rays": k, "hemicube": R (0: ray casting), "accel": ..., "params": {...}},
 //    "solver": {"kind": ..., "iterations": ..., "residual": ..., "tolerance": ...,
 //               "converged": ..., "ambient": [r, g, b]},
 //    "radiance": [[r, g, b], ... P of them, in mesh order]}
@@ -31,6 +31,7 @@ struct SavedSolution {
   MeshOptions mesh;
   uint64_t patches = 0;
   uint32_t rays = 0;
+  uint32_t hemicube = 0;
   std::string accel;
   nlohmann::json params = nlohmann::json::object();
   std::string solver;

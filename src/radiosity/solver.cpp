@@ -5,11 +5,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <memory>
 
 #include "core/error.hpp"
 #include "core/progress.hpp"
+#include "radiosity/hemicube.hpp"
 #include "render/effects_plan.hpp"
 #include "render/surface.hpp"
 
@@ -73,7 +75,10 @@ void gauss_seidel(const std::vector<float>& f, const std::vector<Vec3>& e, const
   r.residual = brightest > 0.0f ? double(worst) / brightest : 0.0;
 }
 
-void progressive(const PatchCoupling& coupling, const std::vector<Vec3>& e, const Mesh& mesh,
+// A shooter's couplings G_ij to every patch j that reflects (others may be left at 0).
+using ShootingRow = std::function<void(uint32_t shooter, std::vector<double>& g)>;
+
+void progressive(const ShootingRow& shooting_row, const std::vector<Vec3>& e, const Mesh& mesh,
                  const SolveOptions& o, RadiosityResult& r) {
   const std::size_t n = e.size();
   r.radiance = e;
@@ -87,9 +92,9 @@ void progressive(const PatchCoupling& coupling, const std::vector<Vec3>& e, cons
                         mesh.patches[i].reflectance.z) / 3.0 * mesh.patches[i].area;
   }
   const uint64_t max_shots = o.max_shots > 0 ? o.max_shots : 50 * uint64_t(n);
-  tbb::enumerable_thread_specific<QueryCounters> local;
   std::unique_ptr<Progress> bar;
   if (o.progress) bar = std::make_unique<Progress>("shots", max_shots);
+  std::vector<double> g(n);
   double remaining = emitted_power;
   for (r.iterations = 0; r.iterations < max_shots; ++r.iterations) {
     remaining = 0.0;
@@ -101,15 +106,14 @@ void progressive(const PatchCoupling& coupling, const std::vector<Vec3>& e, cons
     if (!(remaining > o.tolerance * emitted_power)) break;
     const Vec3 shot = unshot[shooter];
     unshot[shooter] = Vec3(0.0f);
-    tbb::parallel_for(std::size_t(0), n, [&](std::size_t j) {
+    shooting_row(uint32_t(shooter), g);
+    for (std::size_t j = 0; j < n; ++j) {
       const Patch& p = mesh.patches[j];
-      if (j == shooter || !(brightness(p.reflectance) > 0.0f)) return;
-      const double g = coupling.coupling(uint32_t(shooter), uint32_t(j), local.local());
-      if (g == 0.0) return;
-      const Vec3 gained = p.reflectance * float(g / p.area) * shot;
+      if (j == shooter || g[j] == 0.0 || !(brightness(p.reflectance) > 0.0f)) continue;
+      const Vec3 gained = p.reflectance * float(g[j] / p.area) * shot;
       r.radiance[j] += gained;
       unshot[j] += gained;
-    });
+    }
     if (bar) bar->advance(1);
   }
   if (bar) bar->finish();
@@ -121,12 +125,33 @@ void progressive(const PatchCoupling& coupling, const std::vector<Vec3>& e, cons
   }
   r.residual = emitted_power > 0.0 ? remaining / emitted_power : 0.0;
   r.converged = !(remaining > o.tolerance * emitted_power);
-  for (const QueryCounters& c : local) r.counters += c;
   if (o.ambient && area > 0.0) {
     const double mean_reflectance = reflected / area;
     r.ambient = unshot_sum / float(area * std::max(1e-6, 1.0 - mean_reflectance));
     for (std::size_t i = 0; i < n; ++i) r.radiance[i] += mesh.patches[i].reflectance * r.ambient;
   }
+}
+
+// The full matrix from hemicubes: row i is patch i's hemicube; the columns of area-light
+// patches, which no hemicube sees, come from the lights' own rows by reciprocity.
+std::vector<float> hemicube_matrix(const Hemicube& hemicube, const Mesh& mesh,
+                                   QueryCounters& counters, bool progress) {
+  const std::size_t n = mesh.patches.size();
+  std::vector<float> f(n * n, 0.0f);
+  std::vector<float> row(n);
+  std::unique_ptr<Progress> bar;
+  if (progress) bar = std::make_unique<Progress>("hemicubes", uint64_t(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    std::fill(row.begin(), row.end(), 0.0f);
+    hemicube.add_row(uint32_t(i), row, counters);
+    std::copy(row.begin(), row.end(), f.begin() + i * n);
+    if (bar) bar->advance(1);
+  }
+  if (bar) bar->finish();
+  for (std::size_t l = mesh.light_patches_begin; l < n; ++l)
+    for (std::size_t i = 0; i < mesh.light_patches_begin; ++i)
+      f[i * n + l] = mesh.patches[l].area * f[l * n + i] / mesh.patches[i].area;
+  return f;
 }
 
 }  // namespace
@@ -157,6 +182,8 @@ RadiosityResult solve_radiosity(const Scene& scene, const Mesh& mesh, const Stra
                                 const FormFactorOptions& ff, const SolveOptions& o) {
   check_solve_options(o);
   if (ff.rays == 0) throw UsageError("--rays: must be at least 1");
+  if (ff.hemicube == 1 || ff.hemicube % 2 != 0 || ff.hemicube > 4096)
+    throw UsageError("--hemicube: the resolution must be even, 2..4096 (0: ray casting)");
   bool emits = !scene.lights.empty(), reflects = false;
   for (const Patch& p : mesh.patches) {
     emits = emits || brightness(p.emission) > 0.0f;
@@ -188,8 +215,11 @@ RadiosityResult solve_radiosity(const Scene& scene, const Mesh& mesh, const Stra
 
   auto start = Clock::now();
   const std::vector<Vec3> e = emitted(scene, mesh, coupling, plan.shadow, r.counters);
+  const Hemicube hemicube(scene, mesh, surfaces, strategy, ff.hemicube, o.count);
   if (kind == SolverKind::gauss_seidel) {
-    const std::vector<float> f = form_factor_matrix(coupling, n, r.counters, o.progress);
+    const std::vector<float> f = ff.hemicube > 0
+                                     ? hemicube_matrix(hemicube, mesh, r.counters, o.progress)
+                                     : form_factor_matrix(coupling, n, r.counters, o.progress);
     r.form_factor_ms = ms_since(start);
     start = Clock::now();
     gauss_seidel(f, e, mesh, o, r);
@@ -197,7 +227,23 @@ RadiosityResult solve_radiosity(const Scene& scene, const Mesh& mesh, const Stra
   } else {
     r.form_factor_ms = ms_since(start);
     start = Clock::now();
-    progressive(coupling, e, mesh, o, r);
+    tbb::enumerable_thread_specific<QueryCounters> local;
+    std::vector<float> row(n);
+    const ShootingRow shooting_row = [&](uint32_t shooter, std::vector<double>& g) {
+      if (ff.hemicube > 0) {
+        std::fill(row.begin(), row.end(), 0.0f);
+        hemicube.add_row(shooter, row, r.counters);
+        for (std::size_t j = 0; j < n; ++j) g[j] = double(mesh.patches[shooter].area) * row[j];
+        return;
+      }
+      tbb::parallel_for(std::size_t(0), n, [&](std::size_t j) {
+        g[j] = brightness(mesh.patches[j].reflectance) > 0.0f
+                   ? coupling.coupling(shooter, uint32_t(j), local.local())
+                   : 0.0;
+      });
+    };
+    progressive(shooting_row, e, mesh, o, r);
+    for (const QueryCounters& c : local) r.counters += c;
     r.solve_ms = ms_since(start);  // the couplings of each shot included
   }
   return r;

@@ -52,6 +52,11 @@ TEST(CliRadiosity, SolvesSavesAndRendersAViewFromTheSolution) {
   EXPECT_EQ(j["radiosity"]["patches"], s["patches"]);
   EXPECT_EQ(run_cli("render " + cornell() + " --radiosity " + solution +
                     " --radiosity-flat --res 8 8").exit_code, 0);
+  // Hemicubes drawn by the z-buffer's item buffer.
+  const CliResult hemicube = run_cli("radiosity " + cornell() + " --patches 100 --hemicube 16 " +
+                                     "--accel zbuffer -o " + temp("hemicube.json"));
+  ASSERT_EQ(hemicube.exit_code, 0) << hemicube.err;
+  EXPECT_EQ(read_json(temp("hemicube.json"))["form_factors"]["hemicube"], 16);
 }
 
 TEST(CliRadiosity, RefusesWhatItCannotServeInOneLine) {
@@ -82,6 +87,7 @@ TEST(CliRadiosity, RefusesWhatItCannotServeInOneLine) {
   EXPECT_NE(solver.err.find("--solver"), std::string::npos) << solver.err;
   EXPECT_EQ(run_cli("radiosity " + cornell() + " --patches 0 -o " + solution).exit_code, 2);
   EXPECT_EQ(run_cli("radiosity " + cornell() + " --rays 0 -o " + solution).exit_code, 2);
+  EXPECT_EQ(run_cli("radiosity " + cornell() + " --hemicube 7 -o " + solution).exit_code, 2);
   EXPECT_EQ(run_cli("radiosity " + cornell() + " --tolerance 0 -o " + solution).exit_code, 2);
   EXPECT_EQ(run_cli("radiosity " + cornell() + " --accel no-such -o " + solution).exit_code, 2);
   EXPECT_EQ(run_cli("render " + cornell() + " --radiosity-flat").exit_code, 2);

@@ -32,24 +32,31 @@ SolveOptions quiet(SolverKind kind, double tolerance = 1e-4) {
 }
 
 // Every wall emits Le = 1 and reflects ρ = 0.6: L = Le·(1 + ρ + ρ² + ...) = 2.5 everywhere,
-// to within the form factors' row-sum error (0.1 % on average here).
+// to within the form factors' row-sum error (0.1 % on average here), by ray casting and by
+// hemicubes, with either solver.
 TEST(RadiositySolver, AClosedFurnaceConvergesToTheGeometricSeries) {
   Scene s;
   test::add_closed_box(s, diffuse_material(s, 0.6f, Vec3(1.0f), Vec3(1.0f)));
   const Mesh mesh = mesh_scene(s, patches(150));
   Traced traced(s);
-  for (const SolverKind kind : {SolverKind::gauss_seidel, SolverKind::progressive}) {
-    SolveOptions o = quiet(kind);
-    o.ambient = false;
-    const RadiosityResult r = solve_radiosity(s, mesh, *traced.strategy, {16}, o);
-    EXPECT_TRUE(r.converged) << solver_name(kind);
-    double mean = 0.0;
-    for (const Vec3& l : r.radiance) {
-      EXPECT_NEAR(l.x, 2.5f, 0.1f) << solver_name(kind);
-      mean += l.x / r.radiance.size();
+  for (const uint32_t hemicube : {0u, 32u})
+    for (const SolverKind kind : {SolverKind::gauss_seidel, SolverKind::progressive}) {
+      SolveOptions o = quiet(kind);
+      o.ambient = false;
+      const std::string what = std::string(solver_name(kind)) + (hemicube ? " hemicube" : "");
+      const RadiosityResult r = solve_radiosity(s, mesh, *traced.strategy, {16, hemicube}, o);
+      EXPECT_TRUE(r.converged) << what;
+      // Progressive refinement spreads each shot by the shooter's hemicube, whose factors keep
+      // reciprocity to 6 % only next to the box's edges (hemicube_test.cpp): there a patch may be 10 %
+      // off, while the mean holds.
+      const float per_patch = kind == SolverKind::progressive && hemicube ? 0.25f : 0.1f;
+      double mean = 0.0;
+      for (const Vec3& l : r.radiance) {
+        EXPECT_NEAR(l.x, 2.5f, per_patch) << what;
+        mean += l.x / r.radiance.size();
+      }
+      EXPECT_NEAR(mean, 2.5, 0.01) << what;
     }
-    EXPECT_NEAR(mean, 2.5, 0.01) << solver_name(kind);
-  }
 }
 
 Scene lit_room() {
