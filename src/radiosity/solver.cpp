@@ -54,12 +54,15 @@ void gauss_seidel(const std::vector<float>& f, const std::vector<Vec3>& e, const
     return e[i] + mesh.patches[i].reflectance * sum;
   };
   for (r.iterations = 1; r.iterations <= o.max_iterations; ++r.iterations) {
+    // Measured on the patches that reflect: light patches, far brighter, would hide them.
     float change = 0.0f, brightest = 0.0f;
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3 next = gathered(i);
-      change = std::max(change, max_component(glm::abs(next - l[i])));
+      if (brightness(mesh.patches[i].reflectance) > 0.0f) {
+        change = std::max(change, max_component(glm::abs(next - l[i])));
+        brightest = std::max(brightest, max_component(next));
+      }
       l[i] = next;
-      brightest = std::max(brightest, max_component(next));
     }
     if (!(change > o.tolerance * brightest)) {
       r.converged = true;
@@ -69,6 +72,7 @@ void gauss_seidel(const std::vector<float>& f, const std::vector<Vec3>& e, const
   r.iterations = std::min<uint64_t>(r.iterations, o.max_iterations);
   float worst = 0.0f, brightest = 0.0f;
   for (std::size_t i = 0; i < n; ++i) {
+    if (!(brightness(mesh.patches[i].reflectance) > 0.0f)) continue;
     worst = std::max(worst, max_component(glm::abs(gathered(i) - l[i])));
     brightest = std::max(brightest, max_component(l[i]));
   }

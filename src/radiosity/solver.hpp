@@ -1,7 +1,7 @@
 // Radiosity solvers on a mesh, in radiance (L = B / π) per colour channel:
 //   L_i = E_i + ρ_i · Σ_j F_ij · L_j,   E_i = Le_i + ρ_i · (the point lights' term of patch i).
-// Gauss–Seidel sweeps the full form-factor matrix (Cohen and Greenberg 1985) until no patch
-// changes by more than the tolerance times the brightest; progressive refinement (Cohen et al.
+// Gauss–Seidel sweeps the full form-factor matrix (Cohen and Greenberg 1985) until no
+// reflecting patch changes by more than the tolerance times the brightest reflecting one; progressive refinement (Cohen et al.
 // 1988) shoots from the patch with the most unshot power, one row of couplings per shot, until
 // the unshot power is below the tolerance times the emitted, and adds the ambient estimate of
 // what is still unshot to the displayed result.
@@ -40,7 +40,9 @@ struct RadiosityResult {
   Vec3 ambient{0.0f};          // the ambient term included (progressive only)
   SolverKind solver = SolverKind::gauss_seidel;
   uint64_t iterations = 0;     // sweeps or shots
-  double residual = 0.0;       // Gauss–Seidel: max |L - E - ρFL| / max L; progressive: unshot / emitted power
+  // Gauss–Seidel: max |L - E - ρFL| / max L over the reflecting patches; progressive: unshot /
+  // emitted power.
+  double residual = 0.0;
   bool converged = false;
   double form_factor_ms = 0.0, solve_ms = 0.0;
   QueryCounters counters;      // formfactor and shadow queries, with their tests when counting
