@@ -70,6 +70,35 @@ def reference(scene, args, res):
     return path
 
 
+def radiosity_point(label, scene, solve_args, ref, reps, res):
+    """A radiosity solve (median of `reps` of mesh + form factors + solver time) and a render of
+    the camera's view from it (median render_ms), with the render's error."""
+    os.makedirs(TMP, exist_ok=True)
+    solution = os.path.join(TMP, "solution.json")
+    stats_path = os.path.join(TMP, "radiosity.json")
+    cmd = [BIN, "radiosity", scene_path(scene), "--accel", "bvh", "--no-count", "-o", solution,
+           "--stats", stats_path] + solve_args
+    solves = []
+    for _ in range(reps):
+        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+        with open(stats_path) as f:
+            solved = json.load(f)
+        t = solved["time"]
+        solves.append(t["mesh_ms"] + t["form_factor_ms"] + t["solve_ms"])
+    s = render(scene, ["--radiosity", solution], ref, reps, res)
+    e = s["error"]
+    solve_ms = statistics.median(solves)
+    row = {"series": label, "scene": os.path.basename(scene), "args": " ".join(solve_args),
+           "ms": solve_ms + s["median_ms"], "solve_ms": solve_ms, "render_ms": s["median_ms"],
+           "patches": solved["patches"], "iterations": solved["solver"]["iterations"],
+           "residual": solved["solver"]["residual"],
+           "rmse": e["rmse"], "rel_mse": e["rel_mse"], "psnr": e["psnr"], "worst": e["worst"],
+           "rays": solved["counters"]["rays"]["formfactor"] + sum(s["rays"].values())}
+    print(f"  {label:28s} {row['args']:45s} {row['ms']:9.1f} ms  rmse {row['rmse']:.5f}",
+          file=sys.stderr)
+    return row
+
+
 def point(label, scene, args, ref, reps, res):
     s = render(scene, args, ref, reps, res)
     e = s["error"]
@@ -124,6 +153,22 @@ def sweeps(res, max_spp, ref_spp):
         rows.append(point("path", "cornell",
                           ["--integrator", "path", "--spp", str(spp), "--max-depth", "10"], ref,
                           reps(spp), res))
+    # Radiosity on the box: the view-independent solve (mesh, form factors, solver) and the
+    # Whitted second pass from it, against the same path-traced reference. The path tracer's
+    # own points above are its error-time curve.
+    for patches in [100, 300, 1000, 3000]:
+        rows.append(radiosity_point("radiosity: patches", "cornell",
+                                    ["--patches", str(patches), "--rays", "16"], ref, 3, res))
+    for rays in [1, 4, 16, 64]:
+        rows.append(radiosity_point("radiosity: rays per factor", "cornell",
+                                    ["--patches", "1000", "--rays", str(rays)], ref, 3, res))
+    for resolution in [8, 16, 32, 64, 128]:
+        rows.append(radiosity_point("radiosity: hemicube", "cornell",
+                                    ["--patches", "1000", "--hemicube", str(resolution)], ref, 3, res))
+    for tolerance in ["0.3", "0.1", "0.03", "0.01", "0.001"]:
+        rows.append(radiosity_point("radiosity: progressive tolerance", "cornell",
+                                    ["--patches", "1000", "--rays", "16", "--solver", "progressive",
+                                     "--tolerance", tolerance], ref, 3, res))
     rows.append(point("ablation: full", "cornell",
                       ["--integrator", "path", "--spp", "64", "--max-depth", "10"], ref, 3, res))
     rows.append(point("ablation: no diffuse", "cornell",
@@ -214,7 +259,7 @@ def tables(rows, plots, args):
     for r in rows:
         if r["series"].startswith("ablation") or r["series"] in ("cutoff", "max depth", "whitted"):
             continue
-        if r["series"].startswith("reflection"):
+        if r["series"].startswith("reflection") or r["series"].startswith("radiosity"):
             continue
         groups.setdefault((r["scene"], r["series"]), []).append(r)
     for (scene, series), rs in groups.items():
@@ -239,8 +284,41 @@ def tables(rows, plots, args):
                 f = full[0]
                 lines.append(f"| {scene} | {r['series'][len('ablation: no '):]} | {f['ms']:.1f} → {r['ms']:.1f}"
                              f" | {100 * (1 - r['ms'] / f['ms']):.0f}% | {f['rmse']:.5f} → {r['rmse']:.5f} |")
+    lines += radiosity_table(rows)
     lines += ["", "## Plots", ""] + [f"![{p}]({p})" for p in plots if p]
     return "\n".join(lines) + "\n"
+
+
+def path_time_for(rows, scene, rmse):
+    """The path tracer's time to reach `rmse` on `scene`, interpolated log-log between its
+    points (None outside them)."""
+    pts = sorted((r["rmse"], r["ms"]) for r in rows if r["scene"] == scene and r["series"] == "path")
+    for (e0, t0), (e1, t1) in zip(pts, pts[1:]):
+        if e0 <= rmse <= e1 and e0 > 0 and e1 > e0:
+            f = (math.log(rmse) - math.log(e0)) / (math.log(e1) - math.log(e0))
+            return math.exp(math.log(t0) + f * (math.log(t1) - math.log(t0)))
+    return None
+
+
+def radiosity_table(rows):
+    rad = [r for r in rows if r["series"].startswith("radiosity")]
+    if not rad:
+        return []
+    lines = ["", "## Radiosity against the path tracer (cornell)", "",
+             "Solve = mesh + form factors + solver (view-independent, median of 3), render = the"
+             " Whitted second pass of the camera's view from the solution. *Per view of ten* is"
+             " solve / 10 + render: one solution serving ten views. *Path, same RMSE* is the path"
+             " tracer's time for the same error, interpolated on its curve above (— where the"
+             " error lies outside it).", "",
+             "| series | settings | patches | iterations | solve ms | render ms | total ms | per view of ten ms | RMSE | path, same RMSE, ms |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rad:
+        path_ms = path_time_for(rows, r["scene"], r["rmse"])
+        lines.append(f"| {r['series'][len('radiosity: '):]} | `{r['args']}` | {r['patches']} |"
+                     f" {r['iterations']} | {r['solve_ms']:.1f} | {r['render_ms']:.1f} | {r['ms']:.1f} |"
+                     f" {r['solve_ms'] / 10 + r['render_ms']:.1f} | {r['rmse']:.5f} |"
+                     f" {'%.1f' % path_ms if path_ms else '—'} |")
+    return lines
 
 
 def git_rev():
