@@ -95,7 +95,11 @@ std::string solution_json(const SavedSolution& s) {
 }
 
 SavedSolution read_solution(const std::filesystem::path& path) {
-  const JsonDocument doc = JsonDocument::parse(read_text_file(path), {path.string()});
+  return parse_solution(read_text_file(path), path.string());
+}
+
+SavedSolution parse_solution(std::string_view text, const std::string& name) {
+  const JsonDocument doc = JsonDocument::parse(text, {name});
   JsonFields root(doc.root());
   SavedSolution s;
   if (root.get("format").as_string() != "cullbench-radiosity")

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -46,7 +47,9 @@ struct SavedSolution {
 std::string scene_fingerprint(const Scene& scene);
 
 std::string solution_json(const SavedSolution& s);
-// Throws InputError "path:line: /pointer: ..." for a file that is not a solution.
+// Throws InputError "name:line: /pointer: ..." for a text that is not a solution.
+SavedSolution parse_solution(std::string_view text, const std::string& name);
+// The same for a file (InputError naming it when it cannot be read).
 SavedSolution read_solution(const std::filesystem::path& path);
 // The solution's mesh on `scene`; InputError naming `path` when the solution was made for
 // another scene or its patches do not match.
