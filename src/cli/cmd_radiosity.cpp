@@ -75,7 +75,7 @@ CommandRunner setup_radiosity(CLI::App& sub) {
     o->solve.count = !o->no_count;
     o->solve.ambient = !o->no_ambient;
     check_solve_options(o->solve);
-    if (o->ff.rays == 0) throw UsageError("--rays: must be at least 1");
+    check_form_factor_options(o->ff);
     if (o->threads < 0) throw UsageError("--threads must be >= 0");
     std::unique_ptr<tbb::global_control> limit;
     if (o->threads > 0)

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <memory>
 
+#include "core/error.hpp"
 #include "core/progress.hpp"
 #include "core/rng.hpp"
 #include "render/sampling.hpp"
@@ -16,7 +17,7 @@
 namespace cb {
 namespace {
 
-enum : uint32_t { kPurposePair = 40, kPurposeLight = 41 };
+enum : uint32_t { kPurposePair = 40, kPurposeLight = 41, kPurposeFrom = 42 };
 
 // A patch point as the surface a shadow ray leaves from: its own normal on every count.
 SurfacePoint surface_point(const PatchPoint& q) {
@@ -26,6 +27,13 @@ SurfacePoint surface_point(const PatchPoint& q) {
 }
 
 }  // namespace
+
+void check_form_factor_options(const FormFactorOptions& o) {
+  if (o.rays == 0 || o.rays > kMaxRays)
+    throw UsageError("--rays: must be in 1.." + std::to_string(kMaxRays));
+  if (o.hemicube == 1 || o.hemicube % 2 != 0 || o.hemicube > 4096)
+    throw UsageError("--hemicube: the resolution must be even, 2..4096 (0: ray casting)");
+}
 
 PatchCoupling::PatchCoupling(const Mesh& mesh, const ShadowContext& shadows,
                              const FormFactorOptions& o)
@@ -87,10 +95,15 @@ double pair_samples(const Mesh& mesh, uint32_t i, uint32_t j, uint32_t k,
   const Patch& from = mesh.patches[from_index];
   const Patch& to = mesh.patches[to_index];
   const double disc = 0.5 * (double(from.area) + double(to.area)) / k;
+  // The points a patch is sampled at are its own, the same toward every other patch: toward
+  // planar patches the factors of one point then add up to at most 1, as the patches it sees
+  // share its hemisphere, so a row cannot outgrow what its patch emits however few the rays.
+  // The points aimed at are the pair's own.
+  Rng rng_from(RngKey{from_index, 0, 0, kPurposeFrom});
   Rng rng(RngKey{std::min(i, j), std::max(i, j), 0, kPurposePair});
   const uint32_t shuffle = uint32_t(rng.bits());
   for (uint32_t s = 0; s < k; ++s) {
-    const Vec2 jx(rng.uniform(), rng.uniform()), jy(rng.uniform(), rng.uniform());
+    const Vec2 jx(rng_from.uniform(), rng_from.uniform()), jy(rng.uniform(), rng.uniform());
     const PatchPoint x = from.at(stratified(s, k, jx));
     const PatchPoint y = to.at(shuffled_stratum(s, k, shuffle, jy));
     double weight;

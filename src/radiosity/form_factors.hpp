@@ -19,10 +19,14 @@
 
 namespace cb {
 
+// Samples per pair at most: a pair's samples are held at once.
+inline constexpr uint32_t kMaxRays = 1u << 16;
+
 struct FormFactorOptions {
   uint32_t rays = 16;     // ray casting: samples (visibility rays at most) per patch pair
   uint32_t hemicube = 0;  // > 0: form factors by hemicubes of this resolution instead
 };
+void check_form_factor_options(const FormFactorOptions& o);  // UsageError naming the flag
 
 class PatchCoupling {
  public:

@@ -42,9 +42,23 @@ std::vector<Vec3> emitted(const Scene& scene, const Mesh& mesh, const PatchCoupl
   return e;
 }
 
+// Form factors estimated with too few rays can sum past 1 in a row; where ρ times that passes 1
+// the iteration can grow without bound: it stops and says so rather than save a wrong picture
+// (Gauss–Seidel once a reflecting patch passes 1e3 times the brightest emitted radiance,
+// progressive once the unshot power passes 1e3 times the emitted).
+[[noreturn]] void throw_diverged(double brightest) {
+  throw UsageError("radiosity: the solution diverges (a reflecting patch reached " +
+                   std::to_string(brightest) +
+                   "): a patch's form factors times its reflectance sum past 1 (too few --rays, "
+                   "or surfaces that absorb nothing)");
+}
+
 void gauss_seidel(const std::vector<float>& f, const std::vector<Vec3>& e, const Mesh& mesh,
                   const SolveOptions& o, RadiosityResult& r) {
   const std::size_t n = e.size();
+  // Far past anything the emitters can light (Le / (1 - ρ) with ρ up to 0.999).
+  float bound = 0.0f;
+  for (const Vec3& v : e) bound = std::max(bound, 1e3f * max_component(v));
   r.radiance = e;
   std::vector<Vec3>& l = r.radiance;
   const auto gathered = [&](std::size_t i) {
@@ -68,6 +82,7 @@ void gauss_seidel(const std::vector<float>& f, const std::vector<Vec3>& e, const
       r.converged = true;
       break;
     }
+    if (!(brightest <= bound)) throw_diverged(brightest);
   }
   r.iterations = std::min<uint64_t>(r.iterations, o.max_iterations);
   float worst = 0.0f, brightest = 0.0f;
@@ -108,6 +123,7 @@ void progressive(const ShootingRow& shooting_row, const std::vector<Vec3>& e, co
       if (power(i) > power(shooter)) shooter = i;
     }
     if (!(remaining > o.tolerance * emitted_power)) break;
+    if (!(remaining <= 1e3 * emitted_power)) throw_diverged(remaining / area);
     const Vec3 shot = unshot[shooter];
     unshot[shooter] = Vec3(0.0f);
     shooting_row(uint32_t(shooter), g);
@@ -185,9 +201,7 @@ void check_solve_options(const SolveOptions& o) {
 RadiosityResult solve_radiosity(const Scene& scene, const Mesh& mesh, const Strategy& strategy,
                                 const FormFactorOptions& ff, const SolveOptions& o) {
   check_solve_options(o);
-  if (ff.rays == 0) throw UsageError("--rays: must be at least 1");
-  if (ff.hemicube == 1 || ff.hemicube % 2 != 0 || ff.hemicube > 4096)
-    throw UsageError("--hemicube: the resolution must be even, 2..4096 (0: ray casting)");
+  check_form_factor_options(ff);
   bool emits = !scene.lights.empty(), reflects = false;
   for (const Patch& p : mesh.patches) {
     emits = emits || brightness(p.emission) > 0.0f;

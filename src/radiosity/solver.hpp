@@ -49,7 +49,8 @@ struct RadiosityResult {
 };
 
 // Throws InputError for a scene with nothing to light it or nothing diffuse, and UsageError when
-// Gauss–Seidel is asked for a matrix past max_matrix_mb (naming progressive as the way).
+// Gauss–Seidel is asked for a matrix past max_matrix_mb (naming progressive as the way) or the
+// iteration diverges (naming --rays).
 RadiosityResult solve_radiosity(const Scene& scene, const Mesh& mesh, const Strategy& strategy,
                                 const FormFactorOptions& ff, const SolveOptions& options);
 

@@ -87,6 +87,9 @@ TEST(CliRadiosity, RefusesWhatItCannotServeInOneLine) {
   EXPECT_NE(solver.err.find("--solver"), std::string::npos) << solver.err;
   EXPECT_EQ(run_cli("radiosity " + cornell() + " --patches 0 -o " + solution).exit_code, 2);
   EXPECT_EQ(run_cli("radiosity " + cornell() + " --rays 0 -o " + solution).exit_code, 2);
+  const CliResult rays = run_cli("radiosity " + cornell() + " --rays 4000000000 -o " + solution);
+  EXPECT_EQ(rays.exit_code, 2);  // its samples would not fit in memory
+  EXPECT_NE(rays.err.find("--rays"), std::string::npos) << rays.err;
   EXPECT_EQ(run_cli("radiosity " + cornell() + " --hemicube 7 -o " + solution).exit_code, 2);
   EXPECT_EQ(run_cli("radiosity " + cornell() + " --tolerance 0 -o " + solution).exit_code, 2);
   EXPECT_EQ(run_cli("radiosity " + cornell() + " --accel no-such -o " + solution).exit_code, 2);

@@ -7,6 +7,8 @@
 #include <tbb/global_control.h>
 
 #include "core/error.hpp"
+#include "radiosity/form_factors.hpp"
+#include "render/surface.hpp"
 #include "radiosity_scenes.hpp"
 #include "test_support.hpp"
 
@@ -122,6 +124,56 @@ TEST(RadiositySolver, CountersShowOnlyTheQueriesTheSceneNeeds) {
     if (QueryType(q) != QueryType::formfactor)
       EXPECT_EQ(r.counters.by_type[q], Counters{}) << query_type_name(QueryType(q));
   EXPECT_GT(r.counters[QueryType::formfactor][Counter::formfactor], 0u);
+}
+
+// One ray per factor. Were each pair sampled at points of its own, a patch's factors could sum
+// far past 1 and the iteration grow without bound (it did, to 1e30 on the Cornell box). Sampled
+// at the patch's own points they stay bounded toward planar patches; the reciprocal entries,
+// estimated from the other patch's points, still let a row reach 1.95 here (rows near edges),
+// and both solvers converge with no wall outshining the lamp.
+TEST(RadiositySolver, OneRayPerFactorStaysBounded) {
+  Scene s = lit_room();
+  Sphere ball;
+  ball.center = Vec3(1.4f, 0.6f, 0.5f), ball.radius = 0.4f, ball.material = 0;
+  s.add(ball);
+  const Mesh mesh = mesh_scene(s, patches(300));
+  Traced traced(s);
+  const SurfaceGeometry surfaces(s);
+  const ShadowContext shadows{s, surfaces, Tracer{*traced.strategy, false}, false};
+  const PatchCoupling coupling(mesh, shadows, FormFactorOptions{1});
+  QueryCounters counters;
+  const std::size_t n = mesh.patches.size();
+  const std::vector<float> f = form_factor_matrix(coupling, n, counters, false);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    double sum = 0.0;
+    for (std::size_t j = 0; j < n; ++j) sum += f[i * n + j];
+    worst = std::max(worst, sum);
+  }
+  EXPECT_LT(worst, 2.5);
+  for (const SolverKind kind : {SolverKind::gauss_seidel, SolverKind::progressive}) {
+    const RadiosityResult r = solve_radiosity(s, mesh, *traced.strategy, {1}, quiet(kind, 1e-3));
+    EXPECT_TRUE(r.converged) << solver_name(kind);
+    for (uint32_t i = 0; i < mesh.light_patches_begin; ++i)
+      ASSERT_LT(max_component(r.radiance[i]), 10.0f) << solver_name(kind) << " patch " << i;
+  }
+}
+
+// A closed box that absorbs nothing (ρ = 1) has no finite solution: Gauss–Seidel stops with an
+// error instead of saving ever larger numbers.
+TEST(RadiositySolver, ADivergingIterationStopsWithAnError) {
+  Scene s;
+  test::add_closed_box(s, diffuse_material(s, 1.0f, Vec3(1.0f), Vec3(1.0f)));
+  const Mesh mesh = mesh_scene(s, patches(50));
+  Traced traced(s);
+  SolveOptions o = quiet(SolverKind::gauss_seidel, 1e-6);
+  o.max_iterations = 100000;
+  try {
+    solve_radiosity(s, mesh, *traced.strategy, {4}, o);
+    ADD_FAILURE() << "no error";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("diverges"), std::string::npos) << e.what();
+  }
 }
 
 TEST(RadiositySolver, RefusesScenesWithNothingToSolve) {
