@@ -309,7 +309,10 @@ def radiosity_table(rows):
              " Whitted second pass of the camera's view from the solution. *Per view of ten* is"
              " solve / 10 + render: one solution serving ten views. *Path, same RMSE* is the path"
              " tracer's time for the same error, interpolated on its curve above (— where the"
-             " error lies outside it).", "",
+             " error lies outside it). The images are small (the --res above): the path tracer's"
+             " time grows with the pixels, the solve's does not, so larger images favour"
+             " radiosity; its error has the floor of its mesh, which more rays per factor do not"
+             " lower.", "",
              "| series | settings | patches | iterations | solve ms | render ms | total ms | per view of ten ms | RMSE | path, same RMSE, ms |",
              "|---|---|---|---|---|---|---|---|---|---|"]
     for r in rad:
