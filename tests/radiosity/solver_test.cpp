@@ -43,7 +43,8 @@ TEST(RadiositySolver, AClosedFurnaceConvergesToTheGeometricSeries) {
   Traced traced(s);
   for (const uint32_t hemicube : {0u, 32u})
     for (const SolverKind kind : {SolverKind::gauss_seidel, SolverKind::progressive}) {
-      SolveOptions o = quiet(kind);
+      // Progressive to 1e-3 of the emitted power: each hemicube shot is 3000 rays.
+      SolveOptions o = quiet(kind, kind == SolverKind::progressive ? 1e-3 : 1e-4);
       o.ambient = false;
       const std::string what = std::string(solver_name(kind)) + (hemicube ? " hemicube" : "");
       const RadiosityResult r = solve_radiosity(s, mesh, *traced.strategy, {16, hemicube}, o);
@@ -208,9 +209,12 @@ TEST(RadiositySolver, AFullMatrixPastTheCapIsRefusedNamingProgressive) {
   } catch (const UsageError& e) {
     EXPECT_NE(std::string(e.what()).find("--solver progressive"), std::string::npos) << e.what();
   }
-  o.kind = SolverKind::automatic;  // chooses progressive by itself
-  o.tolerance = 0.05;
-  EXPECT_EQ(solve_radiosity(s, mesh, *traced.strategy, {1}, o).solver, SolverKind::progressive);
+  o.kind = SolverKind::automatic;  // chooses progressive by itself (a few shots show it)
+  o.max_shots = 3;
+  const RadiosityResult r = solve_radiosity(s, mesh, *traced.strategy, {1}, o);
+  EXPECT_EQ(r.solver, SolverKind::progressive);
+  EXPECT_EQ(r.iterations, 3u);
+  EXPECT_FALSE(r.converged);
 }
 
 }  // namespace
