@@ -63,7 +63,7 @@ TEST(Hemicube, ParallelUnitSquaresMatchTheAnalyticValue) {
 }
 
 // Face to face, the box's factors are the analytic ones (opposite faces 0.19982, adjacent
-// 0.20004): ray casting to 0.5 % (grazing rays along the box's edges), the hemicube to 3 % (a
+// 0.20004): ray casting to 0.75 % (grazing rays along the box's edges), the hemicube to 3 % (a
 // sub-triangle's centroid stands nearer to or farther from the shared edge than its patch
 // does, by orientation); patch by patch, the hemicube's rows sum to its discrete 1 and keep
 // reciprocity only as well as a patch centre stands for its patch next to a neighbour.
