@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -15,8 +16,10 @@ namespace {
 
 constexpr float kTwoPi = 2.0f * kPi;
 
+// Subdivisions of `length` into steps of at most `target`, at most a million: past that the
+// patch count (a product of up to three of them) is refused by --max-patches anyway.
 uint32_t steps(double length, double target) {
-  return uint32_t(std::clamp(std::ceil(length / target), 1.0, 1e9));
+  return uint32_t(std::clamp(std::ceil(length / target), 1.0, 1e6));
 }
 
 // The sides a primitive shows, as indices into PrimPatches::first: 0 is the side its geometric
@@ -95,6 +98,13 @@ float azimuth_of(Vec3 e, Vec3 x, Vec3 y) {
   float phi = std::atan2(glm::dot(e, y), glm::dot(e, x));
   if (phi < 0.0f) phi += kTwoPi;
   return phi;
+}
+
+std::string printable_count(double n) {
+  if (n < 1e15) return std::to_string(uint64_t(n));
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", n);
+  return text;
 }
 
 // What one primitive becomes: its grid and the patch count per side.
@@ -185,8 +195,9 @@ Mesh mesh_scene(const Scene& scene, const MeshOptions& options) {
                                                : float(mesh.surface_area / options.patches);
   const double edge = std::sqrt(double(mesh.target_area));
 
-  // Grids, and the patch count before anything is allocated.
-  uint64_t total = 0;
+  // Grids, and the patch count before anything is allocated (in double: a tiny target area
+  // makes counts no integer type holds).
+  double total = 0.0;
   for (uint32_t id = 0; id < count; ++id) {
     const PrimRef ref = scene.prims[id];
     PrimPlan& plan = plans[id];
@@ -220,7 +231,7 @@ Mesh mesh_scene(const Scene& scene, const MeshOptions& options) {
         break;
       }
     }
-    total += plan.per_side * shown_sides(ref.type, scene.side_of(id)).size();
+    total += double(plan.per_side) * double(shown_sides(ref.type, scene.side_of(id)).size());
   }
   struct LightPlan {
     uint32_t n, m;
@@ -243,14 +254,14 @@ Mesh mesh_scene(const Scene& scene, const MeshOptions& options) {
       }
     }
     light_plans.push_back(lp);
-    total += uint64_t(lp.n) * lp.m;
+    total += double(lp.n) * double(lp.m);
   }
-  if (total > options.max_patches)
-    throw InputError("radiosity: the mesh would have " + std::to_string(total) +
+  if (total > double(options.max_patches))
+    throw InputError("radiosity: the mesh would have " + printable_count(total) +
                      " patches, past --max-patches " + std::to_string(options.max_patches) +
                      "; raise --patch-area (or lower --patches) or raise --max-patches");
 
-  mesh.patches.reserve(total);
+  mesh.patches.reserve(std::size_t(total));
   mesh.prims.resize(count);
   for (uint32_t id = 0; id < count; ++id) {
     const PrimRef ref = scene.prims[id];

@@ -46,8 +46,9 @@ TEST(CliRadiosity, SolvesSavesAndRendersAViewFromTheSolution) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = read_json(render_stats);
   // Diffuse walls without highlights: the second pass traces eye rays and nothing else.
-  for (const auto& [name, value] : j["rays"].items())
+  for (const auto& [name, value] : j["rays"].items()) {
     if (name != "eye" && name != "eye_hit") EXPECT_EQ(value, 0) << name;
+  }
   EXPECT_EQ(j["rays"]["eye"], 16 * 16);
   EXPECT_EQ(j["radiosity"]["patches"], s["patches"]);
   EXPECT_EQ(run_cli("render " + cornell() + " --radiosity " + solution +

@@ -139,6 +139,8 @@ TEST(RadiosityMesh, AMeshPastTheCapIsRefusedNamingTheFlag) {
   o.max_patches = 1000;
   const std::string message = test::input_error([&] { mesh_scene(s, o); });
   EXPECT_NE(message.find("--max-patches 1000"), std::string::npos) << message;
+  o.patch_area = 1e-30f;  // counts past every integer type: still one line
+  EXPECT_NE(test::input_error([&] { mesh_scene(s, o); }).find("--max-patches"), std::string::npos);
   o.patch_area = std::nanf("");
   EXPECT_THROW(mesh_scene(s, o), UsageError);
 }
