@@ -47,7 +47,8 @@ TEST(CliRadiosity, SolvesSavesAndRendersAViewFromTheSolution) {
   const auto j = read_json(render_stats);
   // Diffuse walls without highlights: the second pass traces eye rays and nothing else.
   for (const auto& [name, value] : j["rays"].items()) {
-    if (name != "eye" && name != "eye_hit") EXPECT_EQ(value, 0) << name;
+    if (name == "eye" || name == "eye_hit") continue;
+    EXPECT_EQ(value, 0) << name;
   }
   EXPECT_EQ(j["rays"]["eye"], 16 * 16);
   EXPECT_EQ(j["radiosity"]["patches"], s["patches"]);

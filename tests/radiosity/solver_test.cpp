@@ -122,8 +122,8 @@ TEST(RadiositySolver, CountersShowOnlyTheQueriesTheSceneNeeds) {
   Traced traced(s);
   const RadiosityResult r = solve_radiosity(s, mesh, *traced.strategy, {4}, quiet(SolverKind::gauss_seidel));
   for (std::size_t q = 0; q < kQueryTypeCount; ++q) {
-    if (QueryType(q) != QueryType::formfactor)
-      EXPECT_EQ(r.counters.by_type[q], Counters{}) << query_type_name(QueryType(q));
+    if (QueryType(q) == QueryType::formfactor) continue;
+    EXPECT_EQ(r.counters.by_type[q], Counters{}) << query_type_name(QueryType(q));
   }
   EXPECT_GT(r.counters[QueryType::formfactor][Counter::formfactor], 0u);
 }
