@@ -18,6 +18,7 @@ namespace cb {
 namespace {
 
 constexpr const char* kSpdPrefix = "$SPD/";
+constexpr const char* kSourcePrefix = "$SRC/";
 
 // Parameter values are checked against the registry one by one so that the error names the
 // exact grid element, then each grid point as a whole through Params (which fills defaults).
@@ -208,7 +209,10 @@ std::vector<SceneSpec> parse_scene(const JsonAt& s, const std::filesystem::path&
       else if (!std::filesystem::exists(spec.file))
         f.fail("no such SPD scene: " + spec.file.string());
     } else {
-      spec.file = base_dir / text;
+      // "$SRC/": a file of the source tree, wherever the experiment file itself was copied.
+      spec.file = text.rfind(kSourcePrefix, 0) == 0
+                      ? source_dir / text.substr(std::string(kSourcePrefix).size())
+                      : base_dir / text;
       if (!std::filesystem::exists(spec.file)) f.fail("no such file: " + spec.file.string());
     }
     const std::string ext = spec.file.extension().string();

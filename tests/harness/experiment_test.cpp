@@ -99,6 +99,17 @@ TEST(Experiment, UnknownKeysAreErrors) {
   EXPECT_NE(experiment_error(doc).find("quick.json:1: /scenes/0/colour: unknown key"), std::string::npos);
 }
 
+TEST(Experiment, SourcePathsResolveAgainstTheSourceTreeWhereverTheFileIs) {
+  nlohmann::json doc = tiny_experiment();
+  doc["scenes"] = {{{"file", "$SRC/experiments/scenes/cornell.json"}}};
+  const Experiment e = parse_experiment(doc.dump(), "copy.json", "/nonexistent", CB_SOURCE_DIR);
+  ASSERT_EQ(e.scenes.size(), 1u);
+  EXPECT_EQ(e.scenes[0].file, std::filesystem::path(CB_SOURCE_DIR) / "experiments/scenes/cornell.json");
+  EXPECT_EQ(e.scenes[0].label, "cornell");
+  doc["scenes"] = {{{"file", "$SRC/experiments/scenes/nowhere.json"}}};
+  EXPECT_NE(experiment_error(doc).find("no such file"), std::string::npos);
+}
+
 TEST(Experiment, BadNamesFailBeforeAnyWork) {
   nlohmann::json doc = tiny_experiment();
   doc["strategies"][0]["name"] = "kd-tree";
