@@ -129,10 +129,10 @@ TEST(RadiositySolver, CountersShowOnlyTheQueriesTheSceneNeeds) {
 }
 
 // One ray per factor. Were each pair sampled at points of its own, a patch's factors could sum
-// far past 1 and the iteration grow without bound (it did, to 1e30 on the Cornell box). Sampled
-// at the patch's own points they stay bounded toward planar patches; the reciprocal entries,
-// estimated from the other patch's points, still let a row reach 1.95 here (rows near edges),
-// and both solvers converge with no wall outshining the lamp.
+// far past 1 and the iteration grow without bound. Sampled at the patch's own points they stay
+// bounded toward planar patches; the reciprocal entries, estimated from the other patch's
+// points, still let a row near an edge pass 1 (the bound below is loose), and both solvers
+// converge with no wall outshining the lamp.
 TEST(RadiositySolver, OneRayPerFactorStaysBounded) {
   Scene s = lit_room();
   Sphere ball;
