@@ -34,9 +34,13 @@ void Hemicube::add_row(uint32_t i, std::vector<float>& row, QueryCounters& count
   const Vec3 axes[5] = {n, frame.x, -frame.x, frame.y, -frame.y};
   const Vec3 ups[5] = {frame.y, n, n, n, n};
   tbb::enumerable_thread_specific<QueryCounters> local;
-  // The patch each sample sees, found in parallel and summed in sample order, so that a row
-  // does not depend on the thread count.
-  std::vector<uint32_t> seen(std::size_t(r) * r);
+  // The patch each sample sees and its delta form factor, found in parallel and summed in
+  // sample order, so that a row does not depend on the thread count.
+  struct Seen {
+    uint32_t patch;
+    float factor;
+  };
+  std::vector<Seen> seen(std::size_t(r) * r);
   for (int face = 0; face < 5; ++face) {
     camera.at = eye + axes[face];
     camera.up = ups[face];
@@ -44,32 +48,28 @@ void Hemicube::add_row(uint32_t i, std::vector<float>& row, QueryCounters& count
     strategy_.prepare_eye_rays(f);
     // Side faces: only the rows above the patch's horizon (sample rows 0 .. r/2 - 1 look up).
     const uint32_t rows = face == 0 ? r : r / 2;
-    const auto face_point = [&](const Ray& ray) { return ray.dir / glm::dot(ray.dir, axes[face]); };
     tbb::parallel_for(uint32_t(0), rows, [&](uint32_t y) {
       QueryCounters& c = local.local();
       const Tracer tracer{strategy_, count_};
       for (uint32_t x = 0; x < r; ++x) {
-        uint32_t& out = seen[y * r + x];
-        out = PrimPatches::kNone;
+        Seen& out = seen[y * r + x];
+        out.patch = PrimPatches::kNone;
         const Ray ray = f.eye_ray(float(x), float(y));
-        if (!(glm::dot(face_point(ray), n) > 0.0f)) continue;
+        // The sample's point p on the face plane, at unit distance along the face's axis.
+        const Vec3 p = ray.dir / glm::dot(ray.dir, axes[face]);
+        if (!(glm::dot(p, n) > 0.0f)) continue;
         Hit hit;
         if (!tracer.intersect_eye(y * r + x, ray, hit, c.start(QueryType::formfactor))) continue;
         const SurfacePoint s = surfaces_.at(ray, hit);
         const bool back = glm::dot(s.nf, s.ng) < 0.0f;
-        out = mesh_.locate(scene_, hit.prim, back, s.p, hit.u, hit.v, hit.sub).patch;
+        out.patch = mesh_.locate(scene_, hit.prim, back, s.p, hit.u, hit.v, hit.sub).patch;
+        // cos_patch · cos_face / (π |p|²) · ΔA = (p·n) ΔA / (π |p|⁴).
+        const double r2 = glm::dot(p, p);
+        out.factor = float(double(glm::dot(p, n)) * pixel_area / (double(kPi) * r2 * r2));
       }
     });
-    for (uint32_t y = 0; y < rows; ++y)
-      for (uint32_t x = 0; x < r; ++x) {
-        const uint32_t j = seen[y * r + x];
-        if (j == PrimPatches::kNone) continue;
-        // The delta form factor of the sample's point p on the face plane (unit distance
-        // along the face's axis): cos_patch · cos_face / (π |p|²) · ΔA = (p·n) ΔA / (π |p|⁴).
-        const Vec3 p = face_point(f.eye_ray(float(x), float(y)));
-        const double r2 = glm::dot(p, p);
-        row[j] += float(double(glm::dot(p, n)) * pixel_area / (double(kPi) * r2 * r2));
-      }
+    for (std::size_t k = 0; k < std::size_t(rows) * r; ++k)
+      if (seen[k].patch != PrimPatches::kNone) row[seen[k].patch] += seen[k].factor;
   }
   for (const QueryCounters& c : local) counters += c;
 }
