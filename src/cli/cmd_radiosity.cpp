@@ -119,9 +119,9 @@ CommandRunner setup_radiosity(CLI::App& sub) {
     saved.radiance = r.radiance;
     write_file_atomically(o->output, solution_json(saved));
 
-    const double ms = [](auto a, auto b) {
+    const auto ms_between = [](Clock::time_point a, Clock::time_point b) {
       return std::chrono::duration<double, std::milli>(b - a).count();
-    }(t1, t2);
+    };
     const Counters total = r.counters.total();
     nlohmann::json stats = {
         {"scene", o->scene},
@@ -136,8 +136,8 @@ CommandRunner setup_radiosity(CLI::App& sub) {
         {"solver",
          {{"kind", saved.solver}, {"iterations", r.iterations}, {"residual", r.residual},
           {"converged", r.converged}, {"tolerance", o->solve.tolerance}}},
-        {"time", {{"input_build_ms", std::chrono::duration<double, std::milli>(t1 - t0).count()},
-                  {"mesh_ms", ms}, {"form_factor_ms", r.form_factor_ms}, {"solve_ms", r.solve_ms}}},
+        {"time", {{"input_build_ms", ms_between(t0, t1)},
+                  {"mesh_ms", ms_between(t1, t2)}, {"form_factor_ms", r.form_factor_ms}, {"solve_ms", r.solve_ms}}},
         {"counters", total},
         {"by_query", r.counters}};
     if (!o->stats.empty()) write_file_atomically(o->stats, stats.dump(2) + "\n");

@@ -112,6 +112,7 @@ struct PrimPlan {
   uint32_t n = 1, m = 1, triangles = 1;
   uint64_t per_side = 0;
   double area = 0.0;
+  double largest_triangle = 0.0;  // polygons: of their triangulation
 };
 
 }  // namespace
@@ -170,8 +171,10 @@ Mesh mesh_scene(const Scene& scene, const MeshOptions& options) {
         break;
       }
       case PrimType::polygon: {
-        for (const auto& t : polygon_tris(ref.index))
-          plan.area += triangle_area(pv[t[0]], pv[t[1]], pv[t[2]]);
+        for (const auto& t : polygon_tris(ref.index)) {
+          const double a = triangle_area(pv[t[0]], pv[t[1]], pv[t[2]]);
+          plan.area += a, plan.largest_triangle = std::max(plan.largest_triangle, a);
+        }
         plan.triangles = uint32_t(polygon_tris(ref.index).size());
         break;
       }
@@ -208,10 +211,7 @@ Mesh mesh_scene(const Scene& scene, const MeshOptions& options) {
         plan.per_side = uint64_t(plan.n) * plan.n;
         break;
       case PrimType::polygon: {
-        double largest = 0.0;
-        for (const auto& t : polygon_tris(ref.index))
-          largest = std::max(largest, double(triangle_area(pv[t[0]], pv[t[1]], pv[t[2]])));
-        plan.n = steps(std::sqrt(largest), edge);
+        plan.n = steps(std::sqrt(plan.largest_triangle), edge);
         plan.per_side = uint64_t(plan.n) * plan.n * plan.triangles;
         break;
       }
