@@ -44,19 +44,13 @@ struct Couplings {
   QueryCounters counters;
 };
 
-MeshOptions area(float a) {
-  MeshOptions o;
-  o.patch_area = a;
-  return o;
-}
-
 // Unit squares one apart, face to face: F = 0.19982 (Howell's catalogue, C-11).
 TEST(FormFactors, ParallelUnitSquaresMatchTheAnalyticValue) {
   Scene s;
   const uint32_t m = diffuse_material(s, 0.5f);
   const uint32_t a = add_square(s, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), m);
   const uint32_t b = add_square(s, Vec3(0, 0, 1), Vec3(0, 1, 0), Vec3(1, 0, 0), m);
-  Couplings c(s, area(1.0f / 64), 16);
+  Couplings c(s, test::by_area(1.0f / 64), 16);
   EXPECT_NEAR(c.factor(a, b), 0.19982, 5e-4);
   EXPECT_NEAR(c.factor(b, a), 0.19982, 5e-4);
   EXPECT_GT(c.counters[QueryType::formfactor][Counter::formfactor], 0u);
@@ -70,7 +64,7 @@ TEST(FormFactors, PerpendicularSquaresSharingAnEdgeMatchTheAnalyticValue) {
   const uint32_t m = diffuse_material(s, 0.5f);
   const uint32_t a = add_square(s, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), m);
   const uint32_t b = add_square(s, Vec3(0, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1), m);
-  Couplings c(s, area(1.0f / 64), 16);
+  Couplings c(s, test::by_area(1.0f / 64), 16);
   EXPECT_NEAR(c.factor(a, b), 0.20004, 5e-4);
 }
 
@@ -82,14 +76,14 @@ TEST(FormFactors, ABlockerBetweenTheSquaresLowersTheFactor) {
   const uint32_t a = add_square(s, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), m);
   const uint32_t b = add_square(s, Vec3(0, 0, 1), Vec3(0, 1, 0), Vec3(1, 0, 0), m);
   add_square(s, Vec3(-1, -1, 0.5f), Vec3(0, 3, 0), Vec3(3, 0, 0), m, Side::both);
-  Couplings c(s, area(1.0f / 16), 16);
+  Couplings c(s, test::by_area(1.0f / 16), 16);
   EXPECT_EQ(c.factor(a, b), 0.0);
 }
 
 TEST(FormFactors, KeepReciprocityAndSumToOneInAClosedBox) {
   Scene s;
   test::add_closed_box(s, diffuse_material(s, 0.5f));
-  Couplings c(s, area(1.0f / 16), 16);
+  Couplings c(s, test::by_area(1.0f / 16), 16);
   const std::size_t n = c.mesh.patches.size();
   const std::vector<float> f = form_factor_matrix(c.coupling, n, c.counters, false);
   double worst_row = 0.0, mean_row = 0.0;
@@ -147,11 +141,11 @@ TEST(FormFactors, EveryExactStrategyGivesTheSameFactors) {
   ball.center = Vec3(0.7f, 1.0f, 0.6f), ball.radius = 0.4f, ball.material = m;
   s.add(ball);
   add_square(s, Vec3(1.0f, 0.4f, 1.2f), Vec3(0.6f, 0, 0), Vec3(0, 0.8f, 0.2f), m, Side::both);
-  Couplings reference(s, area(0.1f), 9, "brute");
+  Couplings reference(s, test::by_area(0.1f), 9, "brute");
   const std::size_t n = reference.mesh.patches.size();
   const std::vector<float> expected = form_factor_matrix(reference.coupling, n, reference.counters, false);
   for (const char* accel : {"bvh", "kdtree", "octree", "grid", "hybrid"}) {
-    Couplings c(s, area(0.1f), 9, accel);
+    Couplings c(s, test::by_area(0.1f), 9, accel);
     EXPECT_EQ(form_factor_matrix(c.coupling, n, c.counters, false), expected) << accel;
     EXPECT_EQ(c.counters.total()[Counter::formfactor],
               reference.counters.total()[Counter::formfactor]) << accel;

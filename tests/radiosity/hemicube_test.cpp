@@ -19,12 +19,6 @@ using test::add_square;
 using test::diffuse_material;
 using test::Traced;
 
-MeshOptions area(float a) {
-  MeshOptions o;
-  o.patch_area = a;
-  return o;
-}
-
 std::vector<float> hemicube_rows(const Scene& s, const Mesh& mesh, const Strategy& strategy,
                                  uint32_t resolution, QueryCounters& counters) {
   const SurfaceGeometry surfaces(s);
@@ -46,7 +40,7 @@ TEST(Hemicube, ParallelUnitSquaresMatchTheAnalyticValue) {
   const uint32_t m = diffuse_material(s, 0.5f);
   const uint32_t a = add_square(s, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), m);
   add_square(s, Vec3(0, 0, 1), Vec3(0, 1, 0), Vec3(1, 0, 0), m);
-  const Mesh mesh = mesh_scene(s, area(1.0f / 64));
+  const Mesh mesh = mesh_scene(s, test::by_area(1.0f / 64));
   Traced traced(s);
   QueryCounters counters;
   const std::vector<float> f = hemicube_rows(s, mesh, *traced.strategy, 128, counters);
@@ -70,7 +64,7 @@ TEST(Hemicube, ParallelUnitSquaresMatchTheAnalyticValue) {
 TEST(Hemicube, AgreesWithRayCastingAndTheAnalyticValuesInAClosedBox) {
   Scene s;
   test::add_closed_box(s, diffuse_material(s, 0.5f));
-  const Mesh mesh = mesh_scene(s, area(1.0f / 16));
+  const Mesh mesh = mesh_scene(s, test::by_area(1.0f / 16));
   Traced traced(s);
   QueryCounters counters;
   const std::vector<float> hc = hemicube_rows(s, mesh, *traced.strategy, 64, counters);
@@ -113,7 +107,7 @@ TEST(Hemicube, TheItemBufferGivesTheRowsOfRayCasting) {
   ball.center = Vec3(0.8f, 1.1f, 0.6f), ball.radius = 0.4f, ball.material = m;
   s.add(ball);
   add_square(s, Vec3(1.0f, 0.3f, 1.2f), Vec3(0.6f, 0, 0), Vec3(0, 0.8f, 0.2f), m, Side::both);
-  const Mesh mesh = mesh_scene(s, area(0.1f));
+  const Mesh mesh = mesh_scene(s, test::by_area(0.1f));
   Traced brute(s, "brute"), zbuffer(s, "zbuffer");
   QueryCounters brute_counts, zbuffer_counts;
   EXPECT_EQ(hemicube_rows(s, mesh, *zbuffer.strategy, 32, zbuffer_counts),

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "accel/registry.hpp"
+#include "radiosity/mesh.hpp"
 #include "scene/primitive_set.hpp"
 #include "scene/scene.hpp"
 
@@ -35,6 +36,18 @@ inline void add_closed_box(Scene& s, uint32_t material, float size = 1.0f) {
   add_square(s, o + y, x, z, material);      // y = size, facing -y
   add_square(s, o, y, z, material);          // x = 0, facing +x
   add_square(s, o + x, z, y, material);      // x = size, facing -x
+}
+
+// Mesh options by target patch area, or by target patch count.
+inline MeshOptions by_area(float area) {
+  MeshOptions o;
+  o.patch_area = area;
+  return o;
+}
+inline MeshOptions by_count(uint32_t patches) {
+  MeshOptions o;
+  o.patches = patches;
+  return o;
 }
 
 // A scene's primitives and a strategy on them, kept together.

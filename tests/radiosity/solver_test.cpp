@@ -19,12 +19,6 @@ using test::add_square;
 using test::diffuse_material;
 using test::Traced;
 
-MeshOptions patches(uint32_t n) {
-  MeshOptions o;
-  o.patches = n;
-  return o;
-}
-
 SolveOptions quiet(SolverKind kind, double tolerance = 1e-4) {
   SolveOptions o;
   o.kind = kind;
@@ -39,7 +33,7 @@ SolveOptions quiet(SolverKind kind, double tolerance = 1e-4) {
 TEST(RadiositySolver, AClosedFurnaceConvergesToTheGeometricSeries) {
   Scene s;
   test::add_closed_box(s, diffuse_material(s, 0.6f, Vec3(1.0f), Vec3(1.0f)));
-  const Mesh mesh = mesh_scene(s, patches(150));
+  const Mesh mesh = mesh_scene(s, test::by_count(150));
   Traced traced(s);
   for (const uint32_t hemicube : {0u, 32u})
     for (const SolverKind kind : {SolverKind::gauss_seidel, SolverKind::progressive}) {
@@ -80,7 +74,7 @@ Scene lit_room() {
 
 TEST(RadiositySolver, GaussSeidelAndProgressiveRefinementAgree) {
   const Scene s = lit_room();
-  const Mesh mesh = mesh_scene(s, patches(200));
+  const Mesh mesh = mesh_scene(s, test::by_count(200));
   Traced traced(s);
   const RadiosityResult gs = solve_radiosity(s, mesh, *traced.strategy, {9}, quiet(SolverKind::gauss_seidel));
   const RadiosityResult pr = solve_radiosity(s, mesh, *traced.strategy, {9}, quiet(SolverKind::progressive));
@@ -95,7 +89,7 @@ TEST(RadiositySolver, GaussSeidelAndProgressiveRefinementAgree) {
 
 TEST(RadiositySolver, CountsAndRadianceDoNotDependOnTheThreadCount) {
   const Scene s = lit_room();
-  const Mesh mesh = mesh_scene(s, patches(120));
+  const Mesh mesh = mesh_scene(s, test::by_count(120));
   Traced traced(s, "bvh");
   for (const SolverKind kind : {SolverKind::gauss_seidel, SolverKind::progressive}) {
     RadiosityResult one, two;
@@ -118,7 +112,7 @@ TEST(RadiositySolver, CountsAndRadianceDoNotDependOnTheThreadCount) {
 TEST(RadiositySolver, CountersShowOnlyTheQueriesTheSceneNeeds) {
   Scene s = lit_room();
   s.lights.clear();
-  const Mesh mesh = mesh_scene(s, patches(100));
+  const Mesh mesh = mesh_scene(s, test::by_count(100));
   Traced traced(s);
   const RadiosityResult r = solve_radiosity(s, mesh, *traced.strategy, {4}, quiet(SolverKind::gauss_seidel));
   for (std::size_t q = 0; q < kQueryTypeCount; ++q) {
@@ -138,7 +132,7 @@ TEST(RadiositySolver, OneRayPerFactorStaysBounded) {
   Sphere ball;
   ball.center = Vec3(1.4f, 0.6f, 0.5f), ball.radius = 0.4f, ball.material = 0;
   s.add(ball);
-  const Mesh mesh = mesh_scene(s, patches(300));
+  const Mesh mesh = mesh_scene(s, test::by_count(300));
   Traced traced(s);
   const SurfaceGeometry surfaces(s);
   const ShadowContext shadows{s, surfaces, Tracer{*traced.strategy, false}, false};
@@ -166,7 +160,7 @@ TEST(RadiositySolver, OneRayPerFactorStaysBounded) {
 TEST(RadiositySolver, ADivergingIterationStopsWithAnError) {
   Scene s;
   test::add_closed_box(s, diffuse_material(s, 1.0f, Vec3(1.0f), Vec3(1.0f)));
-  const Mesh mesh = mesh_scene(s, patches(50));
+  const Mesh mesh = mesh_scene(s, test::by_count(50));
   Traced traced(s);
   SolveOptions o = quiet(SolverKind::gauss_seidel, 1e-6);
   o.max_iterations = 100000;
@@ -181,7 +175,7 @@ TEST(RadiositySolver, ADivergingIterationStopsWithAnError) {
 TEST(RadiositySolver, RefusesScenesWithNothingToSolve) {
   Scene dark;
   test::add_closed_box(dark, diffuse_material(dark, 0.5f));
-  const Mesh dark_mesh = mesh_scene(dark, patches(50));
+  const Mesh dark_mesh = mesh_scene(dark, test::by_count(50));
   Traced dark_traced(dark);
   EXPECT_NE(test::input_error([&] {
               solve_radiosity(dark, dark_mesh, *dark_traced.strategy, {4}, quiet(SolverKind::automatic));
@@ -190,7 +184,7 @@ TEST(RadiositySolver, RefusesScenesWithNothingToSolve) {
 
   Scene black = lit_room();
   for (Material& m : black.materials) m.kd = 0.0f;
-  const Mesh black_mesh = mesh_scene(black, patches(50));
+  const Mesh black_mesh = mesh_scene(black, test::by_count(50));
   Traced black_traced(black);
   EXPECT_NE(test::input_error([&] {
               solve_radiosity(black, black_mesh, *black_traced.strategy, {4}, quiet(SolverKind::automatic));
@@ -200,7 +194,7 @@ TEST(RadiositySolver, RefusesScenesWithNothingToSolve) {
 
 TEST(RadiositySolver, AFullMatrixPastTheCapIsRefusedNamingProgressive) {
   const Scene s = lit_room();
-  const Mesh mesh = mesh_scene(s, patches(1200));
+  const Mesh mesh = mesh_scene(s, test::by_count(1200));
   Traced traced(s);
   SolveOptions o = quiet(SolverKind::gauss_seidel);
   o.max_matrix_mb = 1;
