@@ -22,6 +22,9 @@ struct StrategyEntry {
   bool exact = true;
   // Names it no longer takes, each with where it went (an error that says the new name).
   std::vector<RetiredParam> retired = {};
+  // Figures of the built structure too costly for every build (the end-point overlap), made
+  // from a build of their own, outside any timed one; empty where the strategy has none.
+  std::function<nlohmann::json(const PrimitiveSet&, const Params&)> quality = {};
 };
 
 const std::vector<StrategyEntry>& strategy_registry();

@@ -11,7 +11,8 @@ import sys
 NUMERIC = {"size", "primitives", "rays", "threads", "build_ms", "bytes", "time_ms", "time_ms_min",
            "time_ms_max", "time_ms_stddev", "repetitions", "mrays_per_s", "speedup_brute",
            "speedup_baseline", "count_ms", "count_overhead", "mismatches", "t_mismatches", "prim_tests_per_ray",
-           "bound_tests_per_ray", "steps_per_ray", "nodes", "depth", "sah_cost"}
+           "bound_tests_per_ray", "steps_per_ray", "nodes", "depth", "sah_cost", "epo", "leaves",
+           "mean_leaf_size"}
 
 
 def csv_path(results):

@@ -7,6 +7,7 @@
 #include "accel/bvh/build/build_tree.hpp"
 #include "accel/bvh/build/builder_params.hpp"
 #include "accel/bvh/build/reinsert.hpp"
+#include "accel/bvh/quality.hpp"
 #include "accel/bvh/variants.hpp"
 #include "accel/bvh/wide/traversal.hpp"
 #include "accel/common/memory_info.hpp"
@@ -170,6 +171,15 @@ std::unique_ptr<Strategy> make_sphere_bvh(const PrimitiveSet& prims, const Param
                                                    std::move(bounds), std::move(b.info));
 }
 
+// The tree's quality metrics (accel/bvh/quality.hpp), from a build of its own.
+nlohmann::json quality_of(const std::string& name, const PrimitiveSet& prims, const Params& p) {
+  const BuildSettings s = build_settings(name, p);
+  const TreeQuality q = tree_quality(prims, build(name, prims, p).tree, s.traversal_cost,
+                                     s.intersection_cost);
+  return {{"sah_cost", q.sah}, {"epo", q.epo}, {"leaves", q.leaves},
+          {"mean_leaf_size", q.mean_leaf_size}};
+}
+
 }  // namespace
 
 std::unique_ptr<Strategy> make_bvh(const PrimitiveSet& prims, const nlohmann::json& params,
@@ -225,6 +235,7 @@ StrategyEntry bvh_entry() {
                     return make_box_bvh(prims, p, BvhVariants{});
                   }};
   e.retired = std::move(retired);
+  e.quality = [](const PrimitiveSet& prims, const Params& p) { return quality_of("bvh", prims, p); };
   return e;
 }
 
@@ -232,6 +243,9 @@ StrategyEntry bvh_sphere_entry() {
   StrategyEntry e{"bvh-sphere", "bounding-volume hierarchy of bounding spheres (binary)",
                   tree_params(1.0), make_sphere_bvh};
   e.retired = tree_retired_params();
+  e.quality = [](const PrimitiveSet& prims, const Params& p) {
+    return quality_of("bvh-sphere", prims, p);
+  };
   return e;
 }
 

@@ -322,7 +322,7 @@ Experiment parse_experiment(std::string_view text, const std::string& file_label
   const JsonAt root = doc.root();
   root.expect_keys({"name", "description", "scenes", "strategies", "workloads", "repetitions",
                     "build_repetitions", "build_warmup_ms", "threads", "mode", "baseline",
-                    "reference", "budget", "min_time", "interleave"},
+                    "reference", "budget", "min_time", "interleave", "quality"},
                    {"scenes", "strategies", "workloads"});
   Experiment e;
   e.name = root.has("name") ? root["name"].as_string()
@@ -374,6 +374,7 @@ Experiment parse_experiment(std::string_view text, const std::string& file_label
     if (!(e.min_time > 0 && e.min_time <= 60)) root["min_time"].fail("expected seconds in (0, 60]");
   }
   if (root.has("interleave")) e.interleave = root["interleave"].as_bool();
+  if (root.has("quality")) e.quality = root["quality"].as_bool();
   if (root.has("budget")) {
     const JsonAt b = root["budget"];
     b.expect_keys({"max_prim_tests"}, {"max_prim_tests"});

@@ -75,6 +75,9 @@ struct Experiment {
   // building in a process run slower, whichever strategy comes first (results/build_time).
   double build_warmup_ms = 0.0;
   std::vector<int> threads{1};
+  // Also compute each built structure's quality metrics that a build leaves out (the BVHs'
+  // end-point overlap: StrategyEntry::quality), from a build of their own, untimed.
+  bool quality = false;
   Mode mode = Mode::both;
   std::string baseline = "bvh";   // speed-up column "over baseline"
   std::string reference = "bvh";  // finds the eye hits the secondary rays start from

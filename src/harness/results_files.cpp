@@ -75,7 +75,7 @@ std::string results_csv(const std::vector<nlohmann::json>& records) {
   std::ostringstream out;
   const std::vector<std::string> counters = counter_names();
   out << "cell,scene,family,size,primitives,strategy,variant,workload,rays,threads,status,reason,"
-         "build_ms,bytes,nodes,depth,sah_cost,time_ms,time_ms_min,time_ms_max,time_ms_stddev,repetitions,mrays_per_s,"
+         "build_ms,bytes,nodes,depth,sah_cost,epo,leaves,mean_leaf_size,time_ms,time_ms_min,time_ms_max,time_ms_stddev,repetitions,mrays_per_s,"
          "speedup_brute,speedup_baseline,count_ms,count_overhead,mismatches,t_mismatches,prim_tests_per_ray,"
          "bound_tests_per_ray,steps_per_ray";
   for (const auto& c : counters) out << "," << c;
@@ -86,9 +86,11 @@ std::string results_csv(const std::vector<nlohmann::json>& records) {
         << str(r, "workload") << "," << num(r, "rays") << "," << num(r, "threads") << ","
         << str(r, "status") << "," << str(r, "reason") << "," << num(r, "build_ms") << ","
         << num(r, "bytes");
-    // The built structure's shape, where its info() states it (sah_cost: BVHs).
+    // The built structure's shape, where its info() states it (sah_cost: BVHs and kd-tree;
+    // epo and mean_leaf_size: BVHs in an experiment with "quality").
     const nlohmann::json info = r.value("info", nlohmann::json::object());
-    out << "," << num(info, "nodes") << "," << num(info, "depth") << "," << num(info, "sah_cost");
+    for (const char* k : {"nodes", "depth", "sah_cost", "epo", "leaves", "mean_leaf_size"})
+      out << "," << num(info, k);
     const nlohmann::json t = r.value("time", nlohmann::json::object());
     out << "," << num(t, "median_ms") << "," << num(t, "min_ms") << "," << num(t, "max_ms") << ","
         << num(t, "stddev_ms") << "," << num(t, "repetitions");

@@ -97,6 +97,7 @@ nlohmann::json run_context(const Experiment& e) {
       {"build_repetitions", e.build_repetitions},
       {"build_warmup_ms", e.build_warmup_ms},
       {"interleave", e.interleave},
+      {"quality", e.quality},
       {"min_time_s", e.min_time},
   };
 }

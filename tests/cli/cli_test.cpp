@@ -276,5 +276,23 @@ TEST(Cli, DottedParamsReachTheChosenBuilder) {
   EXPECT_NE(moved.err.find("moved: use --param sbvh.max_duplication=..."), std::string::npos) << moved.err;
 }
 
+TEST(Cli, BuildQualityAddsTheEndPointOverlapOfBvhsOnly) {
+  const std::string scene = temp("balls2q.json").string();
+  ASSERT_EQ(run_cli("gen balls --size 2 -o " + scene).exit_code, 0);
+  const CliResult r = run_cli("build " + scene + " --json --quality --accel bvh --param builder=median");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto info = nlohmann::json::parse(r.out);
+  EXPECT_GT(info["epo"].get<double>(), 0.0);
+  EXPECT_GT(info["mean_leaf_size"].get<double>(), 1.0);
+  const CliResult plain = run_cli("build " + scene + " --json --accel bvh --param builder=median");
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_FALSE(nlohmann::json::parse(plain.out).contains("epo"));
+  EXPECT_EQ(nlohmann::json::parse(plain.out)["sah_cost"], info["sah_cost"]);
+  const CliResult grid = run_cli("build " + scene + " --quality --accel grid");
+  EXPECT_EQ(grid.exit_code, 2);
+  EXPECT_NE(grid.err.find("--quality: strategy 'grid' has no quality metrics"), std::string::npos)
+      << grid.err;
+}
+
 }  // namespace
 }  // namespace cb::test
