@@ -3,6 +3,7 @@
 and reports how well the model reproduces the measured time per ray.
 
     scripts/cost_model.py results/density [results/params ...] [-o report.md] [--profile costs.json]
+    scripts/cost_model.py results/density [...] --predict costs.json [-o report.md]
 
 The model of one cell is  time per ray = c0 + sum_k c_k * (counter k per ray)  with every c >= 0
 (non-negative least squares), fitted once over all cells (one cost per operation, whatever the
@@ -10,8 +11,13 @@ strategy: a machine profile) and once per strategy (the node of an octree and of
 their own code costs). The fit minimises the relative error, so that a brute-force cell of a
 million primitives does not outweigh a bvh cell of 50 ns. Cells without counts (embree, whose
 operations cullbench cannot see) and cells of more than one thread are left out; the report
-names them. With several sweeps the report starts with a line per sweep and the profile holds one
-fit per sweep."""
+names them. With several sweeps the report starts with a line per sweep; each sweep is also
+predicted by the costs fitted on the other sweeps alone (held out), which is how well a profile
+of this machine predicts work it has not seen. The profile holds the machine (CPU model, flags,
+from the sweeps' run context), the binary's counter set, one fit per sweep and one over all of
+them; --predict applies a profile's fit over all sweeps to the given sweeps instead of fitting,
+and refuses a profile whose counter set is not the sweeps' (another binary's counts mean other
+things)."""
 
 import argparse
 import json
@@ -43,13 +49,37 @@ class Cell:
         self.counts = np.array([float(row.get(k) or 0) / row["rays"] for k in operations])
 
 
-def cells_of(rows, threads):
-    """(modelled cells, operations seen, names of the strategies left out for lack of counts)."""
+def cells_of(rows, threads, operations=None):
+    """(modelled cells, operations seen, names of the strategies left out for lack of counts).
+    `operations`: count these (a profile's, or the union over sweeps) instead of those seen."""
     usable = [r for r in rc.ok(rows) if r["threads"] == threads and rc.time_per_ray_ns(r)]
-    operations = [k for k in OPERATIONS if any(float(r.get(k) or 0) > 0 for r in usable)]
-    counted = [r for r in usable if any(float(r.get(k) or 0) > 0 for k in operations)]
+    seen = [k for k in OPERATIONS if any(float(r.get(k) or 0) > 0 for r in usable)]
+    counted = [r for r in usable if any(float(r.get(k) or 0) > 0 for k in seen)]
     uncounted = sorted({r["strategy"] for r in usable} - {r["strategy"] for r in counted})
+    operations = seen if operations is None else operations
     return [Cell(r, operations) for r in counted], operations, uncounted
+
+
+def counter_set(path):
+    """The counter columns of a sweep's CSV: those after steps_per_ray, which the binary writes
+    in its own order (all known operations present when the CSV has no steps_per_ray)."""
+    import csv
+    with open(path, newline="") as f:
+        header = next(csv.reader(f), [])
+    if "steps_per_ray" in header:
+        return header[header.index("steps_per_ray") + 1:]
+    return [k for k in header if k in OPERATIONS]
+
+
+def machine_of(path):
+    """The CPU and build of a sweep, from its JSON beside the CSV ({} when there is none)."""
+    try:
+        with open(os.path.splitext(path)[0] + ".json") as f:
+            context = json.load(f).get("context", {})
+    except (OSError, ValueError):
+        return {}
+    return {k: context[k] for k in ("cpu_model", "num_cpus", "mhz_per_cpu", "flags", "compiler",
+                                    "host_name", "git_revision") if k in context}
 
 
 def fit(cells):
@@ -94,6 +124,18 @@ def error_by_size(costs, cells):
 
 def fmt_r2(x):
     return f"{x:.3f}" if math.isfinite(x) else "-"
+
+
+def summary_of(costs, cells):
+    """(R^2 of log time, median |error|, Spearman rhos, groups whose fastest is named)."""
+    _, r2_log, med, _ = quality(costs, cells)
+    rhos, right = ranking(costs, cells)
+    return r2_log, med, rhos, right
+
+
+def fmt_summary(r2_log, med, rhos, right):
+    return (f"{fmt_r2(r2_log)} | {100 * med:.1f} % | " +
+            (f"{np.median(rhos):.2f} | {right} of {len(rhos)}" if rhos else "- | -"))
 
 
 def ranking(costs, cells):
@@ -168,31 +210,105 @@ SUMMARY_NOTE = ("Per sweep, one cost per counted operation fitted over all its c
                 "times (Spearman's rho; in how many groups it names the fastest).")
 
 
+def predict(args):
+    """The report of --predict: the profile's costs over all its sweeps against each sweep."""
+    try:
+        with open(args.predict) as f:
+            profile = json.load(f)
+        fit_all, counters = profile["all"], profile["counters"]
+        operations = fit_all["operations"][1:]
+        costs = np.array(fit_all["costs"], dtype=float)
+    except (OSError, ValueError, KeyError, TypeError) as e:
+        sys.exit(f"{args.predict}: not a cost profile of scripts/cost_model.py ({e})")
+    made_on = profile.get("machine", {})
+    lines = ["# Time predicted from a cost profile", "",
+             f"Costs from {args.predict} (fitted over {', '.join(profile.get('sweeps', {}))} on "
+             f"{made_on.get('cpu_model', 'an unnamed CPU')}, host {made_on.get('host_name', '?')}, "
+             f"revision {made_on.get('git_revision', '?')[:12]}), applied to each sweep's counts "
+             "without fitting (scripts/cost_model.py --predict).", "",
+             "| sweep | CPU | cells | R^2 of log time | median error | median Spearman rho | fastest named |",
+             "|---|---|---|---|---|---|---|"]
+    for results in args.results:
+        path, rows = rc.load(results)
+        mine = counter_set(path)
+        if mine != counters:
+            added = sorted(set(mine) - set(counters))
+            missing = sorted(set(counters) - set(mine))
+            sys.exit(f"{args.predict}: made by a binary with another counter set than {path} "
+                     f"(the sweep has {added or 'none'} more, {missing or 'none'} fewer"
+                     f"{'' if added or missing else ', in another order'}); fit a profile from "
+                     "this binary's sweeps")
+        cells, _, _ = cells_of(rows, args.threads, operations)
+        if not cells:
+            sys.exit(f"{path}: no counted cells at {args.threads:g} thread(s)")
+        cpu = machine_of(path).get("cpu_model", "?")
+        lines.append(f"| {os.path.splitext(os.path.basename(path))[0]} | {cpu} | {len(cells)} | "
+                     f"{fmt_summary(*summary_of(costs, cells))} |")
+    write_text("\n".join(lines) + "\n", args.out)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("results", nargs="+", help="sweeps' folders or CSVs")
     ap.add_argument("-o", "--out", help="write the report here (default: standard output)")
     ap.add_argument("--profile", help="write the fitted costs as JSON here")
+    ap.add_argument("--predict", help="apply this profile's costs instead of fitting")
     ap.add_argument("--threads", type=float, default=1, help="the thread count to model (default 1)")
     args = ap.parse_args()
-    sections, profiles, summaries = [], {}, []
+    if args.predict:
+        return predict(args)
+    sections, summaries, loaded = [], [], []
     for results in args.results:
         path, rows = rc.load(results)
         cells, operations, uncounted = cells_of(rows, args.threads)
         if len(cells) <= len(operations):
             sys.exit(f"{path}: {len(cells)} counted cells at {args.threads:g} thread(s), too few to "
                      f"fit {len(operations) + 1} costs")
-        section, profile, summary = report(path, cells, operations, uncounted, args.threads)
+        section, fitted, summary = report(path, cells, operations, uncounted, args.threads)
         sections.append(section)
-        profiles[os.path.basename(path)] = profile
         summaries.append(summary)
-    text = "\n".join(["# Counts against time", "", SUMMARY_NOTE, "",
-                      "| sweep | cells | R^2 | R^2 of log time | median error | median Spearman rho "
-                      "| fastest named |", "|---|---|---|---|---|---|---|", *summaries, ""] + sections)
-    write_text(text, args.out)
+        loaded.append((path, rows, counter_set(path), fitted))
+    # The profile is of one binary: the counter set most of the sweeps share (the first such
+    # sweep's on a tie); sweeps of another binary are fitted above but left out of it.
+    sets = [tuple(c) for _, _, c, _ in loaded]
+    counters = max(sets, key=lambda c: (sets.count(c), -sets.index(c)))
+    apart = [path for path, _, c, _ in loaded if tuple(c) != counters]
+    loaded = [x for x in loaded if tuple(x[2]) == counters]
+    profile = {"machine": machine_of(loaded[0][0]), "counters": list(counters),
+               "threads": args.threads,
+               "sweeps": {os.path.basename(path): fitted for path, _, _, fitted in loaded}}
+    # One fit over every sweep (the profile's), and each sweep predicted by the others' alone.
+    union = [k for k in OPERATIONS if any(k in f["operations"] for f in profile["sweeps"].values())]
+    per_sweep = [cells_of(rows, args.threads, union)[0] for _, rows, _, _ in loaded]
+    everything = [c for cells in per_sweep for c in cells]
+    pooled = fit(everything)
+    r2, r2_log, med, _ = quality(pooled, everything)
+    profile["all"] = {"operations": ["per_ray"] + union, "costs": pooled.tolist(), "r2": r2,
+                      "r2_log": r2_log}
+    held_out = []
+    if len(loaded) > 1:
+        for k, (path, _, _, _) in enumerate(loaded):
+            others = [c for j, cells in enumerate(per_sweep) if j != k for c in cells]
+            name = os.path.splitext(os.path.basename(path))[0]
+            held_out.append(f"| {name} | {len(per_sweep[k])} | "
+                            f"{fmt_summary(*summary_of(fit(others), per_sweep[k]))} |")
+    text = ["# Counts against time", "", SUMMARY_NOTE, "",
+            "| sweep | cells | R^2 | R^2 of log time | median error | median Spearman rho "
+            "| fastest named |", "|---|---|---|---|---|---|---|", *summaries, ""]
+    if apart:
+        text += [f"Made by a binary with another counter set than the rest, so fitted alone and left "
+                 f"out of the profile's fit over all sweeps and of the held-out table: "
+                 f"{', '.join(apart)}.", ""]
+    if held_out:
+        text += ["Each sweep predicted by the costs fitted on the other sweeps only (one cost per "
+                 "operation, every strategy): the profile of this machine on work it was not "
+                 "fitted to.", "",
+                 "| sweep held out | cells | R^2 of log time | median error | median Spearman rho "
+                 "| fastest named |", "|---|---|---|---|---|---|", *held_out, ""]
+    write_text("\n".join(text + sections), args.out)
     if args.profile:
         with open(args.profile, "w") as f:
-            json.dump(profiles, f, indent=1)
+            json.dump(profile, f, indent=1)
 
 
 if __name__ == "__main__":

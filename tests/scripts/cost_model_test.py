@@ -7,6 +7,7 @@ import csv
 import json
 import os
 import random
+import re
 import subprocess
 import sys
 import tempfile
@@ -74,7 +75,9 @@ class CostModelTest(unittest.TestCase):
         self.assertIn("R^2 1.000 (of log time 1.000), median |error| 0.0 %", done.stdout)
         with open(profile) as f:
             fitted = json.load(f)
-        fitted = fitted["made_up.csv"]
+        self.assertEqual(fitted["counters"], ["node", "cell_step", "prim_triangle", "prim_sphere"])
+        self.assertEqual(fitted["all"]["costs"], fitted["sweeps"]["made_up.csv"]["pooled"]["costs"])
+        fitted = fitted["sweeps"]["made_up.csv"]
         costs = dict(zip(fitted["operations"], fitted["pooled"]["costs"]))
         for k, v in COSTS.items():
             self.assertAlmostEqual(costs[k], v, places=6, msg=k)
@@ -95,6 +98,41 @@ class CostModelTest(unittest.TestCase):
         self.assertEqual(done.returncode, 0, done.stderr)
         self.assertNotIn("R^2 1.000", done.stdout)
         self.assertRegex(done.stdout, r"\* s\d+/bvh/eye/t1: measured")  # the worst cells are bvh's
+
+    def test_a_profile_predicts_another_sweep_and_refuses_another_counter_set(self):
+        fitted_on = write(self.dir.name, made_up_rows(seed=7))
+        profile = os.path.join(self.dir.name, "profile.json")
+        self.assertEqual(run(fitted_on, "--profile", profile).returncode, 0)
+        other = os.path.join(self.dir.name, "other")
+        os.mkdir(other)
+        done = run(write(other, made_up_rows(seed=11)), "--predict", profile)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        # Exact costs: the other sweep's times are reproduced and its strategies ranked right.
+        self.assertRegex(done.stdout, r"\| made_up \| \? \| 36 \| 1\.000 \| 0\.0 % \| 1\.00 \| 12 of 12 \|")
+        # A binary with another counter (a column more) is refused in one line.
+        rows = made_up_rows(seed=11)
+        for r in rows:
+            r["leaf"] = 0
+        path = os.path.join(other, "made_up.csv")
+        with open(path, "w", newline="") as f:
+            w = csv.DictWriter(f, FIELDS[:12] + ["steps_per_ray"] + FIELDS[12:] + ["leaf"],
+                               extrasaction="ignore")
+            w.writeheader()
+            w.writerows(rows)
+        refused = run(path, "--predict", profile)
+        self.assertNotEqual(refused.returncode, 0)
+        self.assertEqual(len(refused.stderr.strip().splitlines()), 1, refused.stderr)
+        self.assertIn("another counter set", refused.stderr)
+        self.assertIn("['leaf'] more", refused.stderr)
+
+    def test_held_out_sweeps_are_predicted_by_the_others(self):
+        a, b = (os.path.join(self.dir.name, n) for n in ("a", "b"))
+        os.mkdir(a), os.mkdir(b)
+        done = run(write(a, made_up_rows(seed=7)), write(b, made_up_rows(seed=11)))
+        self.assertEqual(done.returncode, 0, done.stderr)
+        self.assertIn("| sweep held out |", done.stdout)
+        self.assertEqual(len(re.findall(r"^\| made_up \| 36 \| 1\.000 \| 0\.0 % \|", done.stdout,
+                                        re.M)), 2, done.stdout)
 
     def test_too_few_cells_is_a_one_line_error(self):
         done = run(write(self.dir.name, made_up_rows()[:5]))
