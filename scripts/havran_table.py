@@ -56,17 +56,18 @@ FAMILIES = {
     "bvh": {"N_TS": ("node",), "N_TS_with_leaves": ("node", "leaf"), "N_LT": ("leaf",),
             "N_EL": ("empty_leaf",)},
     "grid": {"N_TS": ("cell_step",), "N_TS_with_leaves": ("cell_step",), "N_LT": ("cell_step",),
-             "N_EL": None},
+             "N_EL": ("empty_leaf",)},
     "hybrid": {"N_TS": ("node", "cell_step"), "N_TS_with_leaves": ("node", "cell_step"),
-               "N_LT": ("cell_step",), "N_EL": None},
+               "N_LT": ("cell_step",), "N_EL": ("empty_leaf",)},
 }
 FAMILY_NOTES = {
     "tree": "N_TS = `node` (interior nodes visited); N_LT = `leaf`; N_EL = `empty_leaf`",
     "bvh": "N_TS = `node` (interior nodes visited); N_LT = `leaf`; a BVH has no empty leaf, "
            "so N_EL reads 0; its box tests (`bound_box`) are not in N_TS",
-    "grid": "N_TS = N_LT = `cell_step` (cells entered); empty cells are not counted apart (n/c)",
+    "grid": "N_TS = N_LT = `cell_step` (cells entered); N_EL = `empty_leaf` (empty cells "
+            "entered)",
     "hybrid": "N_TS = `node` + `cell_step` (cells entered at every level, a subgrid's cell "
-              "as `node`); N_LT = `cell_step`; empty cells are not counted apart (n/c)",
+              "as `node`); N_LT = `cell_step`; N_EL = `empty_leaf` (empty cells entered)",
 }
 MEMBERS = {"tree": "kdtree, octree", "bvh": "bvh, bvh-*", "grid": "grid", "hybrid": "hybrid"}
 PRIM_COUNTERS = rc.PRIM_COUNTERS

@@ -38,6 +38,16 @@ inline bool test_any(const PrimitiveSet& prims, const uint32_t* ids, uint32_t co
   return false;
 }
 
+// One grid cell entered, holding `count` primitives: a cell is a grid's leaf, so an empty one
+// counts as an empty leaf too (Havran's N_EL), beside the step.
+template <class Stats>
+inline void count_cell(uint32_t count, Stats& stats) {
+  if constexpr (Stats::counting) {
+    stats.add(Counter::cell_step);
+    if (count == 0) stats.add(Counter::empty_leaf);
+  }
+}
+
 // One visit of a leaf holding `count` primitives.
 template <class Stats>
 inline void count_leaf(uint32_t count, Stats& stats) {

@@ -30,8 +30,8 @@ class UniformGrid final : public MailboxedStrategy<UniformGrid> {
     Mailbox mb;
     bool found = false;
     dda_walk(geom_, r, t0, t1, [&](uint32_t c, float, float t_exit) {
-      if constexpr (Stats::counting) stats.add(Counter::cell_step);
       const uint32_t b = lists_.offsets[c], e = lists_.offsets[c + 1];
+      count_cell(e - b, stats);
       found |= test_closest(prims_, lists_.ids.data() + b, e - b, r, hit, mb, stats);
       return hit.t <= t_exit;  // a hit beyond this cell may still lose to a later cell's
     });
@@ -43,8 +43,8 @@ class UniformGrid final : public MailboxedStrategy<UniformGrid> {
     if (lists_.ids.empty() || !clip_to_box(geom_.box, r, r.tmax, t0, t1)) return false;
     Mailbox mb;
     return dda_walk(geom_, r, t0, t1, [&](uint32_t c, float, float) {
-      if constexpr (Stats::counting) stats.add(Counter::cell_step);
       const uint32_t b = lists_.offsets[c], e = lists_.offsets[c + 1];
+      count_cell(e - b, stats);
       return test_any(prims_, lists_.ids.data() + b, e - b, r, mb, stats);
     });
   }

@@ -73,7 +73,7 @@ class HybridGrids final : public MailboxedStrategy<HybridGrids> {
         if constexpr (Stats::counting) stats.add(Counter::node);
         return walk(cell.begin, r, t_enter, t_exit, stats, visit);
       }
-      if constexpr (Stats::counting) stats.add(Counter::cell_step);
+      count_cell(cell.count, stats);
       return visit(cell, t_exit);
     });
   }

@@ -36,7 +36,8 @@ def made_up_rows():
         row("kdtree", {"node": 2000, "leaf": 700, "empty_leaf": 300, "prim_triangle": 3000,
                        "prim_sphere": 1000, "mailbox_skip": 500}),
         row("octree", {"node": 1500, "leaf": 900, "empty_leaf": 400, "prim_triangle": 6000}),
-        row("grid", {"cell_step": 9000, "prim_triangle": 12000, "mailbox_skip": 3000}, bytes_=20000),
+        row("grid", {"cell_step": 9000, "empty_leaf": 2000, "prim_triangle": 12000,
+                     "mailbox_skip": 3000}, bytes_=20000),
         row("bvh", {"node": 3000, "leaf": 1000, "prim_triangle": 1500}),
         row("bvh", {"node": 99999, "prim_triangle": 99999}, threads=2),  # same cell, 2 threads
         row("brute", {"prim_triangle": 10 ** 6}),
@@ -137,7 +138,7 @@ class HavranTableTest(unittest.TestCase):
         self.assertEqual(t["grid"], "9.00")    # cells entered
         grid = self.every_ray()
         self.assertEqual(grid["N_LT (leaves)"]["grid"], "9.00")
-        self.assertEqual(grid["N_EL (empty leaves)"]["grid"], "n/c")
+        self.assertEqual(grid["N_EL (empty leaves)"]["grid"], "2.00")  # empty cells entered
         hybrid = tables(self.report())[f"{WORKLOAD}, every ray / gears-s4"]
         self.assertEqual(hybrid["N_TS (traversal steps)"]["hybrid"], "6.00")  # cells of both levels
         self.assertEqual(hybrid["N_LT (leaves)"]["hybrid"], "5.00")
@@ -192,7 +193,7 @@ class HavranTableTest(unittest.TestCase):
                       his("N_IT", 2.2, scene="gears", his_name="KD")])
         text = self.report()
         t = tables(text)[f"{WORKLOAD}, every ray"]
-        self.assertEqual(t["N_EL (empty leaves)"]["grid"], "n/c (H UG 0.30)")
+        self.assertEqual(t["N_EL (empty leaves)"]["grid"], "2.00 (H UG 0.30)")
         self.assertIn("His KD N_IT: 2.20 (Table X, p. 1), with no cell of kdtree here", text)
 
     def test_a_value_for_eye_rays_sits_in_the_eye_rays_table_only(self):

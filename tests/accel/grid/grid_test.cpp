@@ -43,6 +43,32 @@ TEST(Grid, InfoFigures) {
   EXPECT_LT(i["references"].get<uint64_t>(), b["references"].get<uint64_t>());
 }
 
+TEST(Grid, EmptyCellsEnteredCountAsEmptyLeaves) {
+  // Two small spheres at the ends of a row of 10 cells: a ray along the row enters all 10, of
+  // which the 8 between the spheres hold nothing.
+  Scene s;
+  s.add_material(Material{});
+  s.add(Sphere{{0.5f, 0.5f, 0.5f}, 0.2f});
+  s.add(Sphere{{9.5f, 0.5f, 0.5f}, 0.2f});
+  const PrimitiveSet p(s);
+  for (const char* strategy : {"grid", "hybrid"}) {
+    const json params = std::string(strategy) == "grid" ? json{{"resolution", {10, 1, 1}}}
+                                                        : json{{"max_depth", 0}, {"resolution", {10, 1, 1}}};
+    const auto g = make_strategy(strategy, params, p);
+    Ray r;
+    r.org = Vec3(-1.0f, 0.68f, 0.68f);  // inside the scene box, beside both spheres
+    r.dir = Vec3(1.0f, 0.0f, 0.0f);
+    Hit h;
+    Counters c;
+    EXPECT_FALSE(g->intersect(r, h, c)) << strategy;
+    EXPECT_EQ(c[Counter::cell_step], 10u) << strategy;
+    EXPECT_EQ(c[Counter::empty_leaf], 8u) << strategy;
+    Counters any;
+    EXPECT_FALSE(g->occluded(r, any)) << strategy;
+    EXPECT_EQ(any[Counter::empty_leaf], 8u) << strategy;
+  }
+}
+
 TEST(Grid, AcceptsAHitOnlyOnceTheWalkHasPassedIt) {
   const Scene s = test::early_hit_scene();
   const PrimitiveSet p(s);
