@@ -4,6 +4,7 @@ and reports how well the model reproduces the measured time per ray.
 
     scripts/cost_model.py results/density [results/params ...] [-o report.md] [--profile costs.json]
     scripts/cost_model.py results/density [...] --predict costs.json [-o report.md]
+    ... [--cells DIR]   also DIR/<sweep>.modelled.csv: every cell's measured and modelled time
 
 The model of one cell is  time per ray = c0 + sum_k c_k * (counter k per ray)  with every c >= 0
 (non-negative least squares), fitted once over all cells (one cost per operation, whatever the
@@ -210,6 +211,27 @@ SUMMARY_NOTE = ("Per sweep, one cost per counted operation fitted over all its c
                 "times (Spearman's rho; in how many groups it names the fastest).")
 
 
+def write_cells(folder, name, cells, fitted, held_out_costs=None):
+    """<name>.modelled.csv: per cell its measured time per ray and the model's, by this sweep's
+    fit over all strategies, by its strategy's own fit and, where there is one, by the other
+    sweeps' fit (held out), with each one's relative error."""
+    import csv
+    pooled = np.array(fitted["pooled"]["costs"])
+    own = {k: np.array(v["costs"]) for k, v in fitted["strategies"].items()}
+    path = os.path.join(folder, name + ".modelled.csv")
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["cell", "strategy", "measured_ns", "pooled_ns", "pooled_error", "strategy_ns",
+                    "strategy_error", "held_out_ns", "held_out_error"])
+        for c, u in cells:
+            row = [c.name, c.strategy, f"{c.time:.6g}"]
+            models = [modelled(pooled, c), modelled(own[c.strategy], c),
+                      modelled(held_out_costs, u) if held_out_costs is not None else None]
+            for m in models:
+                row += ["", ""] if m is None else [f"{m:.6g}", f"{(m - c.time) / c.time:+.4f}"]
+            w.writerow(row)
+
+
 def predict(args):
     """The report of --predict: the profile's costs over all its sweeps against each sweep."""
     try:
@@ -253,11 +275,12 @@ def main():
     ap.add_argument("-o", "--out", help="write the report here (default: standard output)")
     ap.add_argument("--profile", help="write the fitted costs as JSON here")
     ap.add_argument("--predict", help="apply this profile's costs instead of fitting")
+    ap.add_argument("--cells", help="write each sweep's per-cell modelled times into this folder")
     ap.add_argument("--threads", type=float, default=1, help="the thread count to model (default 1)")
     args = ap.parse_args()
     if args.predict:
         return predict(args)
-    sections, summaries, loaded = [], [], []
+    sections, summaries, loaded, all_loaded = [], [], [], []
     for results in args.results:
         path, rows = rc.load(results)
         cells, operations, uncounted = cells_of(rows, args.threads)
@@ -268,6 +291,7 @@ def main():
         sections.append(section)
         summaries.append(summary)
         loaded.append((path, rows, counter_set(path), fitted))
+        all_loaded.append((path, cells, fitted))
     # The profile is of one binary: the counter set most of the sweeps share (the first such
     # sweep's on a tie); sweeps of another binary are fitted above but left out of it.
     sets = [tuple(c) for _, _, c, _ in loaded]
@@ -285,13 +309,20 @@ def main():
     r2, r2_log, med, _ = quality(pooled, everything)
     profile["all"] = {"operations": ["per_ray"] + union, "costs": pooled.tolist(), "r2": r2,
                       "r2_log": r2_log}
-    held_out = []
+    held_out, held_out_costs = [], {}
     if len(loaded) > 1:
         for k, (path, _, _, _) in enumerate(loaded):
             others = [c for j, cells in enumerate(per_sweep) if j != k for c in cells]
+            held_out_costs[path] = (fit(others), per_sweep[k])
             name = os.path.splitext(os.path.basename(path))[0]
             held_out.append(f"| {name} | {len(per_sweep[k])} | "
-                            f"{fmt_summary(*summary_of(fit(others), per_sweep[k]))} |")
+                            f"{fmt_summary(*summary_of(held_out_costs[path][0], per_sweep[k]))} |")
+    if args.cells:
+        os.makedirs(args.cells, exist_ok=True)
+        for path, cells, fitted in all_loaded:
+            name = os.path.splitext(os.path.basename(path))[0]
+            costs, union_cells = held_out_costs.get(path, (None, [None] * len(cells)))
+            write_cells(args.cells, name, list(zip(cells, union_cells)), fitted, costs)
     text = ["# Counts against time", "", SUMMARY_NOTE, "",
             "| sweep | cells | R^2 | R^2 of log time | median error | median Spearman rho "
             "| fastest named |", "|---|---|---|---|---|---|---|", *summaries, ""]

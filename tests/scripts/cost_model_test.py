@@ -134,6 +134,21 @@ class CostModelTest(unittest.TestCase):
         self.assertEqual(len(re.findall(r"^\| made_up \| 36 \| 1\.000 \| 0\.0 % \|", done.stdout,
                                         re.M)), 2, done.stdout)
 
+    def test_cells_file_gives_every_cells_modelled_time(self):
+        a, b = (os.path.join(self.dir.name, n) for n in ("a", "b"))
+        os.mkdir(a), os.mkdir(b)
+        out = os.path.join(self.dir.name, "cells")
+        done = run(write(a, made_up_rows(seed=7)), write(b, made_up_rows(seed=11)), "--cells", out)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        with open(os.path.join(out, "made_up.modelled.csv"), newline="") as f:
+            rows = list(csv.DictReader(f))
+        self.assertEqual(len(rows), 36)  # counted cells at one thread: not embree's, not t2
+        for r in rows:
+            measured = float(r["measured_ns"])
+            for k in ("pooled", "strategy", "held_out"):  # exact costs: every model is exact
+                self.assertAlmostEqual(float(r[k + "_ns"]), measured, delta=1e-4 * measured)
+                self.assertAlmostEqual(float(r[k + "_error"]), 0.0, places=3)
+
     def test_too_few_cells_is_a_one_line_error(self):
         done = run(write(self.dir.name, made_up_rows()[:5]))
         self.assertNotEqual(done.returncode, 0)
