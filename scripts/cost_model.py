@@ -243,13 +243,16 @@ def predict(args):
     except (OSError, ValueError, KeyError, TypeError) as e:
         sys.exit(f"{args.predict}: not a cost profile of scripts/cost_model.py ({e})")
     made_on = profile.get("machine", {})
+    source = profile.get("source") or f"fitted over {', '.join(profile.get('sweeps', {}))}"
     lines = ["# Time predicted from a cost profile", "",
-             f"Costs from {args.predict} (fitted over {', '.join(profile.get('sweeps', {}))} on "
-             f"{made_on.get('cpu_model', 'an unnamed CPU')}, host {made_on.get('host_name', '?')}, "
-             f"revision {made_on.get('git_revision', '?')[:12]}), applied to each sweep's counts "
-             "without fitting (scripts/cost_model.py --predict).", "",
+             f"Costs from {args.predict} ({source}, on "
+             f"{made_on.get('cpu_model', 'an unnamed CPU')}, host {made_on.get('host_name', '?')}"
+             + (f", revision {made_on['git_revision'][:12]}" if "git_revision" in made_on else "")
+             + "), applied to each sweep's counts without fitting (scripts/cost_model.py "
+             "--predict).", "",
              "| sweep | CPU | cells | R^2 of log time | median error | median Spearman rho | fastest named |",
              "|---|---|---|---|---|---|---|"]
+    unpriced = set()
     for results in args.results:
         path, rows = rc.load(results)
         mine = counter_set(path)
@@ -260,12 +263,17 @@ def predict(args):
                      f"(the sweep has {added or 'none'} more, {missing or 'none'} fewer"
                      f"{'' if added or missing else ', in another order'}); fit a profile from "
                      "this binary's sweeps")
+        cells, seen, _ = cells_of(rows, args.threads)
         cells, _, _ = cells_of(rows, args.threads, operations)
         if not cells:
             sys.exit(f"{path}: no counted cells at {args.threads:g} thread(s)")
+        unpriced.update(k for k in seen if k not in operations)
         cpu = machine_of(path).get("cpu_model", "?")
         lines.append(f"| {os.path.splitext(os.path.basename(path))[0]} | {cpu} | {len(cells)} | "
                      f"{fmt_summary(*summary_of(costs, cells))} |")
+    if unpriced:
+        lines += ["", "Counted in these sweeps but without a cost in the profile, so not modelled: "
+                  + ", ".join(k for k in OPERATIONS if k in unpriced) + "."]
     write_text("\n".join(lines) + "\n", args.out)
 
 
