@@ -245,7 +245,7 @@ def predict(args):
     made_on = profile.get("machine", {})
     source = profile.get("source") or f"fitted over {', '.join(profile.get('sweeps', {}))}"
     lines = ["# Time predicted from a cost profile", "",
-             f"Costs from {args.predict} ({source}, on "
+             f"Costs from {os.path.basename(args.predict)} ({source}, on "
              f"{made_on.get('cpu_model', 'an unnamed CPU')}, host {made_on.get('host_name', '?')}"
              + (f", revision {made_on['git_revision'][:12]}" if "git_revision" in made_on else "")
              + "), applied to each sweep's counts without fitting (scripts/cost_model.py "
