@@ -7,7 +7,8 @@
 // SAH's traversal cost for an interior node, intersection cost times its count for a leaf) and
 // divides the sum by the area of all primitives, so it is in the SAH's units. It is computed
 // on the binary tree every builder makes (the one the SAH cost is computed on; the 4- and
-// 8-wide trees are collapsed from it).
+// 8-wide trees are collapsed from it), over its boxes: for bvh-sphere too, whose nodes are
+// then bounded by spheres, so there it measures the tree's partition, not its bounds.
 #pragma once
 
 #include <cstdint>

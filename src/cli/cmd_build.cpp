@@ -28,14 +28,13 @@ CommandRunner setup_build(CLI::App& sub) {
   sub.add_flag("--json", o->json, "print info() as JSON (default: one line per field)");
   return [o] {
     const nlohmann::json params = params_from_flags(o->params);
-    find_strategy(o->accel);
-    const Scene scene = load_scene(o->scene);
-    const PrimitiveSet prims(scene);
-    nlohmann::json info = strategy_from_flags(o->accel, params, prims)->info();
     const StrategyEntry& entry = find_strategy(o->accel);
     if (o->quality && !entry.quality)
       throw UsageError("--quality: strategy '" + o->accel + "' has no quality metrics beyond its "
                        "info() (bvh and bvh-sphere have)");
+    const Scene scene = load_scene(o->scene);
+    const PrimitiveSet prims(scene);
+    nlohmann::json info = strategy_from_flags(o->accel, params, prims)->info();
     if (o->quality) info.update(entry.quality(prims, params_of(entry, params)));
     if (o->json) {
       std::cout << info.dump(2) << "\n";
