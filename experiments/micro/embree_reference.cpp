@@ -10,6 +10,9 @@
 //   embree  the `embree` strategy at high quality, through the harness
 //   bvh     the default `bvh`, through the harness
 //   null    a strategy that answers "no hit" without looking, through the harness
+// and in packets, like for like: bare-p8 and bare-p16 (the bare scene through rtcIntersect8/16,
+// rtcOccluded8/16 on consecutive rays; 16 is native where Embree has AVX-512), embree-p8 (the
+// strategy's packet=8), bvh-p8 and bvh-p16 (the default bvh's packet=8 and 16).
 // Each reports Mrays/s (per CPU second, one thread) and `hits`: the rays that hit (closest) or
 // are blocked (any), which must agree between bare, embree and bvh. Compare ratios within one
 // run, e.g.
@@ -62,6 +65,9 @@ class BareEmbree {
   BareEmbree& operator=(const BareEmbree&) = delete;
 
   RTCScene scene() const { return scene_; }
+  bool native_ray16() const {
+    return rtcGetDeviceProperty(device_, RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED) != 0;
+  }
 
  private:
   void attach(RTCGeometry g) {
@@ -96,10 +102,13 @@ class BareEmbree {
     }
     attach(g);
   }
-  // Single rays only (N = 1): the loop below calls rtcIntersect1 / rtcOccluded1.
-  static bool cone_hit(const BareEmbree* self, unsigned prim, RTCRay& ray, float& t) {
-    const Ray r{{ray.org_x, ray.org_y, ray.org_z}, ray.tnear, {ray.dir_x, ray.dir_y, ray.dir_z},
-                ray.tfar};
+  // Lane i of a ray packet of N (1 for rtcIntersect1) against cone `prim`.
+  static bool cone_hit(const BareEmbree* self, unsigned prim, RTCRayN* ray, unsigned N,
+                       unsigned i, float& t) {
+    const Ray r{{RTCRayN_org_x(ray, N, i), RTCRayN_org_y(ray, N, i), RTCRayN_org_z(ray, N, i)},
+                RTCRayN_tnear(ray, N, i),
+                {RTCRayN_dir_x(ray, N, i), RTCRayN_dir_y(ray, N, i), RTCRayN_dir_z(ray, N, i)},
+                RTCRayN_tfar(ray, N, i)};
     return intersect_cone(self->prims_.cone(self->cones_[prim]), PreparedRay(r), r.tmin, r.tmax,
                           t);
   }
@@ -116,24 +125,29 @@ class BareEmbree {
         },
         this);
     rtcSetGeometryIntersectFunction(g, [](const RTCIntersectFunctionNArguments* a) {
-      if (!a->valid[0]) return;
-      auto* rh = reinterpret_cast<RTCRayHit*>(a->rayhit);
-      float t;
-      if (!cone_hit(static_cast<const BareEmbree*>(a->geometryUserPtr), a->primID, rh->ray, t))
-        return;
-      rh->ray.tfar = t;
-      rh->hit.geomID = a->geomID;
-      rh->hit.primID = a->primID;
-      rh->hit.u = rh->hit.v = 0.0f;
-      rh->hit.Ng_x = rh->hit.Ng_y = 0.0f, rh->hit.Ng_z = 1.0f;
-      rh->hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+      RTCRayN* ray = RTCRayHitN_RayN(a->rayhit, a->N);
+      RTCHitN* hit = RTCRayHitN_HitN(a->rayhit, a->N);
+      for (unsigned i = 0; i < a->N; ++i) {
+        float t;
+        if (!a->valid[i] ||
+            !cone_hit(static_cast<const BareEmbree*>(a->geometryUserPtr), a->primID, ray, a->N, i, t))
+          continue;
+        RTCRayN_tfar(ray, a->N, i) = t;
+        RTCHitN_geomID(hit, a->N, i) = a->geomID;
+        RTCHitN_primID(hit, a->N, i) = a->primID;
+        RTCHitN_u(hit, a->N, i) = RTCHitN_v(hit, a->N, i) = 0.0f;
+        RTCHitN_Ng_x(hit, a->N, i) = RTCHitN_Ng_y(hit, a->N, i) = 0.0f;
+        RTCHitN_Ng_z(hit, a->N, i) = 1.0f;
+        RTCHitN_instID(hit, a->N, i, 0) = RTC_INVALID_GEOMETRY_ID;
+      }
     });
     rtcSetGeometryOccludedFunction(g, [](const RTCOccludedFunctionNArguments* a) {
-      if (!a->valid[0]) return;
-      auto* ray = reinterpret_cast<RTCRay*>(a->ray);
-      float t;
-      if (cone_hit(static_cast<const BareEmbree*>(a->geometryUserPtr), a->primID, *ray, t))
-        ray->tfar = -kInf;
+      for (unsigned i = 0; i < a->N; ++i) {
+        float t;
+        if (a->valid[i] &&
+            cone_hit(static_cast<const BareEmbree*>(a->geometryUserPtr), a->primID, a->ray, a->N, i, t))
+          RTCRayN_tfar(a->ray, a->N, i) = -kInf;
+      }
     });
     attach(g);
   }
@@ -171,6 +185,47 @@ class BareEmbree {
   return hits;
 }
 
+// The bare loop in packets of N consecutive rays (rtcIntersect8/16, rtcOccluded8/16), the last
+// one masked where the rays run out. Returns the rays that hit.
+template <int N, class RayHitN>
+[[gnu::noinline]] uint64_t bare_packets(RTCScene scene, const RaySet& set,
+                                        std::vector<unsigned>& out) {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  out.resize(set.rays.size());
+  uint64_t hits = 0;
+  for (std::size_t base = 0; base < set.rays.size(); base += N) {
+    alignas(64) RayHitN rh;
+    alignas(64) int valid[N];
+    for (int i = 0; i < N; ++i) {
+      valid[i] = base + i < set.rays.size() ? -1 : 0;
+      const Ray& r = set.rays[valid[i] ? base + i : base];
+      rh.ray.org_x[i] = r.org.x, rh.ray.org_y[i] = r.org.y, rh.ray.org_z[i] = r.org.z;
+      rh.ray.dir_x[i] = r.dir.x, rh.ray.dir_y[i] = r.dir.y, rh.ray.dir_z[i] = r.dir.z;
+      rh.ray.tnear[i] = r.tmin, rh.ray.tfar[i] = r.tmax, rh.ray.time[i] = 0.0f;
+      rh.ray.mask[i] = 0xffffffffu, rh.ray.id[i] = 0, rh.ray.flags[i] = 0;
+      rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+    }
+    if (set.query == Query::closest) {
+      if constexpr (N == 8) rtcIntersect8(valid, scene, &ctx, &rh);
+      else rtcIntersect16(valid, scene, &ctx, &rh);
+      for (int i = 0; i < N && base + i < set.rays.size(); ++i) {
+        out[base + i] = rh.hit.geomID[i];
+        hits += rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+      }
+    } else {
+      if constexpr (N == 8) rtcOccluded8(valid, scene, &ctx, &rh.ray);
+      else rtcOccluded16(valid, scene, &ctx, &rh.ray);
+      for (int i = 0; i < N && base + i < set.rays.size(); ++i) {
+        out[base + i] = rh.ray.tfar[i] == -kInf;
+        hits += out[base + i];
+      }
+    }
+  }
+  return hits;
+}
+
 // No work: every ray misses, answered through StrategyBase like any strategy. Benchmark-only,
 // never registered: it is the harness's loop and the query frame alone.
 class NullStrategy final : public StrategyBase<NullStrategy> {
@@ -202,7 +257,11 @@ Loaded& scene(const std::string& file) {
     const PrimitiveSet& prims = *slot->rays->prims;
     slot->bare = std::make_unique<BareEmbree>(prims);
     slot->strategies["embree"] = make_strategy("embree", {{"quality", "high"}}, prims);
+    slot->strategies["embree-p8"] =
+        make_strategy("embree", {{"quality", "high"}, {"packet", 8}}, prims);
     slot->strategies["bvh"] = make_strategy("bvh", nullptr, prims);
+    slot->strategies["bvh-p8"] = make_strategy("bvh", {{"packet", 8}}, prims);
+    slot->strategies["bvh-p16"] = make_strategy("bvh", {{"packet", 16}}, prims);
     slot->strategies["null"] = std::make_unique<NullStrategy>();
   }
   return *slot;
@@ -221,10 +280,12 @@ void run(benchmark::State& state, std::string file, int workload, std::string co
   Loaded& s = scene(file);
   const RaySet& set = s.rays->sets[workload];
   uint64_t hits = 0;
-  if (config == "bare") {
+  if (config.starts_with("bare")) {
     std::vector<unsigned> out;
     for (auto _ : state) {
-      hits = bare_pass(s.bare->scene(), set, out);
+      hits = config == "bare"       ? bare_pass(s.bare->scene(), set, out)
+             : config == "bare-p8" ? bare_packets<8, RTCRayHit8>(s.bare->scene(), set, out)
+                                   : bare_packets<16, RTCRayHit16>(s.bare->scene(), set, out);
       benchmark::DoNotOptimize(out.data());
     }
   } else {
@@ -242,7 +303,8 @@ int register_all() {
   if (!micro::spd_scenes_present()) return 0;
   for (int w = 0; w < 3; ++w)
     for (const char* f : micro::kSpdScenes)
-      for (const char* config : {"bare", "embree", "bvh", "null"}) {
+      for (const char* config : {"bare", "embree", "bvh", "null", "bare-p8", "embree-p8", "bvh-p8",
+                                 "bare-p16", "bvh-p16"}) {
         const std::string name = std::string(micro::kWorkloads[w]) + "/" + f + "/" + config;
         benchmark::RegisterBenchmark(name.c_str(), run, std::string(f), w, std::string(config))
             ->Unit(benchmark::kMillisecond);
