@@ -40,10 +40,19 @@ OPERATIONS = ("bound_box", "bound_sphere", "node", "leaf", "empty_leaf", "cell_s
               "hit_sphere", "hit_polygon", "hit_triangle", "hit_cone", "fragment", "fallback")
 
 
+def node_width(row):
+    """The SIMD width of the strategy's box tests: the bvh's `width` (8 by default) and the
+    z-buffer's secondary bvh (8); 1 (scalar) for everything else."""
+    if row["strategy"] == "bvh":
+        return int(rc.parse_variant(row.get("variant") or "").get("width", "8"))
+    return 8 if row["strategy"] == "zbuffer" else 1
+
+
 class Cell:
     def __init__(self, row, operations):
         self.name = row["cell"]
         self.strategy = row["strategy"]
+        self.width = node_width(row)
         self.group = (row["scene"], row["workload"], row["threads"])
         self.primitives = row["primitives"]
         self.time = rc.time_per_ray_ns(row)
@@ -94,7 +103,11 @@ def fit(cells):
     return costs / scale
 
 
-def modelled(costs, cell):
+def modelled(costs, cell, lane_costs=None):
+    """The cell's time per ray; `lane_costs` ({width: costs}) prices its box tests at its
+    strategy's node width where the profile has that width."""
+    if lane_costs and cell.width in lane_costs:
+        costs = lane_costs[cell.width]
     return costs[0] + float(costs[1:] @ cell.counts)
 
 
@@ -103,11 +116,11 @@ def r_squared(measured, model):
     return 1 - ((measured - model) ** 2).sum() / spread if spread > 0 else float("nan")
 
 
-def quality(costs, cells):
+def quality(costs, cells, lane_costs=None):
     """(R^2 of modelled against measured time, R^2 of their logarithms, median |relative error|,
     the worst cells). Times span four decades, so the plain R^2 weighs the slowest cells most."""
     t = np.array([c.time for c in cells])
-    m = np.array([modelled(costs, c) for c in cells])
+    m = np.array([modelled(costs, c, lane_costs) for c in cells])
     rel = (m - t) / t
     worst = sorted(zip(rel, cells), key=lambda x: -abs(x[0]))[:5]
     r2_log = r_squared(np.log(t), np.log(m)) if (m > 0).all() else float("nan")
@@ -127,10 +140,10 @@ def fmt_r2(x):
     return f"{x:.3f}" if math.isfinite(x) else "-"
 
 
-def summary_of(costs, cells):
+def summary_of(costs, cells, lane_costs=None):
     """(R^2 of log time, median |error|, Spearman rhos, groups whose fastest is named)."""
-    _, r2_log, med, _ = quality(costs, cells)
-    rhos, right = ranking(costs, cells)
+    _, r2_log, med, _ = quality(costs, cells, lane_costs)
+    rhos, right = ranking(costs, cells, lane_costs)
     return r2_log, med, rhos, right
 
 
@@ -139,7 +152,7 @@ def fmt_summary(r2_log, med, rhos, right):
             (f"{np.median(rhos):.2f} | {right} of {len(rhos)}" if rhos else "- | -"))
 
 
-def ranking(costs, cells):
+def ranking(costs, cells, lane_costs=None):
     """Per scene, workload and thread count: Spearman's rho of modelled against measured time
     across strategies (each strategy's fastest variant), and whether the model names the fastest."""
     groups = {}
@@ -153,7 +166,7 @@ def ranking(costs, cells):
             continue
         chosen = list(best.values())
         measured = [c.time for c in chosen]
-        model = [modelled(costs, c) for c in chosen]
+        model = [modelled(costs, c, lane_costs) for c in chosen]
         rhos.append(spearmanr(measured, model).statistic)
         right += measured.index(min(measured)) == model.index(min(model))
     return rhos, right
@@ -240,7 +253,13 @@ def predict(args):
         fit_all, counters = profile["all"], profile["counters"]
         operations = fit_all["operations"][1:]
         costs = np.array(fit_all["costs"], dtype=float)
-    except (OSError, ValueError, KeyError, TypeError) as e:
+        # {width: costs with that width's box test}, where the profile has per-width box costs.
+        lane_costs = {}
+        for w, c in profile.get("lane_width_costs", {}).get("bound_box", {}).items():
+            if "bound_box" in operations:
+                lane_costs[int(w)] = costs.copy()
+                lane_costs[int(w)][1 + operations.index("bound_box")] = c
+    except (OSError, ValueError, KeyError, TypeError, AttributeError) as e:
         sys.exit(f"{args.predict}: not a cost profile of scripts/cost_model.py ({e})")
     made_on = profile.get("machine", {})
     source = profile.get("source") or f"fitted over {', '.join(profile.get('sweeps', {}))}"
@@ -271,6 +290,10 @@ def predict(args):
         cpu = machine_of(path).get("cpu_model", "?")
         lines.append(f"| {os.path.splitext(os.path.basename(path))[0]} | {cpu} | {len(cells)} | "
                      f"{fmt_summary(*summary_of(costs, cells))} |")
+        if lane_costs:
+            lines.append(f"| {os.path.splitext(os.path.basename(path))[0]}, box tests at the "
+                         f"node's SIMD width | {cpu} | {len(cells)} | "
+                         f"{fmt_summary(*summary_of(costs, cells, lane_costs))} |")
     if unpriced:
         lines += ["", "Counted in these sweeps but without a cost in the profile, so not modelled: "
                   + ", ".join(k for k in OPERATIONS if k in unpriced) + "."]

@@ -5,7 +5,8 @@ OP_COSTS.json is experiments/micro/op_costs.cpp's Google Benchmark output (--ben
 or without repetitions: the median is taken where there are several). Writes the profile that
 scripts/cost_model.py --predict applies to a sweep's counts: ns per counted operation
 (1e9 / items per second; a hit's cost is the test on rays that hit less the test on rays that
-miss), the machine (CPU model and SIMD flags from /proc/cpuinfo, the benchmark's host and
+miss; a box test also per SIMD node width, cost/bound_box_wW, for the strategies whose nodes
+are W wide), the machine (CPU model and SIMD flags from /proc/cpuinfo, the benchmark's host and
 clock) and the binary's counter set. Operations the benchmark cannot time on their own (node,
 leaf and empty-leaf visits) and the per-ray cost have no entry: a prediction leaves them out
 and says so."""
@@ -56,18 +57,21 @@ def profile_of(doc):
     except (KeyError, TypeError, AttributeError) as e:
         raise ValueError(f"not micro_op_costs output ({e})")
     ns = ns_per_item(benchmarks)
-    costs = {}
+    costs, widths = {}, {}
     for name, v in ns.items():
         if not name.startswith("cost/"):
             continue
         op = name[len("cost/"):]
-        if op.startswith("hit_rays_"):
+        base, _, width = op.rpartition("_w")
+        if base and width.isdigit():
+            widths.setdefault(base, {})[width] = v
+        elif op.startswith("hit_rays_"):
             kind = op[len("hit_rays_"):]
             if "cost/prim_" + kind in ns:
                 costs["hit_" + kind] = max(0.0, v - ns["cost/prim_" + kind])
         else:
             costs[op] = v
-    unknown = sorted(set(costs) - set(counters))
+    unknown = sorted((set(costs) | set(widths)) - set(counters))
     if unknown:
         raise ValueError(f"operations that are not counters of this binary: {unknown}")
     operations = [c for c in counters if c in costs]
@@ -83,6 +87,7 @@ def profile_of(doc):
         "sweeps": {},
         "all": {"operations": ["per_ray"] + operations,
                 "costs": [0.0] + [costs[o] for o in operations]},
+        "lane_width_costs": widths,
     }
 
 

@@ -2,6 +2,8 @@
 // (scripts/machine_profile.py turns this binary's JSON output into one that
 // scripts/cost_model.py --predict applies to a sweep's counts):
 //   cost/bound_box      the scalar slab test of a ray against a box
+//   cost/bound_box_w4   one child box of a 4-wide node's SIMD test (the node test over 4)
+//   cost/bound_box_w8   ... of an 8-wide node's (the default bvh's)
 //   cost/bound_sphere   the bounding-sphere test of bvh-sphere's nodes
 //   cost/mailbox_skip   a hashed-mailbox lookup that finds the primitive tested already
 //   cost/cell_step      one cell of the 3D-DDA (grid, hybrid)
@@ -16,11 +18,13 @@
 // binary's counts it models.
 #include <benchmark/benchmark.h>
 
+#include <bit>
 #include <string>
 #include <vector>
 
 #include "accel/bvh/flat_bvh.hpp"
 #include "accel/bvh/node_bounds.hpp"
+#include "accel/bvh/wide/child_boxes.hpp"
 #include "accel/common/dda.hpp"
 #include "accel/common/mailbox.hpp"
 #include "core/ray_box.hpp"
@@ -70,6 +74,36 @@ void bound_box(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * kRays);
 }
 BENCHMARK(bound_box)->Name("cost/bound_box");
+
+// W child boxes around the origin, overlapping, so that about half of the rays enter each.
+template <int W>
+WideNode<W> node_of_boxes() {
+  WideNode<W> n{};
+  for (int i = 0; i < W; ++i)
+    for (int a = 0; a < 3; ++a) {
+      const float shift = 0.25f * float((i >> a) & 1) - 0.125f;
+      n.lo[a][i] = -1.0f + shift;
+      n.hi[a][i] = 1.0f + shift;
+    }
+  return n;
+}
+
+// Items are child boxes: the node test's time over W.
+template <int W>
+void bound_box_wide(benchmark::State& state) {
+  const WideNode<W> node = node_of_boxes<W>();
+  uint32_t hits = 0;
+  alignas(64) float tnear[W];
+  for (auto _ : state)
+    for (const PreparedRay& r : fixed_rays()) {
+      hits += uint32_t(std::popcount(intersect_children<W>(node, r, r.tmax, tnear)));
+      benchmark::DoNotOptimize(tnear);
+    }
+  benchmark::DoNotOptimize(hits);
+  state.SetItemsProcessed(state.iterations() * kRays * W);
+}
+BENCHMARK(bound_box_wide<4>)->Name("cost/bound_box_w4");
+BENCHMARK(bound_box_wide<8>)->Name("cost/bound_box_w8");
 
 void bound_sphere(benchmark::State& state) {
   const FlatBvh flat;

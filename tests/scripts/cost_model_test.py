@@ -125,6 +125,37 @@ class CostModelTest(unittest.TestCase):
         self.assertIn("another counter set", refused.stderr)
         self.assertIn("['leaf'] more", refused.stderr)
 
+    def test_a_profile_prices_box_tests_at_the_nodes_width(self):
+        # bvh cells of width 8 cost 1 ns per box, everything else 4 ns: a profile with the
+        # scalar cost only mispredicts them, one with the 8-wide cost predicts them exactly.
+        rows = []
+        for n in range(8):
+            for width, box_ns in (("8", 1.0), ("2", 4.0)):
+                boxes = 1000 * (n + 1)
+                rows.append({"cell": f"s{n}/bvh:w{width}/eye/t1", "scene": f"s{n}", "family": "s",
+                             "size": n, "primitives": 100, "strategy": "bvh",
+                             "variant": f"width={width}", "workload": "eye", "rays": 1000,
+                             "threads": 1, "status": "ok", "time_ms": box_ns * boxes / 1e6,
+                             "node": 0, "cell_step": 0, "prim_triangle": 0, "prim_sphere": 0,
+                             "bound_box": boxes})
+        path = os.path.join(self.dir.name, "boxes.csv")
+        with open(path, "w", newline="") as f:
+            w = csv.DictWriter(f, FIELDS + ["bound_box"])
+            w.writeheader()
+            w.writerows(rows)
+        counters = ["node", "cell_step", "prim_triangle", "prim_sphere", "bound_box"]
+        profile = os.path.join(self.dir.name, "p.json")
+        with open(profile, "w") as f:
+            json.dump({"counters": counters, "all": {"operations": ["per_ray", "bound_box"],
+                                                     "costs": [0.0, 4.0]},
+                       "lane_width_costs": {"bound_box": {"8": 1.0}}}, f)
+        done = run(path, "--predict", profile)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        scalar = next(l for l in done.stdout.splitlines() if l.startswith("| boxes |"))
+        lanes = next(l for l in done.stdout.splitlines() if l.startswith("| boxes, box tests"))
+        self.assertNotIn("| 0.0 % |", scalar)
+        self.assertIn("| 1.000 | 0.0 % |", lanes)
+
     def test_held_out_sweeps_are_predicted_by_the_others(self):
         a, b = (os.path.join(self.dir.name, n) for n in ("a", "b"))
         os.mkdir(a), os.mkdir(b)

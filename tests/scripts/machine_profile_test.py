@@ -42,7 +42,8 @@ class MachineProfileTest(unittest.TestCase):
             bench("cost/bound_box", 2.0), bench("cost/bound_box", 3.0), bench("cost/bound_box", 9.0),
             bench("cost/prim_sphere", 4.0), bench("cost/hit_rays_sphere", 10.0),
             bench("cost/mailbox_skip", 1.0, "aggregate", "median"),
-            bench("cost/mailbox_skip", 7.0, "aggregate", "mean")]})
+            bench("cost/mailbox_skip", 7.0, "aggregate", "mean"),
+            bench("cost/bound_box_w8", 0.25)]})
         self.assertEqual(code, 0, err)
         costs = dict(zip(p["all"]["operations"], p["all"]["costs"]))
         self.assertAlmostEqual(costs["bound_box"], 3.0)   # the median of three
@@ -51,6 +52,7 @@ class MachineProfileTest(unittest.TestCase):
         self.assertAlmostEqual(costs["mailbox_skip"], 1.0)  # the median aggregate, not the mean
         self.assertEqual(costs["per_ray"], 0.0)
         self.assertNotIn("node", costs)  # not timed on its own: no entry
+        self.assertEqual(p["lane_width_costs"], {"bound_box": {"8": 0.25}})
         self.assertEqual(p["counters"], COUNTERS.split(","))
         self.assertEqual(p["machine"]["host_name"], "h")
 
