@@ -244,12 +244,13 @@ WorkloadSpec parse_workload(const JsonAt& w) {
   if (type == "eye") out.type = WorkloadType::eye;
   else if (type == "shadow") out.type = WorkloadType::shadow;
   else if (type == "diffuse") out.type = WorkloadType::diffuse;
+  else if (type == "reflection") out.type = WorkloadType::reflection;
   else if (type == "whitted") out.type = WorkloadType::whitted;
   else if (type == "spd") out.type = WorkloadType::spd;
   else if (type == "formfactor") out.type = WorkloadType::formfactor;
   else
     w["type"].fail("unknown workload '" + printable(type) +
-                   "' (known: eye, shadow, diffuse, whitted, spd, formfactor)");
+                   "' (known: eye, shadow, diffuse, reflection, whitted, spd, formfactor)");
   if (out.type == WorkloadType::formfactor) {
     if (w.has("resolution") || w.has("seed") || w.has("max_depth") || w.has("cutoff"))
       w.fail("a formfactor workload takes 'patches', 'shots' and 'samples' only");

@@ -40,7 +40,7 @@ struct StrategySpec {
   std::vector<nlohmann::json> variants;
 };
 
-enum class WorkloadType { eye, shadow, diffuse, whitted, spd, formfactor };
+enum class WorkloadType { eye, shadow, diffuse, reflection, whitted, spd, formfactor };
 
 struct WorkloadSpec {
   WorkloadType type = WorkloadType::eye;

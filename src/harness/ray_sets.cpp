@@ -9,6 +9,7 @@
 #include "radiosity/form_factors.hpp"
 #include "render/spawn.hpp"
 #include "render/surface.hpp"
+#include "render/whitted.hpp"
 #include "scene/camera.hpp"
 
 namespace cb {
@@ -60,6 +61,18 @@ RaySet diffuse_rays(const SurfaceGeometry& geometry, const RaySet& eye, const Wo
   for_each_eye_hit(geometry, eye, [&](std::size_t i, const SurfacePoint& sp) {
     for (int s = 0; s < w.samples; ++s)
       set.rays.push_back(spawn_ray(sp, cosine_direction(sp.nf, w.seed, i, uint64_t(s))));
+  });
+  return set;
+}
+
+// One mirror ray per eye-ray hit, about the shading normal on the eye's side, whatever the
+// material: the rays a scene of mirrors would reflect, on every scene.
+RaySet reflection_rays(const SurfaceGeometry& geometry, const RaySet& eye) {
+  RaySet set;
+  set.query = Query::closest;
+  set.ray_type = Counter::reflection;
+  for_each_eye_hit(geometry, eye, [&](std::size_t i, const SurfacePoint& sp) {
+    set.rays.push_back(spawn_ray(sp, reflect_dir(glm::normalize(eye.rays[i].dir), sp.ns)));
   });
   return set;
 }
@@ -164,6 +177,10 @@ std::vector<RaySet> make_ray_sets(const std::vector<WorkloadSpec>& workloads, co
         break;
       case WorkloadType::diffuse:
         set = diffuse_rays(geometry, eye_at(w.width, w.height), w);
+        fill_reference(set, reference);
+        break;
+      case WorkloadType::reflection:
+        set = reflection_rays(geometry, eye_at(w.width, w.height));
         fill_reference(set, reference);
         break;
       case WorkloadType::formfactor:

@@ -10,6 +10,7 @@
 #include "radiosity/form_factors.hpp"
 #include "harness/scene_work.hpp"
 #include "harness_fixtures.hpp"
+#include "render/surface.hpp"
 
 namespace cb {
 namespace {
@@ -58,6 +59,35 @@ TEST(RaySets, SharedWorkloadsAreConsistent) {
       ASSERT_EQ(work->ray_sets[w].rays[i].org, again->ray_sets[w].rays[i].org);
       ASSERT_EQ(work->ray_sets[w].rays[i].dir, again->ray_sets[w].rays[i].dir);
     }
+}
+
+// Reflection rays: one per eye hit, leaving the surface on the eye's side, each the eye ray's
+// mirror image about the hit's normal (the angle of incidence equals the angle of reflection).
+TEST(RaySets, ReflectionRaysMirrorTheEyeRayAtEveryHit) {
+  nlohmann::json doc = test::tiny_experiment({300}, 24);
+  doc["workloads"] = {{{"type", "eye"}, {"resolution", {24, 24}}},
+                      {{"type", "reflection"}, {"resolution", {24, 24}}}};
+  const Experiment e = test::experiment_from(doc);
+  EXPECT_EQ(e.workloads[1].name, "reflection-24x24");
+  const auto work = prepare_scene(e, expand_cells(e).scenes[0]);
+  const RaySet& eye = work->ray_sets[0];
+  const RaySet& mirror = work->ray_sets[1];
+  EXPECT_EQ(mirror.query, Query::closest);
+  EXPECT_EQ(mirror.ray_type, Counter::reflection);
+  const SurfaceGeometry geometry(work->scene);
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < eye.rays.size(); ++i) {
+    if (!eye.expected_hits[i].found()) continue;
+    ASSERT_LT(k, mirror.rays.size());
+    const SurfacePoint sp = geometry.at(eye.rays[i], eye.expected_hits[i]);
+    const Vec3 in = glm::normalize(eye.rays[i].dir), out = mirror.rays[k].dir;
+    EXPECT_NEAR(glm::dot(out, sp.ns), -glm::dot(in, sp.ns), 1e-5f);
+    EXPECT_NEAR(glm::length(glm::cross(in, sp.ns) - glm::cross(out, sp.ns)), 0.0f, 1e-4f);
+    EXPECT_LT(glm::length(mirror.rays[k].org - sp.p), 1e-3f * (1 + glm::length(sp.p)));
+    ++k;
+  }
+  EXPECT_EQ(k, mirror.rays.size());
+  EXPECT_EQ(mirror.expected_hits.size(), mirror.rays.size());
 }
 
 // The formfactor workload is the rays radiosity's coupling traces for the shots it names: as
