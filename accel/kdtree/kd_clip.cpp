@@ -17,6 +17,16 @@ struct ClipPolygon {
   int n = 0;
 };
 
+// Whether every vertex of `in` is on the inner side of the plane (or in it): clipping by it
+// would copy the polygon unchanged, so it is skipped.
+bool wholly_inside(const ClipPolygon& in, int axis, double plane, bool keep_above) {
+  for (int i = 0; i < in.n; ++i) {
+    const double d = keep_above ? in.v[i][axis] - plane : plane - in.v[i][axis];
+    if (!(d >= 0.0)) return false;  // the test clip_by_plane keeps a vertex by
+  }
+  return true;
+}
+
 // Keeps the part of `in` on the inner side of the plane x[axis] = plane (above it when
 // `keep_above`); false when the room ran out.
 bool clip_by_plane(const ClipPolygon& in, int axis, double plane, bool keep_above,
@@ -56,6 +66,7 @@ bool clip_triangle_bounds(const Vec3& v0, const Vec3& v1, const Vec3& v2, const 
   for (int axis = 0; axis < 3; ++axis)
     for (int above = 1; above >= 0; --above) {
       const double plane = above ? box.lo[axis] : box.hi[axis];
+      if (wholly_inside(buf[cur], axis, plane, above)) continue;
       if (!clip_by_plane(buf[cur], axis, plane, above, buf[cur ^ 1])) {
         Box3 b;
         b.extend(v0), b.extend(v1), b.extend(v2);
