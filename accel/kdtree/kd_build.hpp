@@ -3,6 +3,7 @@
 // primitives to its two children.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -43,12 +44,37 @@ Box3 above_box(const Box3& box, int axis, float split);
 // Primitive `id` against a child: the padded exact overlap test of the octree and grid.
 bool in_child(const PrimitiveSet& prims, uint32_t id, const Box3& child, float pad);
 
+// The running totals a parallel build's writers stop it by: nodes (both children counted at a
+// split), and references (ids written plus references waiting in lists not yet made leaves).
+// The writers of one build (its subtrees are written apart and spliced in afterwards) add to
+// them every kKdTotalsBatch splits. `refs_dropped` sums the decreases of `refs` (a split whose
+// children hold fewer references than it, which only rounding in the exact tests can make).
+struct KdTotals {
+  std::atomic<uint64_t> nodes{1};
+  std::atomic<int64_t> refs{0};
+  std::atomic<uint64_t> refs_dropped{0};
+  std::atomic<bool> over_cap{false};
+};
+inline constexpr uint32_t kKdTotalsBatch = 256;
+
+// Thrown by a parallel build's writers once a total passes a cap. The serial build counts
+// in depth-first order, which a parallel build does not know, so the build is then made again
+// serially: its error (or tree, if the serial order never passes the cap) is the answer.
+struct KdOverCap {};
+
 // Appends the nodes and leaves in depth-first order and stops the build with a UsageError
 // naming the cap it would exceed. References waiting in lists not yet made leaves count
 // towards max_refs (each list's primitives end in at least one leaf below it).
 class KdWriter {
  public:
+  // A serial build's writer, starting node 0 with `first_list` references waiting.
   KdWriter(KdTreeData& out, const KdLimits& limits, uint64_t first_list);
+  // A writer of a parallel build, for the whole tree or a subtree spliced in later
+  // (splice_above), from its node 0 (counted in `totals` already). It throws KdOverCap.
+  KdWriter(KdTreeData& out, const KdLimits& limits, KdTotals& totals);
+  ~KdWriter();  // adds what a parallel build's writer has not added to the totals yet
+  KdWriter(const KdWriter&) = delete;
+  KdWriter& operator=(const KdWriter&) = delete;
   // A leaf at node n holding `ids`, which were counted as waiting.
   void leaf(uint32_t n, std::span<const uint32_t> ids, int depth);
   // Node n becomes interior: its below child is appended now (it is n + 1: n is the last node
@@ -56,12 +82,22 @@ class KdWriter {
   uint32_t split(uint32_t n, int axis, float pos, uint64_t parent_refs, uint64_t below_refs,
                  uint64_t above_refs);
   uint32_t above(uint32_t n);
+  // As `above`, with the above child's subtree written apart (from its own node 0).
+  void splice_above(uint32_t n, const KdTreeData& subtree);
+  KdTotals& totals() { return totals_; }
 
  private:
-  void check_refs() const;
+  void check_caps_in_order(uint64_t refs_after) const;
+  void check_caps_shared(int64_t refs_change);
+  void add_to_totals();
   KdTreeData& out_;
   KdLimits limits_;
-  uint64_t waiting_ = 0;
+  KdTotals own_;
+  KdTotals& totals_;
+  bool shared_;
+  uint32_t splits_ = 0;  // not yet added to the totals (a parallel build's writer)
+  int64_t refs_change_ = 0;
+  uint64_t refs_dropped_ = 0;
 };
 
 }  // namespace cb

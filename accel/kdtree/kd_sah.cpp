@@ -8,6 +8,13 @@
 // both sides, and the cost estimate counts them so. The events are the primitives' parts inside
 // the padded node box, which lets most primitives be placed from their events alone: one that
 // ends more than the padding before the plane cannot reach the padded box beyond it.
+//
+// Large nodes build their two subtrees in parallel (oneTBB), the above one into a tree of its
+// own spliced in after the below one, so the arrays are those of the serial build, node for
+// node, whatever the thread count.
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_invoke.h>
+
 #include <algorithm>
 #include <limits>
 
@@ -20,71 +27,119 @@ namespace {
 
 constexpr uint8_t kBelow = 1, kAbove = 2;
 
+// A node holding at least this many references builds its children's subtrees as parallel
+// tasks (enough work per task to pay for the splice).
+constexpr std::size_t kParallelRefs = 4096;
+
 struct Split {
   int axis = -1;  // -1: no split beats the leaf
   float pos = 0.0f;
   double cost = 0.0;
 };
 
-// Surface area of `box` with its extent on `axis` replaced by `t`, in double.
-double area_with(const Box3& box, int axis, double t) {
-  const Vec3 e = box.extent();
-  const double eb = e[(axis + 1) % 3], ec = e[(axis + 2) % 3];
-  return 2.0 * (t * (eb + ec) + eb * ec);
+// Surface area of a box as a function of its extent t on `axis`: 2 (t (eb + ec) + eb ec) in
+// double, with eb, ec its other two extents.
+struct AreaOnAxis {
+  double sum, product;
+  AreaOnAxis(const Box3& box, int axis) {
+    const Vec3 e = box.extent();
+    const double eb = e[(axis + 1) % 3], ec = e[(axis + 2) % 3];
+    sum = eb + ec, product = eb * ec;
+  }
+  double operator()(double t) const { return 2.0 * (t * sum + product); }
+};
+
+// A node's primitives and their events; `with_events` counts the primitives that have events
+// (the others are in the list through the padding of the overlap test only).
+struct NodeLists {
+  std::vector<uint32_t> ids;
+  KdEventLists ev;
+  std::size_t with_events = 0;
+};
+
+// One thread's scratch: per primitive id, valid for the node the thread is splitting (no task
+// runs on the thread in between), and the straddlers' new events, reused from node to node.
+struct Scratch {
+  std::vector<uint8_t> side;
+  std::vector<float> lo, hi;
+  KdEventLists fresh[2];
+  explicit Scratch(std::size_t count) : side(count, 0), lo(count, 0.0f), hi(count, 0.0f) {}
+};
+
+// Counts the primitives that have events: one start or planar event each on any axis.
+std::size_t count_with_events(const std::vector<KdEvent>& list) {
+  std::size_t n = 0;
+  for (const KdEvent& e : list) n += e.type != KdEvent::end;
+  return n;
+}
+
+// Merges the sorted `extra` into the sorted `list` in place, from the back. The two share no
+// event (no primitive), so the result is std::merge's.
+void merge_from_back(std::vector<KdEvent>& list, const std::vector<KdEvent>& extra) {
+  if (extra.empty()) return;
+  std::size_t i = list.size(), j = extra.size();
+  list.resize(i + j);
+  for (std::size_t w = i + j; j > 0;) {
+    if (i > 0 && extra[j - 1] < list[i - 1]) list[--w] = list[--i];
+    else list[--w] = extra[--j];
+  }
 }
 
 struct SahBuilder {
   const PrimitiveSet& prims;
   SahCosts costs;
   KdLimits limits;
-  KdWriter& writer;
-  // Scratch indexed by primitive id, valid for the node being split.
-  std::vector<uint8_t> side;
-  std::vector<float> lo, hi;
+  bool parallel;
+  tbb::enumerable_thread_specific<Scratch> scratch;
+
+  SahBuilder(const PrimitiveSet& p, const SahCosts& c, const KdLimits& l, bool par)
+      : prims(p), costs(c), limits(l), parallel(par), scratch([n = p.size()] { return Scratch(n); }) {}
 
   // The SAH cost of splitting `box` at x[axis] = pos with these many primitives on each side.
-  double split_cost(const Box3& box, double area, int axis, float pos, double below,
-                    double above) const {
-    const double pb = area_with(box, axis, double(pos) - double(box.lo[axis])) / area;
-    const double pa = area_with(box, axis, double(box.hi[axis]) - double(pos)) / area;
+  double split_cost(const Box3& box, const AreaOnAxis& area_of, double area, int axis, float pos,
+                    double below, double above) const {
+    const double pb = area_of(double(pos) - double(box.lo[axis])) / area;
+    const double pa = area_of(double(box.hi[axis]) - double(pos)) / area;
     const double c = costs.traversal + costs.intersection * (pb * below + pa * above);
     return below == 0.0 || above == 0.0 ? c * (1.0 - costs.empty_bonus) : c;
   }
+
+  static double area_of_box(const Box3& box) { return AreaOnAxis(box, 0)(box.extent()[0]); }
 
   // The cheapest plane strictly inside the node, if it beats a leaf. At each event position p
   // three planes are candidates: p itself, where whatever touches the plane is on both sides
   // (the padded assignment puts it there), and p -/+ 2 pad when no other event is that close,
   // which leave what starts (or ends) at p wholly on one side: the empty-space cuts at a
-  // primitive's bounds. `count` is the list's length: primitives without events (in the list
-  // through the padding of the overlap test, nothing of them inside the padded box) count on
-  // both sides.
-  Split best_split(const Box3& box, const KdEventLists& ev, std::size_t count) const {
-    std::size_t with_events = 0;
-    for (const KdEvent& e : ev[0]) with_events += e.type != KdEvent::end;
+  // primitive's bounds. Primitives without events (in the list through the padding of the
+  // overlap test, nothing of them inside the padded box) count on both sides.
+  Split best_split(const Box3& box, const NodeLists& node) const {
+    const std::size_t count = node.ids.size(), with_events = node.with_events;
     const double others = double(count - with_events);
     Split best{-1, 0.0f, costs.intersection * double(count)};
-    const double area = area_with(box, 0, box.extent()[0]);
+    const double area = area_of_box(box);
     if (!(area > 0.0)) return best;
     const float delta = 2.0f * limits.pad;
     for (int a = 0; a < 3; ++a) {
+      const AreaOnAxis area_of(box, a);
       const auto consider = [&](float q, double below, double above) {
         if (!(q > box.lo[a] && q < box.hi[a])) return;
-        const double c = split_cost(box, area, a, q, below + others, above + others);
+        const double c = split_cost(box, area_of, area, a, q, below + others, above + others);
         if (c < best.cost) best = {a, q, c};
       };
-      const std::vector<KdEvent>& list = ev[a];
+      const std::vector<KdEvent>& list = node.ev[a];
+      const std::size_t size = list.size();
       // Before the events at p: nl starts before p, nr does not end before p.
       double nl = 0.0, nr = double(with_events);
       float prev = -kInf;
-      for (std::size_t i = 0; i < list.size();) {
+      for (std::size_t i = 0; i < size;) {
         const float p = list[i].pos;
-        double ends = 0.0, planars = 0.0, starts = 0.0;
-        for (; i < list.size() && list[i].pos == p && list[i].type == KdEvent::end; ++i) ++ends;
-        for (; i < list.size() && list[i].pos == p && list[i].type == KdEvent::planar; ++i)
-          ++planars;
-        for (; i < list.size() && list[i].pos == p && list[i].type == KdEvent::start; ++i)
-          ++starts;
-        const float next = i < list.size() ? list[i].pos : kInf;
+        // The events at p, sorted ends, planars, starts.
+        std::size_t count_at[3] = {0, 0, 0};
+        for (; i < size && list[i].pos == p; ++i) ++count_at[list[i].type];
+        const double ends = double(count_at[KdEvent::end]);
+        const double planars = double(count_at[KdEvent::planar]);
+        const double starts = double(count_at[KdEvent::start]);
+        const float next = i < size ? list[i].pos : kInf;
         const double nl_after = nl + starts + planars, nr_after = nr - ends - planars;
         if (prev < p - 2.0f * delta) consider(p - delta, nl, nr);
         consider(p, nl + planars + starts, nr_after + planars + ends);
@@ -96,73 +151,120 @@ struct SahBuilder {
   }
 
   // side[id] for every primitive of the list: from its events on the split axis when it ends
-  // (or starts) more than the padding away from the plane, by the exact test otherwise.
-  void assign_sides(const Box3& box, const Split& s, const KdEventLists& ev,
-                    const std::vector<uint32_t>& list) {
-    for (const uint32_t id : list) lo[id] = kInf, hi[id] = -kInf;
-    for (const KdEvent& e : ev[s.axis]) {
-      if (e.type != KdEvent::end) lo[e.prim] = e.pos;
-      if (e.type != KdEvent::start) hi[e.prim] = e.pos;
+  // (or starts) more than the padding away from the plane, by the exact test otherwise; and
+  // how many primitives each child gets.
+  void assign_sides(const Box3& box, const Split& s, const NodeLists& node, Scratch& sc,
+                    std::size_t (&in_child_count)[2]) const {
+    for (const uint32_t id : node.ids) sc.lo[id] = kInf, sc.hi[id] = -kInf;
+    for (const KdEvent& e : node.ev[s.axis]) {
+      if (e.type != KdEvent::end) sc.lo[e.prim] = e.pos;
+      if (e.type != KdEvent::start) sc.hi[e.prim] = e.pos;
     }
     const Box3 b = below_box(box, s.axis, s.pos), a = above_box(box, s.axis, s.pos);
     const float margin = 2.0f * limits.pad;
-    for (const uint32_t id : list) {
-      const bool has_events = lo[id] <= hi[id];
-      if (has_events && hi[id] < s.pos - margin) side[id] = kBelow;
-      else if (has_events && lo[id] > s.pos + margin) side[id] = kAbove;
+    for (const uint32_t id : node.ids) {
+      const float lo = sc.lo[id], hi = sc.hi[id];
+      const bool has_events = lo <= hi;
+      if (has_events && hi < s.pos - margin) sc.side[id] = kBelow;
+      else if (has_events && lo > s.pos + margin) sc.side[id] = kAbove;
       else
-        side[id] = uint8_t((in_child(prims, id, b, limits.pad) ? kBelow : 0) |
-                           (in_child(prims, id, a, limits.pad) ? kAbove : 0));
+        sc.side[id] = uint8_t((in_child(prims, id, b, limits.pad) ? kBelow : 0) |
+                              (in_child(prims, id, a, limits.pad) ? kAbove : 0));
+      in_child_count[0] += (sc.side[id] & kBelow) != 0;
+      in_child_count[1] += (sc.side[id] & kAbove) != 0;
     }
   }
 
-  // The events of one child: those of the primitives only on its side, as they are (their
-  // part inside the padded node box is inside the padded child box), and the straddling
-  // primitives clipped again to the padded child box.
-  KdEventLists child_events(const KdEventLists& ev, const std::vector<uint32_t>& list,
-                            uint8_t which, const Box3& child) const {
-    KdEventLists out, fresh;
-    for (int a = 0; a < 3; ++a)
-      for (const KdEvent& e : ev[a])
-        if (side[e.prim] == which) out[a].push_back(e);
-    const Box3 clip = padded(child, limits.pad);
-    for (const uint32_t id : list)
-      if (side[id] == (kBelow | kAbove)) append_events(prims, id, clip, fresh);
-    sort_events(fresh);
-    merge_events(out, std::move(fresh));
-    return out;
+  // The lists of both children. A primitive only on one side keeps its events as they are (its
+  // part inside the padded node box is inside the padded child box); one on both sides is
+  // clipped again to each padded child box, and its new events are sorted and merged in.
+  void child_lists(const NodeLists& node, const Box3 (&child)[2], const std::size_t (&sizes)[2],
+                   Scratch& sc, NodeLists (&out)[2]) const {
+    std::size_t only[2] = {0, 0};
+    for (int c = 0; c < 2; ++c) out[c].ids.reserve(sizes[c]);
+    for (const uint32_t id : node.ids) {
+      const uint8_t s = sc.side[id];
+      if (s & kBelow) out[0].ids.push_back(id);
+      if (s & kAbove) out[1].ids.push_back(id);
+      only[0] += s == kBelow, only[1] += s == kAbove;
+    }
+    for (int c = 0; c < 2; ++c) {
+      KdEventLists& fresh = sc.fresh[c];
+      for (auto& l : fresh) l.clear();
+      const Box3 clip = padded(child[c], limits.pad);
+      for (const uint32_t id : node.ids)
+        if (sc.side[id] == (kBelow | kAbove)) append_events(prims, id, clip, fresh);
+      sort_events(fresh);
+    }
+    for (int a = 0; a < 3; ++a) {
+      // At most two events per primitive and axis.
+      for (int c = 0; c < 2; ++c) out[c].ev[a].reserve(2 * only[c] + sc.fresh[c][a].size());
+      for (const KdEvent& e : node.ev[a]) {
+        const uint8_t s = sc.side[e.prim];
+        if (s == kBelow) out[0].ev[a].push_back(e);
+        else if (s == kAbove) out[1].ev[a].push_back(e);
+      }
+      for (int c = 0; c < 2; ++c) merge_from_back(out[c].ev[a], sc.fresh[c][a]);
+    }
+    for (int c = 0; c < 2; ++c) out[c].with_events = count_with_events(out[c].ev[0]);
   }
 
-  void build(uint32_t n, const Box3& box, int depth, std::vector<uint32_t> list,
-             KdEventLists ev) {
-    if (list.empty() || depth >= limits.max_depth ||
+  void build(KdWriter& writer, uint32_t n, const Box3& box, int depth, NodeLists node) {
+    if (node.ids.empty() || depth >= limits.max_depth ||
         max_component(box.extent()) < 4.0f * limits.pad)
-      return writer.leaf(n, list, depth);
-    const Split s = best_split(box, ev, list.size());
-    if (s.axis < 0) return writer.leaf(n, list, depth);
-    assign_sides(box, s, ev, list);
-    std::vector<uint32_t> below, above;
-    for (const uint32_t id : list) {
-      if (side[id] & kBelow) below.push_back(id);
-      if (side[id] & kAbove) above.push_back(id);
+      return writer.leaf(n, node.ids, depth);
+    const Split s = best_split(box, node);
+    if (s.axis < 0) return writer.leaf(n, node.ids, depth);
+    const Box3 child[2] = {below_box(box, s.axis, s.pos), above_box(box, s.axis, s.pos)};
+    NodeLists lists[2];
+    {
+      Scratch& sc = scratch.local();
+      std::size_t in_side[2] = {0, 0};
+      assign_sides(box, s, node, sc, in_side);
+      // The estimate misses what the padding adds near the plane (many primitives bunched
+      // within it, as in a pile of coincident spheres): the split is made only if it still
+      // beats the leaf with the children's real counts.
+      if (!(split_cost(box, AreaOnAxis(box, s.axis), area_of_box(box), s.axis, s.pos,
+                       double(in_side[0]), double(in_side[1])) <
+            costs.intersection * double(node.ids.size())))
+        return writer.leaf(n, node.ids, depth);
+      child_lists(node, child, in_side, sc, lists);
     }
-    // The estimate misses what the padding adds near the plane (many primitives bunched within
-    // it, as in a pile of coincident spheres): the split is made only if it still beats the
-    // leaf with the children's real counts.
-    const double area = area_with(box, 0, box.extent()[0]);
-    if (!(split_cost(box, area, s.axis, s.pos, double(below.size()), double(above.size())) <
-          costs.intersection * double(list.size())))
-      return writer.leaf(n, list, depth);
-    const Box3 b = below_box(box, s.axis, s.pos), a = above_box(box, s.axis, s.pos);
-    KdEventLists below_ev = child_events(ev, list, kBelow, b);
-    KdEventLists above_ev = child_events(ev, list, kAbove, a);
-    const uint32_t first = writer.split(n, s.axis, s.pos, list.size(), below.size(), above.size());
-    ev = {};
-    list = {};
-    build(first, b, depth + 1, std::move(below), std::move(below_ev));
-    build(writer.above(n), a, depth + 1, std::move(above), std::move(above_ev));
+    const std::size_t refs = node.ids.size();
+    const uint32_t first =
+        writer.split(n, s.axis, s.pos, refs, lists[0].ids.size(), lists[1].ids.size());
+    node = {};
+    if (parallel && refs >= kParallelRefs) {
+      KdTreeData above;
+      tbb::parallel_invoke(
+          [&] { build(writer, first, child[0], depth + 1, std::move(lists[0])); },
+          [&] {
+            KdWriter above_writer(above, limits, writer.totals());
+            build(above_writer, 0, child[1], depth + 1, std::move(lists[1]));
+          });
+      writer.splice_above(n, above);
+      return;
+    }
+    build(writer, first, child[0], depth + 1, std::move(lists[0]));
+    build(writer, writer.above(n), child[1], depth + 1, std::move(lists[1]));
   }
 };
+
+// Every primitive with its events clipped to the padded root box, sorted.
+NodeLists root_lists(const PrimitiveSet& prims, const Box3& root, float pad) {
+  const uint32_t count = prims.size();
+  NodeLists node;
+  node.ids.resize(count);
+  for (auto& l : node.ev) l.reserve(2 * std::size_t(count));
+  const Box3 clip = padded(root, pad);
+  for (uint32_t i = 0; i < count; ++i) {
+    node.ids[i] = i;
+    append_events(prims, i, clip, node.ev);
+  }
+  sort_events(node.ev);
+  node.with_events = count_with_events(node.ev[0]);
+  return node;
+}
 
 }  // namespace
 
@@ -170,18 +272,30 @@ void build_kd_sah(const PrimitiveSet& prims, const Box3& root, const SahCosts& c
                   const KdLimits& limits, KdTreeData& out) {
   const uint32_t count = prims.size();
   KdWriter writer(out, limits, count);  // refuses a reference cap below the count at once
-  std::vector<uint32_t> all(count);
-  KdEventLists ev;
-  for (auto& l : ev) l.reserve(2 * std::size_t(count));
-  const Box3 clip = padded(root, limits.pad);
-  for (uint32_t i = 0; i < count; ++i) {
-    all[i] = i;
-    append_events(prims, i, clip, ev);
+  if (count >= kParallelRefs) {
+    try {
+      KdTotals totals;
+      totals.refs = int64_t(count);
+      {
+        KdWriter shared(out, limits, totals);
+        SahBuilder(prims, costs, limits, true)
+            .build(shared, 0, root, 0, root_lists(prims, root, limits.pad));
+      }
+      // The serial order appends every split node and its children before the last node, and
+      // its reference total exceeds the final one by at most the drops.
+      if (out.nodes.size() <= limits.max_nodes &&
+          out.ids.size() + totals.refs_dropped <= limits.max_refs)
+        return;
+    } catch (const KdOverCap&) {
+    }
+    out = KdTreeData{};
+    KdWriter again(out, limits, count);
+    SahBuilder(prims, costs, limits, false)
+        .build(again, 0, root, 0, root_lists(prims, root, limits.pad));
+    return;
   }
-  sort_events(ev);
-  SahBuilder b{prims, costs, limits, writer, std::vector<uint8_t>(count, 0),
-               std::vector<float>(count, 0.0f), std::vector<float>(count, 0.0f)};
-  b.build(0, root, 0, std::move(all), std::move(ev));
+  SahBuilder(prims, costs, limits, false)
+      .build(writer, 0, root, 0, root_lists(prims, root, limits.pad));
 }
 
 }  // namespace cb

@@ -1,7 +1,7 @@
 // Build time of every BVH builder (box and sphere bounds) and both kd-tree builders against
 // Embree, on generated terrains of N = 10^3 ... 10^6 triangles: build ms against N shows each
-// builder's complexity. Embree and the BVH builders that run on oneTBB use every core, the
-// kd-tree's builders one.
+// builder's complexity. Embree, the BVH builders that run on oneTBB and the kd-tree's SAH
+// builder use every core, the kd-tree's median builder one.
 // Every iteration builds the strategy and then Embree at the matching quality (medium for the
 // object-split builders, high for the spatial-split one), so the ratio `x_embree` is taken side
 // by side on the same load. Run with

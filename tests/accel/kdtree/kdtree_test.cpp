@@ -1,11 +1,17 @@
 // `kdtree`: figures in info(), the layout (depth-first nodes, the below child next), the
 // resolved depth, the early-acceptance case with its premise checked on the tree, deterministic
-// builds and counts, the mailbox's exact savings, and the caps and bad parameters.
+// builds and counts, the same SAH tree from one thread as from two, the mailbox's exact
+// savings, and the caps (at their exact bounds, also when built in parallel) and bad
+// parameters.
 #include "accel/kdtree/kdtree.hpp"
 
 #include <gtest/gtest.h>
+#include <tbb/task_arena.h>
 
 #include <cmath>
+#include <cstring>
+
+#include "gen/generators.hpp"
 
 #include "one_spot.hpp"
 #include "parity.hpp"
@@ -143,6 +149,72 @@ TEST(KdTree, BuildsAndCountsAreDeterministic) {
     }
     EXPECT_GT(leaves, 1000u) << builder;
   }
+}
+
+// A terrain big enough that the SAH builder splits its top nodes into parallel tasks.
+const PrimitiveSet& parallel_terrain() {
+  static const Scene scene = [] {
+    GeneratorOptions o;
+    o.size = 20000;
+    return generate("terrain", o);
+  }();
+  static const PrimitiveSet prims(scene);
+  return prims;
+}
+
+KdTreeData sah_tree_with(int threads, const PrimitiveSet& p, const json& params) {
+  tbb::task_arena arena(threads);
+  KdTreeData t;
+  arena.execute([&] { t = make_kd(p, params).tree(); });
+  return t;
+}
+
+void expect_same_tree(const KdTreeData& a, const KdTreeData& b) {
+  ASSERT_EQ(a.nodes.size(), b.nodes.size());
+  EXPECT_EQ(std::memcmp(a.nodes.data(), b.nodes.data(), a.nodes.size() * sizeof(KdNode)), 0);
+  ASSERT_EQ(a.leaves.size(), b.leaves.size());
+  EXPECT_EQ(std::memcmp(a.leaves.data(), b.leaves.data(), a.leaves.size() * sizeof(KdLeaf)), 0);
+  EXPECT_EQ(a.ids, b.ids);
+  EXPECT_EQ(a.leaf_depth, b.leaf_depth);
+}
+
+TEST(KdTree, SahTreeIsTheSameFromOneThreadAsFromTwo) {
+  const PrimitiveSet& p = parallel_terrain();
+  for (const json& params : {json::object(), json{{"sah.empty_bonus", 0.2}}}) {
+    SCOPED_TRACE(params.dump());
+    const KdTreeData one = sah_tree_with(1, p, params), two = sah_tree_with(2, p, params);
+    EXPECT_GT(one.nodes.size(), 10000u);
+    expect_same_tree(one, two);
+  }
+}
+
+std::string build_error(const PrimitiveSet& p, const json& params);
+
+// The caps mean what they mean in the serial build whatever the thread count: max_nodes bounds
+// the nodes appended before each split (the split node's index + 1) plus its two children,
+// max_refs the references written or waiting. So the tree fits exactly when max_nodes is its
+// last split node's index + 3 and max_refs its reference count, and one less is refused.
+TEST(KdTree, CapsHoldAtTheirExactBoundsWhenBuiltInParallel) {
+  const PrimitiveSet& p = parallel_terrain();
+  const KdTreeData t = sah_tree_with(2, p, json::object());
+  uint64_t last_split = 0;
+  for (std::size_t n = 0; n < t.nodes.size(); ++n)
+    if (!t.nodes[n].is_leaf()) last_split = n;
+  const uint64_t nodes = last_split + 3, refs = t.ids.size();
+  tbb::task_arena arena(2);
+  arena.execute([&] {
+    expect_same_tree(make_kd(p, {{"max_nodes", nodes}, {"max_refs", refs}}).tree(), t);
+    for (const uint64_t cap : {nodes - 1, nodes / 2, uint64_t(5)}) {
+      const std::string what = build_error(p, {{"max_nodes", cap}});
+      EXPECT_EQ(what.rfind("strategy 'kdtree': more than max_nodes=" + std::to_string(cap), 0), 0u)
+          << what;
+    }
+    for (const uint64_t cap : {refs - 1, uint64_t(p.size()) + 10}) {
+      const std::string what = build_error(p, {{"max_refs", cap}});
+      EXPECT_EQ(what.rfind("strategy 'kdtree': more than max_refs=" + std::to_string(cap), 0), 0u)
+          << what;
+    }
+  });
 }
 
 TEST(KdTree, MailboxSavesExactlyTheRepeatedTests) {
