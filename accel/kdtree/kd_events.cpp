@@ -11,6 +11,11 @@ namespace cb {
 bool append_events(const PrimitiveSet& prims, uint32_t id, const Box3& box, KdEventLists& out) {
   Box3 b;
   if (!clipped_bounds(prims, id, box, b)) return false;
+  append_bounds_events(b, id, out);
+  return true;
+}
+
+void append_bounds_events(const Box3& b, uint32_t id, KdEventLists& out) {
   for (int a = 0; a < 3; ++a) {
     if (b.lo[a] == b.hi[a]) {
       out[a].push_back({b.lo[a], id, KdEvent::planar});
@@ -19,7 +24,6 @@ bool append_events(const PrimitiveSet& prims, uint32_t id, const Box3& box, KdEv
       out[a].push_back({b.hi[a], id, KdEvent::end});
     }
   }
-  return true;
 }
 
 void sort_events(KdEventLists& lists) {

@@ -34,6 +34,9 @@ using KdEventLists = std::array<std::vector<KdEvent>, 3>;
 // appended) when no part of it is inside.
 bool append_events(const PrimitiveSet& prims, uint32_t id, const Box3& box, KdEventLists& out);
 
+// Appends the events of primitive `id` whose clipped bounds are `b`.
+void append_bounds_events(const Box3& b, uint32_t id, KdEventLists& out);
+
 // Sorts each list.
 void sort_events(KdEventLists& lists);
 

@@ -12,13 +12,17 @@
 // Large nodes build their two subtrees in parallel (oneTBB), the above one into a tree of its
 // own spliced in after the below one, so the arrays are those of the serial build, node for
 // node, whatever the thread count.
+#include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
+#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <limits>
 
 #include "accel/kdtree/kd_build.hpp"
+#include "accel/kdtree/kd_clip.hpp"
 #include "accel/kdtree/kd_events.hpp"
 #include "accel/common/overlap.hpp"
 
@@ -250,18 +254,26 @@ struct SahBuilder {
   }
 };
 
-// Every primitive with its events clipped to the padded root box, sorted.
+// Every primitive with its events clipped to the padded root box, sorted: the clipping and the
+// sorting in parallel (the order is total, so the sorted lists are the same however made).
 NodeLists root_lists(const PrimitiveSet& prims, const Box3& root, float pad) {
   const uint32_t count = prims.size();
+  std::vector<Box3> clipped(count);
+  std::vector<uint8_t> inside(count);
+  const Box3 clip = padded(root, pad);
+  tbb::parallel_for(tbb::blocked_range<uint32_t>(0, count, 1024),
+                    [&](const tbb::blocked_range<uint32_t>& r) {
+                      for (uint32_t i = r.begin(); i < r.end(); ++i)
+                        inside[i] = clipped_bounds(prims, i, clip, clipped[i]);
+                    });
   NodeLists node;
   node.ids.resize(count);
   for (auto& l : node.ev) l.reserve(2 * std::size_t(count));
-  const Box3 clip = padded(root, pad);
   for (uint32_t i = 0; i < count; ++i) {
     node.ids[i] = i;
-    append_events(prims, i, clip, node.ev);
+    if (inside[i]) append_bounds_events(clipped[i], i, node.ev);
   }
-  sort_events(node.ev);
+  tbb::parallel_for(0, 3, [&](int a) { tbb::parallel_sort(node.ev[a].begin(), node.ev[a].end()); });
   node.with_events = count_with_events(node.ev[0]);
   return node;
 }
