@@ -17,38 +17,38 @@ struct ClipPolygon {
   int n = 0;
 };
 
-// Whether every vertex of `in` is on the inner side of the plane (or in it): clipping by it
-// would copy the polygon unchanged, so it is skipped.
-bool wholly_inside(const ClipPolygon& in, int axis, double plane, bool keep_above) {
-  for (int i = 0; i < in.n; ++i) {
-    const double d = keep_above ? in.v[i][axis] - plane : plane - in.v[i][axis];
-    if (!(d >= 0.0)) return false;  // the test clip_by_plane keeps a vertex by
-  }
-  return true;
-}
+enum class Clipped : uint8_t { unchanged, clipped, out_of_room };
 
 // Keeps the part of `in` on the inner side of the plane x[axis] = plane (above it when
-// `keep_above`); false when the room ran out.
-bool clip_by_plane(const ClipPolygon& in, int axis, double plane, bool keep_above,
-                   ClipPolygon& out) {
+// `keep_above`) in `out`; `unchanged` (and `out` untouched) when every vertex is on that side
+// or in the plane, as clipping would only copy the polygon.
+Clipped clip_by_plane(const ClipPolygon& in, int axis, double plane, bool keep_above,
+                      ClipPolygon& out) {
+  double d[kMaxClipVertices];  // signed distances to the plane, positive inside
+  bool all_inside = true;
+  for (int i = 0; i < in.n; ++i) {
+    d[i] = keep_above ? in.v[i][axis] - plane : plane - in.v[i][axis];
+    all_inside &= d[i] >= 0.0;
+  }
+  if (all_inside) return Clipped::unchanged;
   out.n = 0;
   for (int i = 0; i < in.n; ++i) {
+    const int k = i + 1 == in.n ? 0 : i + 1;
     const DVec3& p = in.v[i];
-    const DVec3& q = in.v[(i + 1) % in.n];
-    const double dp = keep_above ? p[axis] - plane : plane - p[axis];
-    const double dq = keep_above ? q[axis] - plane : plane - q[axis];
+    const DVec3& q = in.v[k];
+    const double dp = d[i], dq = d[k];
     if (dp >= 0.0) {
-      if (out.n == kMaxClipVertices) return false;
+      if (out.n == kMaxClipVertices) return Clipped::out_of_room;
       out.v[out.n++] = p;
     }
     if ((dp >= 0.0) != (dq >= 0.0)) {  // the edge crosses the plane strictly
-      if (out.n == kMaxClipVertices) return false;
+      if (out.n == kMaxClipVertices) return Clipped::out_of_room;
       DVec3 x = p + (q - p) * (dp / (dp - dq));
       x[axis] = plane;
       out.v[out.n++] = x;
     }
   }
-  return true;
+  return Clipped::clipped;
 }
 
 Box3 intersection(const Box3& a, const Box3& b) {
@@ -66,8 +66,9 @@ bool clip_triangle_bounds(const Vec3& v0, const Vec3& v1, const Vec3& v2, const 
   for (int axis = 0; axis < 3; ++axis)
     for (int above = 1; above >= 0; --above) {
       const double plane = above ? box.lo[axis] : box.hi[axis];
-      if (wholly_inside(buf[cur], axis, plane, above)) continue;
-      if (!clip_by_plane(buf[cur], axis, plane, above, buf[cur ^ 1])) {
+      const Clipped c = clip_by_plane(buf[cur], axis, plane, above, buf[cur ^ 1]);
+      if (c == Clipped::unchanged) continue;
+      if (c == Clipped::out_of_room) {
         Box3 b;
         b.extend(v0), b.extend(v1), b.extend(v2);
         out = intersection(b, box);
