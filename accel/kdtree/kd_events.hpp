@@ -13,19 +13,24 @@
 
 namespace cb {
 
+// 8 bytes: the lists are the build's main memory traffic.
 struct KdEvent {
   enum Type : uint8_t { end = 0, planar = 1, start = 2 };  // the sweep's order at one position
+  static constexpr uint32_t kMaxPrims = uint32_t(1) << 30;  // ids below it fit beside the type
   float pos;
-  uint32_t prim;
-  Type type;
+  uint32_t key;  // type << 30 | primitive: the order at one position
+
+  KdEvent() = default;
+  KdEvent(float p, uint32_t prim, Type type) : pos(p), key(uint32_t(type) << 30 | prim) {}
+  uint32_t prim() const { return key & (kMaxPrims - 1); }
+  Type type() const { return Type(key >> 30); }
 };
 
 // Position, then type (ends before planars before starts), then primitive: a total order, so
 // the lists and the tree are the same on every run.
 inline bool operator<(const KdEvent& a, const KdEvent& b) {
   if (a.pos != b.pos) return a.pos < b.pos;
-  if (a.type != b.type) return a.type < b.type;
-  return a.prim < b.prim;
+  return a.key < b.key;
 }
 
 using KdEventLists = std::array<std::vector<KdEvent>, 3>;

@@ -25,6 +25,7 @@
 #include "accel/kdtree/kd_clip.hpp"
 #include "accel/kdtree/kd_events.hpp"
 #include "accel/common/overlap.hpp"
+#include "core/error.hpp"
 
 namespace cb {
 namespace {
@@ -73,7 +74,7 @@ struct Scratch {
 // Counts the primitives that have events: one start or planar event each on any axis.
 std::size_t count_with_events(const std::vector<KdEvent>& list) {
   std::size_t n = 0;
-  for (const KdEvent& e : list) n += e.type != KdEvent::end;
+  for (const KdEvent& e : list) n += e.type() != KdEvent::end;
   return n;
 }
 
@@ -139,7 +140,7 @@ struct SahBuilder {
         const float p = list[i].pos;
         // The events at p, sorted ends, planars, starts.
         std::size_t count_at[3] = {0, 0, 0};
-        for (; i < size && list[i].pos == p; ++i) ++count_at[list[i].type];
+        for (; i < size && list[i].pos == p; ++i) ++count_at[list[i].type()];
         const double ends = double(count_at[KdEvent::end]);
         const double planars = double(count_at[KdEvent::planar]);
         const double starts = double(count_at[KdEvent::start]);
@@ -161,8 +162,8 @@ struct SahBuilder {
                     std::size_t (&in_child_count)[2]) const {
     for (const uint32_t id : node.ids) sc.lo[id] = kInf, sc.hi[id] = -kInf;
     for (const KdEvent& e : node.ev[s.axis]) {
-      if (e.type != KdEvent::end) sc.lo[e.prim] = e.pos;
-      if (e.type != KdEvent::start) sc.hi[e.prim] = e.pos;
+      if (e.type() != KdEvent::end) sc.lo[e.prim()] = e.pos;
+      if (e.type() != KdEvent::start) sc.hi[e.prim()] = e.pos;
     }
     const Box3 b = below_box(box, s.axis, s.pos), a = above_box(box, s.axis, s.pos);
     const float margin = 2.0f * limits.pad;
@@ -204,7 +205,7 @@ struct SahBuilder {
       // At most two events per primitive and axis.
       for (int c = 0; c < 2; ++c) out[c].ev[a].reserve(2 * only[c] + sc.fresh[c][a].size());
       for (const KdEvent& e : node.ev[a]) {
-        const uint8_t s = sc.side[e.prim];
+        const uint8_t s = sc.side[e.prim()];
         if (s == kBelow) out[0].ev[a].push_back(e);
         else if (s == kAbove) out[1].ev[a].push_back(e);
       }
@@ -283,6 +284,9 @@ NodeLists root_lists(const PrimitiveSet& prims, const Box3& root, float pad) {
 void build_kd_sah(const PrimitiveSet& prims, const Box3& root, const SahCosts& costs,
                   const KdLimits& limits, KdTreeData& out) {
   const uint32_t count = prims.size();
+  if (count >= KdEvent::kMaxPrims)
+    throw UsageError("strategy 'kdtree': the SAH builder takes fewer than 2^30 primitives, got " +
+                     std::to_string(count));
   KdWriter writer(out, limits, count);  // refuses a reference cap below the count at once
   if (count >= kParallelRefs) {
     try {

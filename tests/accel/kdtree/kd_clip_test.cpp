@@ -75,12 +75,12 @@ TEST(KdClip, EventsAreStartsAndEndsOrOnePlanarEventPerAxis) {
   ASSERT_TRUE(append_events(p, 0, Box3{{1, -1, -1}, {5, 5, 5}}, ev));
   ASSERT_EQ(ev[0].size(), 2u);
   ASSERT_EQ(ev[2].size(), 1u);
-  EXPECT_EQ(ev[2][0].type, KdEvent::planar);
+  EXPECT_EQ(ev[2][0].type(), KdEvent::planar);
   EXPECT_EQ(ev[2][0].pos, 2.0f);
   sort_events(ev);
-  EXPECT_EQ(ev[0][0].type, KdEvent::start);
+  EXPECT_EQ(ev[0][0].type(), KdEvent::start);
   EXPECT_EQ(ev[0][0].pos, 1.0f);
-  EXPECT_EQ(ev[0][1].type, KdEvent::end);
+  EXPECT_EQ(ev[0][1].type(), KdEvent::end);
   EXPECT_EQ(ev[0][1].pos, 4.0f);
   EXPECT_EQ(ev[1][1].pos, 3.0f);  // y <= 4 - x with x >= 1
   EXPECT_FALSE(append_events(p, 0, Box3{{3, 3, -1}, {5, 5, 5}}, ev));
@@ -90,7 +90,7 @@ TEST(KdClip, EventsAreStartsAndEndsOrOnePlanarEventPerAxis) {
                             {1.0f, 1, KdEvent::end}};
   std::sort(e.begin(), e.end());
   const uint32_t order[] = {9, 1, 5, 2, 3};
-  for (int i = 0; i < 5; ++i) EXPECT_EQ(e[i].prim, order[i]) << i;
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(e[i].prim(), order[i]) << i;
 }
 
 }  // namespace
