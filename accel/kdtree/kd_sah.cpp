@@ -34,7 +34,7 @@ constexpr uint8_t kBelow = 1, kAbove = 2;
 
 // A node holding at least this many references builds its children's subtrees as parallel
 // tasks (enough work per task to pay for the splice).
-constexpr std::size_t kParallelRefs = 4096;
+constexpr std::size_t kParallelRefs = 512;
 
 struct Split {
   int axis = -1;  // -1: no split beats the leaf
