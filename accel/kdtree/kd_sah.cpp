@@ -180,19 +180,14 @@ struct SahBuilder {
     }
   }
 
-  // The lists of both children. A primitive only on one side keeps its events as they are (its
-  // part inside the padded node box is inside the padded child box); one on both sides is
-  // clipped again to each padded child box, and its new events are sorted and merged in.
-  void child_lists(const NodeLists& node, const Box3 (&child)[2], const std::size_t (&sizes)[2],
-                   Scratch& sc, NodeLists (&out)[2]) const {
-    std::size_t only[2] = {0, 0};
-    for (int c = 0; c < 2; ++c) out[c].ids.reserve(sizes[c]);
-    for (const uint32_t id : node.ids) {
-      const uint8_t s = sc.side[id];
-      if (s & kBelow) out[0].ids.push_back(id);
-      if (s & kAbove) out[1].ids.push_back(id);
-      only[0] += s == kBelow, only[1] += s == kAbove;
-    }
+  // The lists of both children, made from `node`'s, which the below child's take over: a
+  // stable filter writes its entries in place, behind the ones still to be read. A primitive
+  // only on one side keeps its events as they are (its part inside the padded node box is
+  // inside the padded child box); one on both sides is clipped again to each padded child box,
+  // and its new events are sorted and merged in.
+  void child_lists(NodeLists& node, const Box3 (&child)[2], std::size_t above_size, Scratch& sc,
+                   NodeLists (&out)[2]) const {
+    std::size_t above_only = 0;
     for (int c = 0; c < 2; ++c) {
       KdEventLists& fresh = sc.fresh[c];
       for (auto& l : fresh) l.clear();
@@ -201,15 +196,31 @@ struct SahBuilder {
         if (sc.side[id] == (kBelow | kAbove)) append_events(prims, id, clip, fresh);
       sort_events(fresh);
     }
+    std::vector<uint32_t>& ids = node.ids;
+    out[1].ids.reserve(above_size);
+    std::size_t kept = 0;
+    for (const uint32_t id : ids) {
+      const uint8_t s = sc.side[id];
+      if (s & kAbove) out[1].ids.push_back(id);
+      if (s & kBelow) ids[kept++] = id;
+      above_only += s == kAbove;
+    }
+    ids.resize(kept);
+    out[0].ids = std::move(ids);
     for (int a = 0; a < 3; ++a) {
+      std::vector<KdEvent>& list = node.ev[a];
       // At most two events per primitive and axis.
-      for (int c = 0; c < 2; ++c) out[c].ev[a].reserve(2 * only[c] + sc.fresh[c][a].size());
-      for (const KdEvent& e : node.ev[a]) {
+      out[1].ev[a].reserve(2 * above_only + sc.fresh[1][a].size());
+      std::size_t below = 0;
+      for (const KdEvent& e : list) {
         const uint8_t s = sc.side[e.prim()];
-        if (s == kBelow) out[0].ev[a].push_back(e);
+        if (s == kBelow) list[below++] = e;
         else if (s == kAbove) out[1].ev[a].push_back(e);
       }
-      for (int c = 0; c < 2; ++c) merge_from_back(out[c].ev[a], sc.fresh[c][a]);
+      list.resize(below);
+      merge_from_back(list, sc.fresh[0][a]);
+      merge_from_back(out[1].ev[a], sc.fresh[1][a]);
+      out[0].ev[a] = std::move(list);
     }
     for (int c = 0; c < 2; ++c) out[c].with_events = count_with_events(out[c].ev[0]);
   }
@@ -222,6 +233,7 @@ struct SahBuilder {
     if (s.axis < 0) return writer.leaf(n, node.ids, depth);
     const Box3 child[2] = {below_box(box, s.axis, s.pos), above_box(box, s.axis, s.pos)};
     NodeLists lists[2];
+    const std::size_t refs = node.ids.size();
     {
       Scratch& sc = scratch.local();
       std::size_t in_side[2] = {0, 0};
@@ -233,9 +245,8 @@ struct SahBuilder {
                        double(in_side[0]), double(in_side[1])) <
             costs.intersection * double(node.ids.size())))
         return writer.leaf(n, node.ids, depth);
-      child_lists(node, child, in_side, sc, lists);
+      child_lists(node, child, in_side[1], sc, lists);
     }
-    const std::size_t refs = node.ids.size();
     const uint32_t first =
         writer.split(n, s.axis, s.pos, refs, lists[0].ids.size(), lists[1].ids.size());
     node = {};
