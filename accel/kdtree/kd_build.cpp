@@ -35,26 +35,25 @@ namespace {
 }  // namespace
 
 KdWriter::KdWriter(KdTreeData& out, const KdLimits& limits, uint64_t first_list)
-    : out_(out), limits_(limits), totals_(own_), shared_(false) {
+    : out_(out), limits_(limits), refs_(first_list) {
   out_.nodes.assign(1, KdNode{0.0f, KdNode::kKdLeaf});
-  own_.refs = int64_t(first_list);
-  if (first_list > limits_.max_refs) refuse_refs(limits_);
+  if (refs_ > limits_.max_refs) refuse_refs(limits_);
 }
 
 KdWriter::KdWriter(KdTreeData& out, const KdLimits& limits, KdTotals& totals)
-    : out_(out), limits_(limits), totals_(totals), shared_(true) {
+    : out_(out), limits_(limits), shared_(&totals) {
   out_.nodes.assign(1, KdNode{0.0f, KdNode::kKdLeaf});
 }
 
 // The serial build: the nodes appended so far and the references written or waiting, in
 // depth-first order.
-void KdWriter::check_caps_in_order(uint64_t refs_after) const {
+void KdWriter::check_caps_in_order() const {
   // max_nodes is at most kKdMaxNodes (the parameter's range), so indices fit in 30 bits.
   if (out_.nodes.size() + 2 > limits_.max_nodes)
     throw UsageError("strategy 'kdtree': more than max_nodes=" +
                      std::to_string(limits_.max_nodes) +
                      " nodes; lower max_depth or raise max_nodes");
-  if (refs_after > limits_.max_refs) refuse_refs(limits_);
+  if (refs_ > limits_.max_refs) refuse_refs(limits_);
 }
 
 KdWriter::~KdWriter() {
@@ -62,9 +61,9 @@ KdWriter::~KdWriter() {
 }
 
 void KdWriter::add_to_totals() {
-  totals_.nodes += 2 * uint64_t(splits_);
-  totals_.refs += refs_change_;
-  totals_.refs_dropped += refs_dropped_;
+  shared_->nodes += 2 * uint64_t(splits_);
+  shared_->refs += refs_change_;
+  shared_->refs_dropped += refs_dropped_;
   splits_ = 0, refs_change_ = 0, refs_dropped_ = 0;
 }
 
@@ -72,15 +71,15 @@ void KdWriter::add_to_totals() {
 // only grow; references only grow but for the drops, which the builder checks at the end).
 // Adding to them in batches keeps the writers of different threads off one cache line.
 void KdWriter::check_caps_shared(int64_t refs_change) {
-  if (totals_.over_cap.load(std::memory_order_relaxed)) throw KdOverCap{};
+  if (shared_->over_cap.load(std::memory_order_relaxed)) throw KdOverCap{};
   ++splits_;
   refs_change_ += refs_change;
   if (refs_change < 0) refs_dropped_ += uint64_t(-refs_change);
   if (splits_ < kKdTotalsBatch) return;
   add_to_totals();
-  const int64_t refs = totals_.refs;
-  if (totals_.nodes > limits_.max_nodes || (refs > 0 && uint64_t(refs) > limits_.max_refs)) {
-    totals_.over_cap = true;
+  const int64_t refs = shared_->refs;
+  if (shared_->nodes > limits_.max_nodes || (refs > 0 && uint64_t(refs) > limits_.max_refs)) {
+    shared_->over_cap = true;
     throw KdOverCap{};
   }
 }
@@ -94,12 +93,11 @@ void KdWriter::leaf(uint32_t n, std::span<const uint32_t> ids, int depth) {
 
 uint32_t KdWriter::split(uint32_t n, int axis, float pos, uint64_t parent_refs,
                          uint64_t below_refs, uint64_t above_refs) {
-  const int64_t change = int64_t(below_refs + above_refs) - int64_t(parent_refs);
   if (shared_) {
-    check_caps_shared(change);
+    check_caps_shared(int64_t(below_refs + above_refs) - int64_t(parent_refs));
   } else {
-    own_.refs += change;
-    check_caps_in_order(uint64_t(own_.refs.load()));
+    refs_ = refs_ - parent_refs + below_refs + above_refs;
+    check_caps_in_order();
   }
   if (out_.nodes.size() != std::size_t(n) + 1)
     throw std::logic_error("kdtree: a split node must be the last one appended");

@@ -84,18 +84,17 @@ class KdWriter {
   uint32_t above(uint32_t n);
   // As `above`, with the above child's subtree written apart (from its own node 0).
   void splice_above(uint32_t n, const KdTreeData& subtree);
-  KdTotals& totals() { return totals_; }
+  KdTotals& totals() { return *shared_; }  // a parallel build's writer
 
  private:
-  void check_caps_in_order(uint64_t refs_after) const;
+  void check_caps_in_order() const;
   void check_caps_shared(int64_t refs_change);
   void add_to_totals();
   KdTreeData& out_;
   KdLimits limits_;
-  KdTotals own_;
-  KdTotals& totals_;
-  bool shared_;
-  uint32_t splits_ = 0;  // not yet added to the totals (a parallel build's writer)
+  uint64_t refs_ = 0;              // a serial build's: written or waiting
+  KdTotals* shared_ = nullptr;     // a parallel build's, and what it has not added to them yet:
+  uint32_t splits_ = 0;
   int64_t refs_change_ = 0;
   uint64_t refs_dropped_ = 0;
 };
