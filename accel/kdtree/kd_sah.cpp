@@ -156,10 +156,10 @@ struct SahBuilder {
   }
 
   // side[id] for every primitive of the list: from its events on the split axis when it ends
-  // (or starts) more than the padding away from the plane, by the exact test otherwise; and
-  // how many primitives each child gets.
+  // (or starts) more than the padding away from the plane, by the exact test otherwise; how
+  // many primitives each child gets, and how many of those only on its side have events.
   void assign_sides(const Box3& box, const Split& s, const NodeLists& node, Scratch& sc,
-                    std::size_t (&in_child_count)[2]) const {
+                    std::size_t (&in_child_count)[2], std::size_t (&only_with_events)[2]) const {
     for (const uint32_t id : node.ids) sc.lo[id] = kInf, sc.hi[id] = -kInf;
     for (const KdEvent& e : node.ev[s.axis]) {
       if (e.type() != KdEvent::end) sc.lo[e.prim()] = e.pos;
@@ -177,6 +177,8 @@ struct SahBuilder {
                               (in_child(prims, id, a, limits.pad) ? kAbove : 0));
       in_child_count[0] += (sc.side[id] & kBelow) != 0;
       in_child_count[1] += (sc.side[id] & kAbove) != 0;
+      only_with_events[0] += has_events && sc.side[id] == kBelow;
+      only_with_events[1] += has_events && sc.side[id] == kAbove;
     }
   }
 
@@ -185,15 +187,18 @@ struct SahBuilder {
   // only on one side keeps its events as they are (its part inside the padded node box is
   // inside the padded child box); one on both sides is clipped again to each padded child box,
   // and its new events are sorted and merged in.
-  void child_lists(NodeLists& node, const Box3 (&child)[2], std::size_t above_size, Scratch& sc,
+  void child_lists(NodeLists& node, const Box3 (&child)[2], std::size_t above_size,
+                   const std::size_t (&only_with_events)[2], Scratch& sc,
                    NodeLists (&out)[2]) const {
     std::size_t above_only = 0;
     for (int c = 0; c < 2; ++c) {
       KdEventLists& fresh = sc.fresh[c];
       for (auto& l : fresh) l.clear();
       const Box3 clip = padded(child[c], limits.pad);
+      out[c].with_events = only_with_events[c];
       for (const uint32_t id : node.ids)
-        if (sc.side[id] == (kBelow | kAbove)) append_events(prims, id, clip, fresh);
+        if (sc.side[id] == (kBelow | kAbove))
+          out[c].with_events += append_events(prims, id, clip, fresh);
       sort_events(fresh);
     }
     std::vector<uint32_t>& ids = node.ids;
@@ -222,10 +227,11 @@ struct SahBuilder {
       merge_from_back(out[1].ev[a], sc.fresh[1][a]);
       out[0].ev[a] = std::move(list);
     }
-    for (int c = 0; c < 2; ++c) out[c].with_events = count_with_events(out[c].ev[0]);
   }
 
-  void build(KdWriter& writer, uint32_t n, const Box3& box, int depth, NodeLists node) {
+  // `sc` is the calling thread's scratch (a task looks its own up).
+  void build(KdWriter& writer, Scratch& sc, uint32_t n, const Box3& box, int depth,
+             NodeLists node) {
     if (node.ids.empty() || depth >= limits.max_depth ||
         max_component(box.extent()) < 4.0f * limits.pad)
       return writer.leaf(n, node.ids, depth);
@@ -235,9 +241,8 @@ struct SahBuilder {
     NodeLists lists[2];
     const std::size_t refs = node.ids.size();
     {
-      Scratch& sc = scratch.local();
-      std::size_t in_side[2] = {0, 0};
-      assign_sides(box, s, node, sc, in_side);
+      std::size_t in_side[2] = {0, 0}, only_with_events[2] = {0, 0};
+      assign_sides(box, s, node, sc, in_side, only_with_events);
       // The estimate misses what the padding adds near the plane (many primitives bunched
       // within it, as in a pile of coincident spheres): the split is made only if it still
       // beats the leaf with the children's real counts.
@@ -245,7 +250,7 @@ struct SahBuilder {
                        double(in_side[0]), double(in_side[1])) <
             costs.intersection * double(node.ids.size())))
         return writer.leaf(n, node.ids, depth);
-      child_lists(node, child, in_side[1], sc, lists);
+      child_lists(node, child, in_side[1], only_with_events, sc, lists);
     }
     const uint32_t first =
         writer.split(n, s.axis, s.pos, refs, lists[0].ids.size(), lists[1].ids.size());
@@ -253,16 +258,16 @@ struct SahBuilder {
     if (parallel && refs >= kParallelRefs) {
       KdTreeData above;
       tbb::parallel_invoke(
-          [&] { build(writer, first, child[0], depth + 1, std::move(lists[0])); },
+          [&] { build(writer, scratch.local(), first, child[0], depth + 1, std::move(lists[0])); },
           [&] {
             KdWriter above_writer(above, limits, writer.totals());
-            build(above_writer, 0, child[1], depth + 1, std::move(lists[1]));
+            build(above_writer, scratch.local(), 0, child[1], depth + 1, std::move(lists[1]));
           });
       writer.splice_above(n, above);
       return;
     }
-    build(writer, first, child[0], depth + 1, std::move(lists[0]));
-    build(writer, writer.above(n), child[1], depth + 1, std::move(lists[1]));
+    build(writer, sc, first, child[0], depth + 1, std::move(lists[0]));
+    build(writer, sc, writer.above(n), child[1], depth + 1, std::move(lists[1]));
   }
 };
 
@@ -290,6 +295,12 @@ NodeLists root_lists(const PrimitiveSet& prims, const Box3& root, float pad) {
   return node;
 }
 
+void build_from_root(const PrimitiveSet& prims, const Box3& root, const SahCosts& costs,
+                     const KdLimits& limits, bool parallel, KdWriter& writer) {
+  SahBuilder b(prims, costs, limits, parallel);
+  b.build(writer, b.scratch.local(), 0, root, 0, root_lists(prims, root, limits.pad));
+}
+
 }  // namespace
 
 void build_kd_sah(const PrimitiveSet& prims, const Box3& root, const SahCosts& costs,
@@ -305,8 +316,7 @@ void build_kd_sah(const PrimitiveSet& prims, const Box3& root, const SahCosts& c
       totals.refs = int64_t(count);
       {
         KdWriter shared(out, limits, totals);
-        SahBuilder(prims, costs, limits, true)
-            .build(shared, 0, root, 0, root_lists(prims, root, limits.pad));
+        build_from_root(prims, root, costs, limits, true, shared);
       }
       // The serial order appends every split node and its children before the last node, and
       // its reference total exceeds the final one by at most the drops.
@@ -317,12 +327,10 @@ void build_kd_sah(const PrimitiveSet& prims, const Box3& root, const SahCosts& c
     }
     out = KdTreeData{};
     KdWriter again(out, limits, count);
-    SahBuilder(prims, costs, limits, false)
-        .build(again, 0, root, 0, root_lists(prims, root, limits.pad));
+    build_from_root(prims, root, costs, limits, false, again);
     return;
   }
-  SahBuilder(prims, costs, limits, false)
-      .build(writer, 0, root, 0, root_lists(prims, root, limits.pad));
+  build_from_root(prims, root, costs, limits, false, writer);
 }
 
 }  // namespace cb
