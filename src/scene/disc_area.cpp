@@ -95,12 +95,20 @@ double polygon_disc_area(std::span<const glm::dvec2> polygon, glm::dvec2 centre,
   return std::min(std::fabs(sum), std::numbers::pi * radius * radius);
 }
 
-double polygon_disc_min_linear(std::span<const glm::dvec2> polygon, glm::dvec2 centre,
-                               double radius, glm::dvec2 gradient) {
+std::optional<glm::dvec2> polygon_disc_argmin_linear(std::span<const glm::dvec2> polygon,
+                                                     glm::dvec2 centre, double radius,
+                                                     glm::dvec2 gradient) {
   const size_t n = polygon.size();
-  double best = std::numeric_limits<double>::infinity();
+  std::optional<glm::dvec2> best;
   if (n < 3 || !(radius > 0.0)) return best;
-  const auto consider = [&](glm::dvec2 p) { best = std::min(best, glm::dot(gradient, p)); };
+  double least = std::numeric_limits<double>::infinity();
+  const auto consider = [&](glm::dvec2 p) {
+    const double value = glm::dot(gradient, p);
+    if (!best || value < least) {
+      best = p;
+      least = value;
+    }
+  };
   for (size_t i = 0; i < n; ++i) {
     const glm::dvec2 a = polygon[i] - centre, e = polygon[(i + 1) % n] - polygon[i];
     double t0 = 0.0, t1 = 0.0;
@@ -112,9 +120,8 @@ double polygon_disc_min_linear(std::span<const glm::dvec2> polygon, glm::dvec2 c
   if (g > 0.0) {
     const glm::dvec2 lowest = centre - gradient * (radius / g);
     if (polygon_contains(polygon, lowest)) consider(lowest);
-  } else if (best == std::numeric_limits<double>::infinity() &&
-             polygon_contains(polygon, centre)) {
-    best = 0.0;  // a polygon enclosing the disc: the constant function's value
+  } else if (!best && polygon_contains(polygon, centre)) {
+    best = centre;  // a polygon enclosing the disc: any point will do for a constant function
   }
   return best;
 }

@@ -3,6 +3,7 @@
 // primitive covers with these (scene/cone_coverage.hpp). Everything is in double.
 #pragma once
 
+#include <optional>
 #include <span>
 
 #include <glm/glm.hpp>
@@ -24,12 +25,13 @@ double circle_overlap_area(double r1, double r2, double d);
 // (its parts outside). Fewer than three vertices or a radius <= 0 give 0.
 double polygon_disc_area(std::span<const glm::dvec2> polygon, glm::dvec2 centre, double radius);
 
-// The minimum of dot(gradient, p) over the points p of the polygon ∩ disc (the polygon as in
-// polygon_disc_area), +inf when they do not meet. A linear function takes its minimum over that
-// set at a polygon vertex inside the disc, at a crossing of an edge with the circle, or at the
-// circle's point furthest along -gradient when the polygon contains it; this compares those.
-double polygon_disc_min_linear(std::span<const glm::dvec2> polygon, glm::dvec2 centre,
-                               double radius, glm::dvec2 gradient);
+// The point p of the polygon ∩ disc (the polygon as in polygon_disc_area) where dot(gradient, p)
+// is least, or none when they do not meet. A linear function takes its minimum over that set at
+// a polygon vertex inside the disc, at a crossing of an edge with the circle, or at the circle's
+// point furthest along -gradient when the polygon contains it; this compares those.
+std::optional<glm::dvec2> polygon_disc_argmin_linear(std::span<const glm::dvec2> polygon,
+                                                     glm::dvec2 centre, double radius,
+                                                     glm::dvec2 gradient);
 
 // Whether the point lies inside the polygon by the non-zero winding rule (a simple polygon
 // of either orientation: inside it). A point on the boundary may go either way.

@@ -223,16 +223,21 @@ TEST(ConePolygonDisc, MinLinearAndContainment) {
   EXPECT_TRUE(polygon_contains(square, {0.5, 0.5}));
   EXPECT_TRUE(polygon_contains(reversed(square), {0.5, 0.5}));
   EXPECT_FALSE(polygon_contains(square, {1.5, 0.5}));
+  const auto lowest = [](const std::vector<dvec2>& poly, dvec2 c, double r, dvec2 g) {
+    const auto p = polygon_disc_argmin_linear(poly, c, r, g);
+    return p ? glm::dot(g, *p) : std::numeric_limits<double>::infinity();
+  };
   // The disc's lowest point inside the polygon.
-  EXPECT_NEAR(polygon_disc_min_linear(square, {0, 0}, 0.5, {0, 1}), -0.5, 1e-15);
+  EXPECT_NEAR(lowest(square, {0, 0}, 0.5, {0, 1}), -0.5, 1e-15);
   // A polygon inside the disc: its lowest vertex.
-  EXPECT_NEAR(polygon_disc_min_linear(square, {0, 0}, 5.0, {1, 1}), -2.0, 1e-15);
+  EXPECT_NEAR(lowest(square, {0, 0}, 5.0, {1, 1}), -2.0, 1e-15);
   // Where an edge crosses the circle: the square's right half from x = 0.5 on; the disc of
   // radius 1 meets it lowest in y at (0.5, -sqrt(0.75)).
   const std::vector<dvec2> strip{{0.5, -2}, {2, -2}, {2, 2}, {0.5, 2}};
-  EXPECT_NEAR(polygon_disc_min_linear(strip, {0, 0}, 1.0, {0, 1}), -std::sqrt(0.75), 1e-15);
-  EXPECT_EQ(polygon_disc_min_linear(strip, {-3, 0}, 1.0, {0, 1}),
-            std::numeric_limits<double>::infinity());
+  EXPECT_NEAR(lowest(strip, {0, 0}, 1.0, {0, 1}), -std::sqrt(0.75), 1e-15);
+  EXPECT_FALSE(polygon_disc_argmin_linear(strip, {-3, 0}, 1.0, {0, 1}));
+  // A constant function over a polygon enclosing the disc: some point of it.
+  EXPECT_TRUE(polygon_disc_argmin_linear(square, {0, 0}, 0.5, {0, 0}));
 }
 
 }  // namespace
