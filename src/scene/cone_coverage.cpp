@@ -169,8 +169,7 @@ double sphere_coverage(const ConeSpec& cone, const DVec3& centre, double radius)
     const double distance = std::hypot(s, across);
     if (distance <= radius) return 1.0;  // the ball holds the virtual apex
     if (s <= 0.0) return 0.0;            // the rule's tan(beta) is undefined
-    const double tan_alpha =
-        radius / (std::sqrt(distance - radius) * std::sqrt(distance + radius));
+    const double tan_alpha = radius / (std::sqrt(distance - radius) * std::sqrt(distance + radius));
     // The rule's discs in the plane through the centre (tan times s; s tan_beta = across),
     // which keeps their sizes at the scene's scale however small tan is.
     const double area = circle_overlap_area(tan_alpha * s, tan * s, across);

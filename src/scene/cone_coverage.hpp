@@ -6,10 +6,10 @@
 // gives the measured errors. Everything is in double.
 #pragma once
 
+#include <glm/glm.hpp>
+
 #include <limits>
 #include <span>
-
-#include <glm/glm.hpp>
 
 #include "core/math.hpp"
 #include "scene/ray_cone.hpp"

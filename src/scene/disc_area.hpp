@@ -3,10 +3,10 @@
 // primitive covers with these (scene/cone_coverage.hpp). Everything is in double.
 #pragma once
 
+#include <glm/glm.hpp>
+
 #include <optional>
 #include <span>
-
-#include <glm/glm.hpp>
 
 namespace cb {
 

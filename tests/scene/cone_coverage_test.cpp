@@ -4,7 +4,6 @@
 // bound against a much finer one; and the limit of a ray. Set CB_CONE_REPORT=1 to print the
 // measured errors (docs/cone-tracing.md quotes them).
 #include "scene/cone_coverage.hpp"
-#include "scene/disc_area.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,6 +14,8 @@
 #include <functional>
 #include <numbers>
 #include <vector>
+
+#include "scene/disc_area.hpp"
 
 namespace cb {
 namespace {
@@ -29,11 +30,10 @@ bool report() { return std::getenv("CB_CONE_REPORT") != nullptr; }
 
 // A few cones of every kind, on a skew axis away from the origin.
 ConeSpec cone(double tan_half_angle, double start_radius) {
-  return {{1.0, -2.0, 0.5}, glm::normalize(DVec3(0.3, -0.4, 0.8)), tan_half_angle,
-          start_radius};
+  return {{1.0, -2.0, 0.5}, glm::normalize(DVec3(0.3, -0.4, 0.8)), tan_half_angle, start_radius};
 }
 const std::vector<ConeSpec>& cones() {
-  static const std::vector<ConeSpec> all = {cone(0.1, 0.0), cone(1.0, 0.0), cone(0.05, 0.3),
+  static const std::vector<ConeSpec> all = {cone(0.1, 0.0), cone(1.0, 0.0),  cone(0.05, 0.3),
                                             cone(0.0, 0.4), cone(1e-4, 0.2), cone(1e-200, 0.3)};
   return all;
 }
@@ -101,16 +101,16 @@ TEST(ConePolygonCoverage, WholeCrossSectionHalfAndQuarter) {
   for (const ConeSpec& c : cones()) {
     SCOPED_TRACE(testing::Message() << "tan " << c.tan_half_angle << " start " << c.start_radius);
     const double t = 5.0, big = 10.0 * c.radius_at(t) + 1.0;
-    const ConeCoverage whole = polygon_coverage_and_depth(c, cross_quad(c, t, -big, big, -big, big));
+    const ConeCoverage whole =
+        polygon_coverage_and_depth(c, cross_quad(c, t, -big, big, -big, big));
     EXPECT_NEAR(whole.fraction, 1.0, 1e-12);
     EXPECT_NEAR(whole.depth, t, 1e-12);
     EXPECT_NEAR(polygon_coverage(c, cross_quad(c, t, 0, big, -big, big)), 0.5, 1e-12);
     EXPECT_NEAR(polygon_coverage(c, cross_quad(c, t, -big, 0, 0, big)), 0.25, 1e-12);
     // A plane tilted 30 degrees about a line through the axis: still half.
-    const std::vector<DVec3> tilted = {at(c, t - big * 0.5, -big * 0.866, -big),
-                                       at(c, t + big * 0.5, big * 0.866, -big),
-                                       at(c, t + big * 0.5, big * 0.866, 0.0),
-                                       at(c, t - big * 0.5, -big * 0.866, 0.0)};
+    const std::vector<DVec3> tilted = {
+        at(c, t - big * 0.5, -big * 0.866, -big), at(c, t + big * 0.5, big * 0.866, -big),
+        at(c, t + big * 0.5, big * 0.866, 0.0), at(c, t - big * 0.5, -big * 0.866, 0.0)};
     if (c.tan_half_angle < 1.0) {  // the tilted plane stays in front across the whole cone
       EXPECT_NEAR(polygon_coverage(c, tilted), 0.5, 1e-12);
     }
@@ -125,10 +125,9 @@ TEST(ConePolygonCoverage, BehindTheApexCoversNothing) {
     EXPECT_EQ(behind.depth, std::numeric_limits<double>::infinity());
     // A polygon across the start plane, off the apex: only its part at t >= 0 counts.
     const double r = c.radius_at(0.0);
-    const std::vector<DVec3> across = {at(c, -0.5, -3 * r - 1, -3 * r - 1),
-                                       at(c, 1.5, 3 * r + 1, -3 * r - 1),
-                                       at(c, 1.5, 3 * r + 1, 3 * r + 1),
-                                       at(c, -0.5, -3 * r - 1, 3 * r + 1)};
+    const std::vector<DVec3> across = {
+        at(c, -0.5, -3 * r - 1, -3 * r - 1), at(c, 1.5, 3 * r + 1, -3 * r - 1),
+        at(c, 1.5, 3 * r + 1, 3 * r + 1), at(c, -0.5, -3 * r - 1, 3 * r + 1)};
     const ConeCoverage part = polygon_coverage_and_depth(c, across);
     const double want = sampled_fraction(c, kFine, [&](const ConeRay& ray) {
       double t = 0;
@@ -186,7 +185,8 @@ TEST(ConePolygonCoverage, MatchesSampledRaysAndDepth) {
     SCOPED_TRACE(testing::Message() << "tan " << c.tan_half_angle << " start " << c.start_radius);
     const double r = c.radius_at(4.0);
     const std::vector<std::vector<DVec3>> polys = {
-        {at(c, 3.0, -0.9 * r, -1.1 * r), at(c, 5.5, 1.2 * r, -0.2 * r), at(c, 4.2, 0.1 * r, 0.8 * r)},
+        {at(c, 3.0, -0.9 * r, -1.1 * r), at(c, 5.5, 1.2 * r, -0.2 * r),
+         at(c, 4.2, 0.1 * r, 0.8 * r)},
         tilted_l(c, r),
     };
     for (const auto& poly : polys) {
@@ -291,13 +291,14 @@ TEST(ConeSphereCoverage, DiscRuleErrorIsBounded) {
       EXPECT_NEAR(rule, exact, b.bound) << s.name << " half angle " << b.half_angle_deg;
       if (report()) {
         const double lo = std::tan(beta - alpha), hi = std::tan(beta + alpha);
-        const double major = std::min(
-            1.0, circle_overlap_area(0.5 * (hi - lo), c.tan_half_angle, 0.5 * (hi + lo)) /
-                     (kPi * c.tan_half_angle * c.tan_half_angle));
+        const double major =
+            std::min(1.0, circle_overlap_area(0.5 * (hi - lo), c.tan_half_angle, 0.5 * (hi + lo)) /
+                              (kPi * c.tan_half_angle * c.tan_half_angle));
         worst_major = std::max(worst_major, std::fabs(major - exact));
-        std::printf("sphere  half-angle %4.1f deg start %.1f  %-15s exact %.5f rule %+.5f "
-                    "major-axis disc %+.5f\n",
-                    b.half_angle_deg, b.start, s.name, exact, rule - exact, major - exact);
+        std::printf(
+            "sphere  half-angle %4.1f deg start %.1f  %-15s exact %.5f rule %+.5f "
+            "major-axis disc %+.5f\n",
+            b.half_angle_deg, b.start, s.name, exact, rule - exact, major - exact);
       }
     }
     if (report())
@@ -345,8 +346,8 @@ TEST(ConeNffCoverage, SamplePatternErrorIsBounded) {
       worst = std::max(worst, std::fabs(got.fraction - fine.fraction));
       if (report())
         std::printf("nff cone  tan %.4f start %.2f  K=%d %.5f fine %.5f error %+.5f\n",
-                    c.tan_half_angle, c.start_radius, kNffConeSamples, got.fraction,
-                    fine.fraction, got.fraction - fine.fraction);
+                    c.tan_half_angle, c.start_radius, kNffConeSamples, got.fraction, fine.fraction,
+                    got.fraction - fine.fraction);
       EXPECT_NEAR(got.fraction, fine.fraction, 0.025);
       if (fine.fraction > 0.0) {
         EXPECT_GE(got.depth, fine.depth - 1e-4 * fine.depth);
@@ -361,7 +362,8 @@ TEST(ConeZeroSpread, ARayCoversAllOrNothing) {
   const ConeSpec ray = cone(0.0, 0.0);
   const double big = 3.0;
   // Polygons: hit (1, at the hit's distance), missed, behind.
-  const ConeCoverage hit = polygon_coverage_and_depth(ray, cross_quad(ray, 4.0, -0.1, big, -big, big));
+  const ConeCoverage hit =
+      polygon_coverage_and_depth(ray, cross_quad(ray, 4.0, -0.1, big, -big, big));
   EXPECT_EQ(hit.fraction, 1.0);
   EXPECT_NEAR(hit.depth, 4.0, 1e-12);
   EXPECT_EQ(polygon_coverage(ray, cross_quad(ray, 4.0, 0.1, big, -big, big)), 0.0);
@@ -380,8 +382,8 @@ TEST(ConeZeroSpread, ARayCoversAllOrNothing) {
   for (const ConeFrame& f : nff_cones(cone(0.05, 0.1), 4.0)) {
     const ConeRay r = cone_ray(ray, {0.0, 0.0});
     float t = 0.0f;
-    const bool kernel = intersect_cone(f, PreparedRay(Ray{Vec3(r.org), 0.0f, Vec3(r.dir), kInf}),
-                                       0.0f, kInf, t);
+    const bool kernel =
+        intersect_cone(f, PreparedRay(Ray{Vec3(r.org), 0.0f, Vec3(r.dir), kInf}), 0.0f, kInf, t);
     const ConeCoverage got = nff_cone_coverage_and_depth(ray, f);
     EXPECT_EQ(got.fraction, kernel ? 1.0 : 0.0);
     if (kernel) {

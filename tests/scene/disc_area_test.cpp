@@ -54,9 +54,7 @@ double half_chord(double r, double x) { return std::sqrt(std::max(r * r - x * x,
 double numeric_overlap(double r1, double r2, double d) {
   const double lo = std::max(-r1, d - r2), hi = std::min(r1, d + r2);
   if (!(hi > lo)) return 0.0;
-  const auto f = [&](double x) {
-    return 2.0 * std::min(half_chord(r1, x), half_chord(r2, x - d));
-  };
+  const auto f = [&](double x) { return 2.0 * std::min(half_chord(r1, x), half_chord(r2, x - d)); };
   // The chord lengths' kink (where the circles cross) and the smaller disc's centre.
   std::vector<double> breaks{d > 0 ? (d * d + r1 * r1 - r2 * r2) / (2.0 * d) : 0.0,
                              r1 < r2 ? 0.0 : d};
@@ -100,11 +98,11 @@ TEST(ConeCircleOverlap, MatchesIntegrationInManyConfigurations) {
     double r1, r2, d;
   };
   std::vector<Case> cases = {
-      {1, 1, 1},          {1, 1, 0.1},        {1, 0.5, 0.2},      {1, 0.5, 0.5 + 1e-6},
-      {1, 0.5, 0.7},      {1, 0.5, 1.4},      {1, 1, 2 - 1e-3},   {1, 1, 2 - 1e-6},
-      {2, 0.1, 1.95},     {2, 0.1, 2.05},     {1e-3, 1, 1},       {3, 1, 3.9999},
-      {1, 3, 2.0001},     {0.5, 2, 1.5 + 1e-9}, {1, 1, 1.9999999}, {5, 4, 8.5},
-      {1, 1, 2 - 1e-9},   {1, 0.5, 0.5 + 1e-10}, {1e-4, 1, 1},      {1e3, 1e-3, 1e3},
+      {1, 1, 1},        {1, 1, 0.1},           {1, 0.5, 0.2},     {1, 0.5, 0.5 + 1e-6},
+      {1, 0.5, 0.7},    {1, 0.5, 1.4},         {1, 1, 2 - 1e-3},  {1, 1, 2 - 1e-6},
+      {2, 0.1, 1.95},   {2, 0.1, 2.05},        {1e-3, 1, 1},      {3, 1, 3.9999},
+      {1, 3, 2.0001},   {0.5, 2, 1.5 + 1e-9},  {1, 1, 1.9999999}, {5, 4, 8.5},
+      {1, 1, 2 - 1e-9}, {1, 0.5, 0.5 + 1e-10}, {1e-4, 1, 1},      {1e3, 1e-3, 1e3},
   };
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -177,9 +175,20 @@ TEST(ConePolygonDisc, MatchesIntegrationEitherOrientation) {
       {"triangle through", {{-1, -1}, {2, -0.5}, {0.2, 1.4}}},
       {"concave L", {{-1, -1}, {1, -1}, {1, -0.4}, {0.1, -0.4}, {0.1, 1}, {-1, 1}}},
       {"concave comb",
-       {{-0.8, -0.9}, {1.4, -0.9}, {1.4, 0.7}, {0.9, 0.7}, {0.9, -0.5}, {0.5, -0.5},
-        {0.5, 0.7}, {0.1, 0.7}, {0.1, -0.5}, {-0.3, -0.5}, {-0.3, 0.7}, {-0.8, 0.7}}},
-      {"star", [&] {
+       {{-0.8, -0.9},
+        {1.4, -0.9},
+        {1.4, 0.7},
+        {0.9, 0.7},
+        {0.9, -0.5},
+        {0.5, -0.5},
+        {0.5, 0.7},
+        {0.1, 0.7},
+        {0.1, -0.5},
+        {-0.3, -0.5},
+        {-0.3, 0.7},
+        {-0.8, 0.7}}},
+      {"star",
+       [&] {
          std::vector<dvec2> p;
          for (int i = 0; i < 10; ++i) {
            const double a = kPi * i / 5, rr = i % 2 ? 0.4 : 1.1;
