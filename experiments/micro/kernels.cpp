@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/ray_box.hpp"
+#include "rays_near_origin.hpp"
 #include "gen/generators.hpp"
 #include "gen/random.hpp"
 #include "accel/registry.hpp"
@@ -24,25 +25,8 @@ using namespace cb;
 
 constexpr int kRays = 1024;
 
-// Rays from a sphere of radius 4 around the origin toward points in [-1.5, 1.5]^3, so about
-// half of them hit a unit-sized primitive at the origin.
 const std::vector<PreparedRay>& fixed_rays() {
-  static const std::vector<PreparedRay> rays = [] {
-    gen::SplitMix64 g(12345);
-    std::vector<PreparedRay> out;
-    for (int i = 0; i < kRays; ++i) {
-      Vec3 o;
-      do o = Vec3(float(g.uniform(-1, 1)), float(g.uniform(-1, 1)), float(g.uniform(-1, 1)));
-      while (glm::dot(o, o) > 1.0f || glm::dot(o, o) < 0.01f);
-      o = 4.0f * glm::normalize(o);
-      const Vec3 target(float(g.uniform(-1.5, 1.5)), float(g.uniform(-1.5, 1.5)), float(g.uniform(-1.5, 1.5)));
-      Ray r;
-      r.org = o;
-      r.dir = glm::normalize(target - o);
-      out.emplace_back(r);
-    }
-    return out;
-  }();
+  static const std::vector<PreparedRay> rays = micro::rays_near_origin(12345, kRays);
   return rays;
 }
 

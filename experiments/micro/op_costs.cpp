@@ -29,7 +29,7 @@
 #include "accel/common/mailbox.hpp"
 #include "core/ray_box.hpp"
 #include "core/stats.hpp"
-#include "gen/random.hpp"
+#include "rays_near_origin.hpp"
 #include "scene/primitive_set.hpp"
 
 namespace {
@@ -38,27 +38,8 @@ using namespace cb;
 
 constexpr int kRays = 1024;
 
-// Rays from a sphere of radius 4 around the origin toward points in [-1.5, 1.5]^3: about half
-// of them meet a unit-sized primitive at the origin.
-std::vector<PreparedRay> rays_near_origin(uint64_t seed) {
-  gen::SplitMix64 g(seed);
-  std::vector<PreparedRay> out;
-  while (out.size() < kRays) {
-    Vec3 o(float(g.uniform(-1, 1)), float(g.uniform(-1, 1)), float(g.uniform(-1, 1)));
-    if (glm::dot(o, o) > 1.0f || glm::dot(o, o) < 0.01f) continue;
-    o = 4.0f * glm::normalize(o);
-    const Vec3 target(float(g.uniform(-1.5, 1.5)), float(g.uniform(-1.5, 1.5)),
-                      float(g.uniform(-1.5, 1.5)));
-    Ray r;
-    r.org = o;
-    r.dir = glm::normalize(target - o);
-    out.emplace_back(r);
-  }
-  return out;
-}
-
 const std::vector<PreparedRay>& fixed_rays() {
-  static const std::vector<PreparedRay> rays = rays_near_origin(12345);
+  static const std::vector<PreparedRay> rays = micro::rays_near_origin(12345, kRays);
   return rays;
 }
 
@@ -190,7 +171,7 @@ Split split_rays(const PrimitiveSet& prims) {
   Split out;
   NoStats stats;
   for (uint64_t seed = 1; out.hit.size() < kRays || out.miss.size() < kRays; ++seed)
-    for (const PreparedRay& r : rays_near_origin(seed)) {
+    for (const PreparedRay& r : micro::rays_near_origin(seed, kRays)) {
       Hit h;
       h.t = r.tmax;
       auto& into = prims.intersect(0, r, h, stats) ? out.hit : out.miss;
@@ -199,8 +180,8 @@ Split split_rays(const PrimitiveSet& prims) {
   return out;
 }
 
-double test_rays(benchmark::State& state, const PrimitiveSet& prims,
-                 const std::vector<PreparedRay>& rays) {
+void test_rays(benchmark::State& state, const PrimitiveSet& prims,
+               const std::vector<PreparedRay>& rays) {
   NoStats stats;
   int hits = 0;
   for (auto _ : state)
@@ -210,35 +191,30 @@ double test_rays(benchmark::State& state, const PrimitiveSet& prims,
       hits += prims.intersect(0, r, h, stats);
     }
   benchmark::DoNotOptimize(hits);
-  return double(hits);
 }
 
-void prim_test(benchmark::State& state, std::string kind) {
+// One primitive's exact test on rays that all miss it (cost/prim_<kind>) or all hit it
+// (cost/hit_rays_<kind>, from which scripts/machine_profile.py subtracts the miss test's time
+// per ray to give a hit's cost); items are rays.
+void prim_rays(benchmark::State& state, std::string kind, bool hitting) {
   const Scene s = one_of(kind);
   const PrimitiveSet prims(s);
   const Split rays = split_rays(prims);
-  test_rays(state, prims, rays.miss);
-  state.SetItemsProcessed(state.iterations() * kRays);
-}
-
-// Items are hits, timed on rays that all hit; scripts/machine_profile.py subtracts the miss
-// test's time per ray.
-void prim_hit(benchmark::State& state, std::string kind) {
-  const Scene s = one_of(kind);
-  const PrimitiveSet prims(s);
-  const Split rays = split_rays(prims);
-  test_rays(state, prims, rays.hit);
+  test_rays(state, prims, hitting ? rays.hit : rays.miss);
   state.SetItemsProcessed(state.iterations() * kRays);
 }
 
 const bool registered = [] {
   std::string names;
-  for (std::size_t i = 0; i < kCounterCount; ++i)
-    names += (i ? "," : "") + std::string(counter_name(Counter(i)).name);
+  for (std::size_t i = 0; i < kCounterCount; ++i) {
+    if (i > 0) names += ',';
+    names += counter_name(Counter(i)).name;
+  }
   benchmark::AddCustomContext("counters", names);
   for (const char* kind : {"sphere", "triangle", "polygon", "cone"}) {
-    benchmark::RegisterBenchmark((std::string("cost/prim_") + kind).c_str(), prim_test, kind);
-    benchmark::RegisterBenchmark((std::string("cost/hit_rays_") + kind).c_str(), prim_hit, kind);
+    benchmark::RegisterBenchmark((std::string("cost/prim_") + kind).c_str(), prim_rays, kind, false);
+    benchmark::RegisterBenchmark((std::string("cost/hit_rays_") + kind).c_str(), prim_rays, kind,
+                                 true);
   }
   return true;
 }();
