@@ -59,11 +59,21 @@ class Cell:
         self.counts = np.array([float(row.get(k) or 0) / row["rays"] for k in operations])
 
 
+def usable_rows(rows, threads):
+    """The timed cells at `threads` threads."""
+    return [r for r in rc.ok(rows) if r["threads"] == threads and rc.time_per_ray_ns(r)]
+
+
+def operations_seen(usable):
+    """The operations some usable cell counted, in OPERATIONS' order."""
+    return [k for k in OPERATIONS if any(float(r.get(k) or 0) > 0 for r in usable)]
+
+
 def cells_of(rows, threads, operations=None):
     """(modelled cells, operations seen, names of the strategies left out for lack of counts).
     `operations`: count these (a profile's, or the union over sweeps) instead of those seen."""
-    usable = [r for r in rc.ok(rows) if r["threads"] == threads and rc.time_per_ray_ns(r)]
-    seen = [k for k in OPERATIONS if any(float(r.get(k) or 0) > 0 for r in usable)]
+    usable = usable_rows(rows, threads)
+    seen = operations_seen(usable)
     counted = [r for r in usable if any(float(r.get(k) or 0) > 0 for k in seen)]
     uncounted = sorted({r["strategy"] for r in usable} - {r["strategy"] for r in counted})
     operations = seen if operations is None else operations
@@ -282,11 +292,11 @@ def predict(args):
                      f"(the sweep has {added or 'none'} more, {missing or 'none'} fewer"
                      f"{'' if added or missing else ', in another order'}); fit a profile from "
                      "this binary's sweeps")
-        cells, seen, _ = cells_of(rows, args.threads)
         cells, _, _ = cells_of(rows, args.threads, operations)
         if not cells:
             sys.exit(f"{path}: no counted cells at {args.threads:g} thread(s)")
-        unpriced.update(k for k in seen if k not in operations)
+        unpriced.update(k for k in operations_seen(usable_rows(rows, args.threads))
+                        if k not in operations)
         cpu = machine_of(path).get("cpu_model", "?")
         lines.append(f"| {os.path.splitext(os.path.basename(path))[0]} | {cpu} | {len(cells)} | "
                      f"{fmt_summary(*summary_of(costs, cells))} |")
@@ -311,7 +321,7 @@ def main():
     args = ap.parse_args()
     if args.predict:
         return predict(args)
-    sections, summaries, loaded, all_loaded = [], [], [], []
+    sections, summaries, loaded = [], [], []
     for results in args.results:
         path, rows = rc.load(results)
         cells, operations, uncounted = cells_of(rows, args.threads)
@@ -321,28 +331,27 @@ def main():
         section, fitted, summary = report(path, cells, operations, uncounted, args.threads)
         sections.append(section)
         summaries.append(summary)
-        loaded.append((path, rows, counter_set(path), fitted))
-        all_loaded.append((path, cells, fitted))
+        loaded.append((path, rows, counter_set(path), fitted, cells))
     # The profile is of one binary: the counter set most of the sweeps share (the first such
     # sweep's on a tie); sweeps of another binary are fitted above but left out of it.
-    sets = [tuple(c) for _, _, c, _ in loaded]
+    sets = [tuple(c) for _, _, c, _, _ in loaded]
     counters = max(sets, key=lambda c: (sets.count(c), -sets.index(c)))
-    apart = [path for path, _, c, _ in loaded if tuple(c) != counters]
-    loaded = [x for x in loaded if tuple(x[2]) == counters]
-    profile = {"machine": machine_of(loaded[0][0]), "counters": list(counters),
+    apart = [path for path, _, c, _, _ in loaded if tuple(c) != counters]
+    in_profile = [x for x in loaded if tuple(x[2]) == counters]
+    profile = {"machine": machine_of(in_profile[0][0]), "counters": list(counters),
                "threads": args.threads,
-               "sweeps": {os.path.basename(path): fitted for path, _, _, fitted in loaded}}
+               "sweeps": {os.path.basename(path): fitted for path, _, _, fitted, _ in in_profile}}
     # One fit over every sweep (the profile's), and each sweep predicted by the others' alone.
     union = [k for k in OPERATIONS if any(k in f["operations"] for f in profile["sweeps"].values())]
-    per_sweep = [cells_of(rows, args.threads, union)[0] for _, rows, _, _ in loaded]
+    per_sweep = [cells_of(rows, args.threads, union)[0] for _, rows, _, _, _ in in_profile]
     everything = [c for cells in per_sweep for c in cells]
     pooled = fit(everything)
     r2, r2_log, med, _ = quality(pooled, everything)
     profile["all"] = {"operations": ["per_ray"] + union, "costs": pooled.tolist(), "r2": r2,
                       "r2_log": r2_log}
     held_out, held_out_costs = [], {}
-    if len(loaded) > 1:
-        for k, (path, _, _, _) in enumerate(loaded):
+    if len(in_profile) > 1:
+        for k, (path, _, _, _, _) in enumerate(in_profile):
             others = [c for j, cells in enumerate(per_sweep) if j != k for c in cells]
             held_out_costs[path] = (fit(others), per_sweep[k])
             name = os.path.splitext(os.path.basename(path))[0]
@@ -350,7 +359,7 @@ def main():
                             f"{fmt_summary(*summary_of(held_out_costs[path][0], per_sweep[k]))} |")
     if args.cells:
         os.makedirs(args.cells, exist_ok=True)
-        for path, cells, fitted in all_loaded:
+        for path, _, _, fitted, cells in loaded:
             name = os.path.splitext(os.path.basename(path))[0]
             costs, union_cells = held_out_costs.get(path, (None, [None] * len(cells)))
             write_cells(args.cells, name, list(zip(cells, union_cells)), fitted, costs)
