@@ -7,9 +7,11 @@
 #include <algorithm>
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "accel/common/cone_walk.hpp"
 #include "core/error.hpp"
 #include "core/prepared_ray.hpp"
 #include "core/ray.hpp"
@@ -36,6 +38,13 @@ class Strategy {
   virtual void occluded(std::span<const Ray> rays, std::span<uint8_t> blocked) const = 0;
   virtual void occluded(std::span<const Ray> rays, std::span<uint8_t> blocked,
                         Counters& counters) const = 0;
+
+  // Cone queries (scene/cone_query.hpp): `out` becomes every primitive the cone meets on its
+  // range with its coverage and depth, nearest first; the counting variant counts the walk's
+  // tests. A strategy without a cone walk throws UsageError naming itself.
+  virtual void cone(const ConeQuery& query, std::vector<ConeFragment>& out) const;
+  virtual void cone(const ConeQuery& query, std::vector<ConeFragment>& out,
+                    Counters& counters) const;
 
   // Name, parameters and figures: nodes, bytes, depth, build_ms, and strategy-specific ones.
   virtual nlohmann::json info() const = 0;
@@ -78,6 +87,11 @@ inline void check_ray(const Ray& r) {
 // where the packet's rays are valid, bit i of `active` is set for ray i unless tmin > tmax, and
 // the closest hits start as for a single ray (start_closest); the checks, the empty-interval
 // rule and the reset of a missed hit stay here, shared with the single-ray queries.
+// An Impl answers cone queries when it provides (public)
+//   const PrimitiveSet& primitives() const;
+//   template <class Stats>  // appends the ids of every leaf or cell the cone may meet
+//   void cone_candidates(const PreparedCone&, std::vector<uint32_t>& ids, Stats&) const;
+// called only for a cone whose range reaches the scene (accel/common/cone_walk.hpp).
 template <class Impl>
 class StrategyBase : public Strategy {
  public:
@@ -112,6 +126,14 @@ class StrategyBase : public Strategy {
   void occluded(std::span<const Ray> rays, std::span<uint8_t> blocked, Counters& c) const final {
     CountStats s{&c};
     any_batch(rays, blocked, s);
+  }
+  void cone(const ConeQuery& query, std::vector<ConeFragment>& out) const final {
+    NoStats s;
+    run_cone(query, out, s, nullptr);
+  }
+  void cone(const ConeQuery& query, std::vector<ConeFragment>& out, Counters& c) const final {
+    CountStats s{&c};
+    run_cone(query, out, s, &c);
   }
 
  private:
@@ -152,6 +174,24 @@ class StrategyBase : public Strategy {
     if (!start_any(ray)) return false;
     if constexpr (kTakesRays<Stats>) return impl().any(ray, s);
     else return impl().any(PreparedRay(ray), s);
+  }
+
+  template <class Stats>
+  void run_cone(const ConeQuery& query, std::vector<ConeFragment>& out, Stats& s,
+                Counters* counters) const {
+    if constexpr (requires(const Impl& i, const PreparedCone& c, std::vector<uint32_t>& ids) {
+                    i.cone_candidates(c, ids, s);
+                  }) {
+      const PrimitiveSet& prims = impl().primitives();
+      const PreparedCone cone(query, prims.scene_bounds());
+      std::vector<uint32_t> candidates;
+      if (!cone.empty() && prims.size() > 0) impl().cone_candidates(cone, candidates, s);
+      finish_cone(prims, cone, candidates, out, counters);
+    } else if (counters) {
+      Strategy::cone(query, out, *counters);
+    } else {
+      Strategy::cone(query, out);
+    }
   }
 
   // Cuts a batch into packets of k consecutive rays, the last one partial. An invalid ray ends

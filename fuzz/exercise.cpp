@@ -1,6 +1,7 @@
 // The render at the scene's resolution and the strategy sweep shared by the fuzz targets: a
 // fixed list of configurations covering every builder, width, traversal, assignment and mailbox
-// choice, each checked ray by ray against brute force with the test suite's parity check.
+// choice, each checked ray by ray and cone by cone against brute force with the test suite's
+// parity checks.
 #include "exercise.hpp"
 
 #include <cstdio>
@@ -73,6 +74,20 @@ bool exercise(const Scene& scene, const std::string& strategy, const nlohmann::j
   if (report.closest_mismatch + report.occluded_mismatch + report.count_mismatch != 0) {
     std::fprintf(stderr, "cullbench fuzz: %s %s disagrees with brute force: %s\n",
                  strategy.c_str(), params.dump().c_str(), report.first_failure.c_str());
+    std::abort();
+  }
+  // Cone queries on small scenes (brute force's exact fragments cost microseconds each).
+  if (scene.primitive_count() > kMaxConePrims) return true;
+  test::ConeParityReport cones;
+  try {
+    cones = test::check_cone_parity(scene, test::random_cones(scene, 9, kCones), strategy,
+                                    with_small_caps(strategy, params));
+  } catch (const UsageError&) {
+    return true;  // as above, or a scene too large for finite cones about it
+  }
+  if (cones.mismatch != 0) {
+    std::fprintf(stderr, "cullbench fuzz: %s %s disagrees with brute force on a cone: %s\n",
+                 strategy.c_str(), params.dump().c_str(), cones.first_failure.c_str());
     std::abort();
   }
   return true;

@@ -14,6 +14,9 @@ namespace cb::fuzz {
 // Scenes above these are skipped (they parse, but building 13 strategies on them would make
 // each execution too slow to fuzz).
 inline constexpr std::size_t kMaxPrims = 2000;
+// Cone parity: this many cones, on scenes of at most kMaxConePrims primitives.
+inline constexpr int kCones = 6;
+inline constexpr std::size_t kMaxConePrims = 256;
 inline constexpr std::size_t kMaxPolygonVertices = 20000;
 // The --max-pixels the render step runs with: small, so that every resolution the input gives
 // is either refused by the check or rendered fast; a bound the check lets past would show.

@@ -22,6 +22,13 @@ class BruteForce final : public StrategyBase<BruteForce> {
     return false;
   }
 
+  const PrimitiveSet& primitives() const { return prims_; }
+  template <class Stats>
+  void cone_candidates(const PreparedCone&, std::vector<uint32_t>& ids, Stats&) const {
+    ids.resize(prims_.size());
+    for (uint32_t id = 0; id < prims_.size(); ++id) ids[id] = id;
+  }
+
   nlohmann::json info() const override;
 
  private:

@@ -23,6 +23,38 @@ class BinaryBvh final : public BvhQueries<BinaryBvh<Bounds>> {
 
   nlohmann::json info() const override { return info_; }
 
+  const PrimitiveSet& primitives() const { return prims_; }
+  // Depth first over the nodes whose bounds the cone may meet (a leaf: its items' primitives).
+  template <class Stats>
+  void cone_candidates(const PreparedCone& cone, std::vector<uint32_t>& ids, Stats& stats) const {
+    uint32_t stack[kStackSize];
+    int sp = 0;
+    if constexpr (Stats::counting) stats.add(Bounds::counter);
+    if (!bounds_.cone_test(bvh_, 0, cone)) return;
+    uint32_t index = 0;
+    for (;;) {
+      const BvhNode& n = bvh_.nodes[index];
+      if (n.count > 0) {
+        if constexpr (Stats::counting) stats.add(Counter::leaf);
+        for (uint32_t i = 0; i < n.count; ++i) ids.push_back(items_.prim_of(bvh_.prims[n.offset + i]));
+      } else {
+        if constexpr (Stats::counting) {
+          stats.add(Counter::node);
+          stats.add(Bounds::counter, 2);
+        }
+        const uint32_t c0 = index + 1, c1 = n.offset;
+        const bool h0 = bounds_.cone_test(bvh_, c0, cone), h1 = bounds_.cone_test(bvh_, c1, cone);
+        if (h0 || h1) {
+          if (h0 && h1) stack[sp++] = c1;
+          index = h0 ? c0 : c1;
+          continue;
+        }
+      }
+      if (sp == 0) return;
+      index = stack[--sp];
+    }
+  }
+
  private:
   friend class BvhQueries<BinaryBvh>;
   // Depth is bounded by the builders (kMaxBuildDepth plus a balanced remainder).

@@ -25,6 +25,8 @@ class LeafItems {
 
   static bool is_triangle_of(uint32_t ref) { return (ref & kTriangleOf) != 0; }
   const PolygonTriangle& triangle_of(uint32_t ref) const { return tris_[ref & ~kTriangleOf]; }
+  // The primitive a reference belongs to (a split polygon's triangle: the polygon).
+  uint32_t prim_of(uint32_t ref) const { return is_triangle_of(ref) ? triangle_of(ref).prim : ref; }
   std::size_t triangles() const { return tris_.size(); }
   std::size_t bytes() const { return tris_.size() * sizeof(PolygonTriangle); }
 

@@ -8,6 +8,7 @@
 
 #include "accel/bvh/flat_bvh.hpp"
 #include "accel/bvh/leaf_items.hpp"
+#include "accel/common/cone_walk.hpp"
 #include "core/ray_box.hpp"
 
 namespace cb {
@@ -18,6 +19,9 @@ struct BoxBounds {
   bool test(const FlatBvh& bvh, uint32_t i, const PreparedRay& r, float tmax,
             float& tnear) const {
     return slab_test(bvh.nodes[i].box, r, tmax, tnear);
+  }
+  bool cone_test(const FlatBvh& bvh, uint32_t i, const PreparedCone& cone) const {
+    return cone.overlaps(bvh.nodes[i].box);
   }
 };
 
@@ -48,6 +52,10 @@ struct SphereBounds {
     const float t0 = (b - root) / a, t1 = (b + root) / a;
     tnear = t0 > r.tmin ? t0 : r.tmin;
     return t0 <= tmax && t1 >= r.tmin;
+  }
+  // The sphere encloses the node's items (node_spheres), so passing it is conservative.
+  bool cone_test(const FlatBvh&, uint32_t i, const PreparedCone& cone) const {
+    return cone.overlaps_sphere(spheres[i].center, spheres[i].radius);
   }
 };
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "accel/common/cell_assign.hpp"
+#include "accel/common/cone_cells.hpp"
 #include "accel/common/dda.hpp"
 #include "accel/common/leaf_intersect.hpp"
 #include "accel/common/mailboxed_strategy.hpp"
@@ -19,6 +20,19 @@ class UniformGrid final : public MailboxedStrategy<UniformGrid> {
 
   nlohmann::json info() const override;
   const GridGeom& geometry() const { return geom_; }
+
+  const PrimitiveSet& primitives() const { return prims_; }
+  // The cells the cone may meet, each counted as a step (and an empty leaf when empty).
+  template <class Stats>
+  void cone_candidates(const PreparedCone& cone, std::vector<uint32_t>& ids, Stats& stats) const {
+    if constexpr (Stats::counting) stats.add(Counter::bound_box);
+    if (lists_.ids.empty() || !cone.overlaps(geom_.box)) return;
+    for_cone_cells(geom_, cone, stats, [&](uint32_t c) {
+      const uint32_t b = lists_.offsets[c], e = lists_.offsets[c + 1];
+      count_cell(e - b, stats);
+      ids.insert(ids.end(), lists_.ids.begin() + b, lists_.ids.begin() + e);
+    });
+  }
 
  private:
   friend class MailboxedStrategy<UniformGrid>;

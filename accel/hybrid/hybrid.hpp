@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "accel/common/cell_assign.hpp"
+#include "accel/common/cone_cells.hpp"
 #include "accel/common/dda.hpp"
 #include "accel/common/leaf_intersect.hpp"
 #include "accel/common/mailboxed_strategy.hpp"
@@ -33,6 +34,15 @@ class HybridGrids final : public MailboxedStrategy<HybridGrids> {
   nlohmann::json info() const override;
   // Most cells one ray can enter over all levels (the loop bounds of the nested walks).
   uint64_t max_cells_on_line() const;
+
+  const PrimitiveSet& primitives() const { return prims_; }
+  // The cells the cone may meet on every level: a subgrid cell counted as a node and walked
+  // in turn, a leaf cell as a step.
+  template <class Stats>
+  void cone_candidates(const PreparedCone& cone, std::vector<uint32_t>& ids, Stats& stats) const {
+    if constexpr (Stats::counting) stats.add(Counter::bound_box);
+    if (!ids_.empty() && cone.overlaps(grids_[0].geom.box)) cone_grid(0, cone, ids, stats);
+  }
 
  private:
   friend class MailboxedStrategy<HybridGrids>;
@@ -75,6 +85,22 @@ class HybridGrids final : public MailboxedStrategy<HybridGrids> {
       }
       count_cell(cell.count, stats);
       return visit(cell, t_exit);
+    });
+  }
+
+  template <class Stats>
+  void cone_grid(uint32_t g, const PreparedCone& cone, std::vector<uint32_t>& ids,
+                 Stats& stats) const {
+    const HybridGrid& grid = grids_[g];
+    for_cone_cells(grid.geom, cone, stats, [&](uint32_t c) {
+      const HybridCell& cell = cells_[grid.first_cell + c];
+      if (cell.count == kHybridSub) {
+        if constexpr (Stats::counting) stats.add(Counter::node);
+        cone_grid(cell.begin, cone, ids, stats);
+        return;
+      }
+      count_cell(cell.count, stats);
+      ids.insert(ids.end(), ids_.begin() + cell.begin, ids_.begin() + cell.begin + cell.count);
     });
   }
 

@@ -20,6 +20,14 @@ class KdTree final : public MailboxedStrategy<KdTree> {
   nlohmann::json info() const override;
   const KdTreeData& tree() const { return tree_; }
 
+  const PrimitiveSet& primitives() const { return prims_; }
+  // Top down through the children whose boxes the cone may meet.
+  template <class Stats>
+  void cone_candidates(const PreparedCone& cone, std::vector<uint32_t>& ids, Stats& stats) const {
+    if constexpr (Stats::counting) stats.add(Counter::bound_box);
+    if (!tree_.nodes.empty() && cone.overlaps(box_)) cone_node(0, box_, cone, ids, stats);
+  }
+
  private:
   friend class MailboxedStrategy<KdTree>;
 
@@ -93,6 +101,27 @@ class KdTree final : public MailboxedStrategy<KdTree> {
       --sp;
       n = stack[sp].node, ts = stack[sp].ts, te = stack[sp].te;
     }
+  }
+
+  template <class Stats>
+  void cone_node(uint32_t n, const Box3& box, const PreparedCone& cone, std::vector<uint32_t>& ids,
+                 Stats& stats) const {
+    const KdNode& node = tree_.nodes[n];
+    if (node.is_leaf()) {
+      const KdLeaf& leaf = tree_.leaves[node.index()];
+      count_leaf(leaf.count, stats);
+      ids.insert(ids.end(), tree_.ids.begin() + leaf.begin,
+                 tree_.ids.begin() + leaf.begin + leaf.count);
+      return;
+    }
+    if constexpr (Stats::counting) {
+      stats.add(Counter::node);
+      stats.add(Counter::bound_box, 2);
+    }
+    Box3 below = box, above = box;
+    below.hi[node.axis()] = above.lo[node.axis()] = node.split;
+    if (cone.overlaps(below)) cone_node(n + 1, below, cone, ids, stats);
+    if (cone.overlaps(above)) cone_node(node.index(), above, cone, ids, stats);
   }
 
   const PrimitiveSet& prims_;

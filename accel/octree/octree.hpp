@@ -47,6 +47,14 @@ class Octree final : public MailboxedStrategy<Octree> {
   uint32_t leaf_count() const { return uint32_t(leaves_.size()); }
   std::span<const OctNode> nodes() const { return nodes_; }
 
+  const PrimitiveSet& primitives() const { return prims_; }
+  // Top down through the children whose boxes the cone may meet, whatever the traversal.
+  template <class Stats>
+  void cone_candidates(const PreparedCone& cone, std::vector<uint32_t>& ids, Stats& stats) const {
+    if constexpr (Stats::counting) stats.add(Counter::bound_box);
+    if (!ids_.empty() && cone.overlaps(box_)) cone_node(0, box_, cone, ids, stats);
+  }
+
  private:
   friend class MailboxedStrategy<Octree>;
 
@@ -175,6 +183,27 @@ class Octree final : public MailboxedStrategy<Octree> {
       from = tie ? 0 : l.across[face];
     }
     return false;
+  }
+
+  template <class Stats>
+  void cone_node(uint32_t n, const Box3& box, const PreparedCone& cone, std::vector<uint32_t>& ids,
+                 Stats& stats) const {
+    const OctNode& node = nodes_[n];
+    if (node.child & kOctLeaf) {
+      const OctLeaf& leaf = leaves_[node.child & ~kOctLeaf];
+      count_leaf(leaf.count, stats);
+      ids.insert(ids.end(), ids_.begin() + leaf.begin, ids_.begin() + leaf.begin + leaf.count);
+      return;
+    }
+    if constexpr (Stats::counting) {
+      stats.add(Counter::node);
+      stats.add(Counter::bound_box, 8);
+    }
+    for (uint32_t c = 0; c < 8; ++c) {
+      Box3 child = box;
+      for (int a = 0; a < 3; ++a) (c >> a & 1u ? child.lo : child.hi)[a] = node.split[a];
+      if (cone.overlaps(child)) cone_node(node.child + c, child, cone, ids, stats);
+    }
   }
 
   const PrimitiveSet& prims_;

@@ -49,6 +49,13 @@ class ZBufferStrategy final : public Strategy {
     secondary_->occluded(r, b, c);
   }
 
+  void cone(const ConeQuery& q, std::vector<ConeFragment>& out) const override {
+    secondary_->cone(q, out);
+  }
+  void cone(const ConeQuery& q, std::vector<ConeFragment>& out, Counters& c) const override {
+    secondary_->cone(q, out, c);
+  }
+
   void prepare_eye_rays(const CameraFrame& frame) const override {
     const auto t0 = std::chrono::steady_clock::now();
     buffer_.reset();  // never answer from a stale camera, even if the build throws

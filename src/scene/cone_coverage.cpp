@@ -67,7 +67,8 @@ ConeRay cone_ray(const ConeSpec& cone, glm::dvec2 q) {
   return {cone.apex + cone.start_radius * w, cone.axis + cone.tan_half_angle * w};
 }
 
-ConeCoverage polygon_coverage_and_depth(const ConeSpec& cone, std::span<const DVec3> vertices) {
+ConeCoverage polygon_coverage_and_depth(const ConeSpec& cone, std::span<const DVec3> vertices,
+                                        double t_min, double t_max) {
   ConeCoverage out;
   if (vertices.size() < 3) return out;
   DVec3 u, v;
@@ -94,6 +95,11 @@ ConeCoverage polygon_coverage_and_depth(const ConeSpec& cone, std::span<const DV
   const double tan = cone.tan_half_angle, start = cone.start_radius;
   const double s0 = virtual_apex_distance(cone);
   const bool central = std::isfinite(s0);
+
+  // The range, clipped before anything else: t >= t_min and t <= t_max.
+  if (t_min > 0.0) clip(polygon, scratch, {0.0, 0.0, 1.0, -t_min});
+  if (t_max < std::numeric_limits<double>::infinity()) clip(polygon, scratch, {0.0, 0.0, -1.0, t_max});
+  if (polygon.size() < 3) return out;
 
   if (!central && !(start > 0.0)) {
     // A ray: whether the axis meets the polygon at t >= 0, and where.

@@ -53,9 +53,12 @@ struct ConeCoverage {
 // of its nearest point inside the cone. Parts nearer to a pointed cone's apex than
 // kConeNearPlane times the polygon's extent about the apex are left out (the division of the
 // central projection needs a positive distance). A ray (both spreads 0) gives 1 when it hits
-// the polygon, else 0.
+// the polygon, else 0. With an axial range [t_min, t_max], only the polygon's part at axial
+// distances in it counts (the rays that meet the polygon on the range).
 inline constexpr double kConeNearPlane = 1e-9;
-ConeCoverage polygon_coverage_and_depth(const ConeSpec& cone, std::span<const DVec3> vertices);
+ConeCoverage polygon_coverage_and_depth(const ConeSpec& cone, std::span<const DVec3> vertices,
+                                        double t_min = 0.0,
+                                        double t_max = std::numeric_limits<double>::infinity());
 inline double polygon_coverage(const ConeSpec& cone, std::span<const DVec3> vertices) {
   return polygon_coverage_and_depth(cone, vertices).fraction;
 }

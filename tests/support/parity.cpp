@@ -138,6 +138,87 @@ std::vector<Ray> camera_rays(const Scene& scene, int width, int height) {
   return rays;
 }
 
+namespace {
+
+DVec3 random_unit(std::mt19937& rng) {
+  std::normal_distribution<double> n;
+  for (;;) {
+    const DVec3 v(n(rng), n(rng), n(rng));
+    if (glm::length(v) > 1e-3) return glm::normalize(v);
+  }
+}
+
+std::string describe(const ConeQuery& q) {
+  const ConeSpec& c = q.cone;
+  std::ostringstream s;
+  s.precision(17);
+  s << "cone apex (" << c.apex.x << ", " << c.apex.y << ", " << c.apex.z << ") axis (" << c.axis.x
+    << ", " << c.axis.y << ", " << c.axis.z << ") tan " << c.tan_half_angle << " start "
+    << c.start_radius << " [" << q.tmin << ", " << q.tmax << "]";
+  return s.str();
+}
+
+std::string describe(const std::vector<ConeFragment>& fragments) {
+  std::ostringstream s;
+  s.precision(17);
+  s << fragments.size() << " fragments";
+  for (const ConeFragment& f : fragments) s << " (" << f.prim << " " << f.fraction << " " << f.depth << ")";
+  return s.str();
+}
+
+}  // namespace
+
+std::vector<ConeQuery> random_cones(const Scene& scene, uint32_t seed, int n) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const Box3 box = scene.bounds();
+  const DVec3 lo(box.lo), hi(box.hi);
+  const double size = glm::length(hi - lo);
+  const double degrees[] = {0.0, 0.5, 2.0, 5.0, 20.0, 45.0};
+  std::vector<ConeQuery> out;
+  for (int i = 0; i < n; ++i) {
+    const DVec3 target = lo + (hi - lo) * DVec3(u(rng), u(rng), u(rng));
+    const DVec3 apex = i % 3 == 0 ? target + random_unit(rng) * (0.15 * size)
+                                  : 0.5 * (lo + hi) + random_unit(rng) * (1.5 * size);
+    DVec3 axis = target - apex;
+    if (i % 7 == 0 || !(glm::length(axis) > 0.0)) axis = random_unit(rng);
+    const double start = i % 4 == 1 ? 0.02 * size * u(rng) : 0.0;
+    ConeQuery q = cone_from_angle(apex, axis, degrees[i % 6], start);
+    if (i % 5 == 2) q.tmin = 0.25 * size * u(rng), q.tmax = q.tmin + size * u(rng);
+    out.push_back(q);
+  }
+  return out;
+}
+
+ConeParityReport check_cone_parity(const Scene& scene, const std::vector<ConeQuery>& cones,
+                                   const std::string& strategy, const nlohmann::json& params) {
+  const PrimitiveSet prims(scene);
+  const auto reference = make_strategy("brute", nullptr, prims);
+  const auto tested = test::make_test_strategy(strategy, params, prims);
+  ConeParityReport rep;
+  std::vector<ConeFragment> want, got, counted;
+  for (const ConeQuery& q : cones) {
+    ++rep.cones;
+    reference->cone(q, want);
+    rep.fragments += want.size();
+    tested->cone(q, got);
+    Counters c1, c2;
+    tested->cone(q, counted, c1);
+    tested->cone(q, counted, c2);
+    rep.prim_tests += c1.prim_tests();
+    const uint64_t hits = c1[Counter::hit_sphere] + c1[Counter::hit_polygon] +
+                          c1[Counter::hit_triangle] + c1[Counter::hit_cone];
+    std::string failure;
+    if (got != want) failure = "brute " + describe(want) + ", " + strategy + " " + describe(got);
+    else if (counted != want) failure = "the counting variant answers otherwise: " + describe(counted);
+    else if (hits != want.size()) failure = std::to_string(hits) + " hits counted for " + describe(want);
+    else if (!(c1 == c2)) failure = "counts differ between runs";
+    if (failure.empty()) continue;
+    if (rep.mismatch++ == 0) rep.first_failure = describe(q) + ": " + failure;
+  }
+  return rep;
+}
+
 ParityReport check_parity(const Scene& scene, const std::vector<Ray>& rays,
                           const std::string& strategy, const nlohmann::json& params) {
   const PrimitiveSet prims(scene);

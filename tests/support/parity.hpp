@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/ray.hpp"
+#include "scene/cone_query.hpp"
 #include "scene/scene.hpp"
 
 namespace cb::test {
@@ -34,6 +35,21 @@ struct ParityReport {
 // the timing variant (which must agree with each other, too), ray by ray and in one batch.
 ParityReport check_parity(const Scene& scene, const std::vector<Ray>& rays,
                           const std::string& strategy, const nlohmann::json& params);
+
+// Cone queries from inside and outside the scene's box, most aimed into it: spreads from a ray
+// to 45°, some with a start radius, some on a bounded range.
+std::vector<ConeQuery> random_cones(const Scene& scene, uint32_t seed, int n);
+
+struct ConeParityReport {
+  uint64_t cones = 0, fragments = 0, prim_tests = 0, mismatch = 0;
+  std::string first_failure;
+};
+
+// Compares `strategy`'s cone answers with brute force's, fragment for fragment (bit for bit),
+// for both variants; each fragment must be one hit_* of the counting variant, whose counts are
+// the same run twice.
+ConeParityReport check_cone_parity(const Scene& scene, const std::vector<ConeQuery>& cones,
+                                   const std::string& strategy, const nlohmann::json& params);
 
 }  // namespace cb::test
 

@@ -65,6 +65,38 @@ class WideBvhStrategy final : public BvhQueries<WideBvhStrategy<W, L>> {
 
   nlohmann::json info() const override { return info_; }
 
+  const PrimitiveSet& primitives() const { return prims_; }
+  // Depth first over the children whose boxes the cone may meet (a leaf: its items'
+  // primitives, padding lanes and a quad's second lane skipped).
+  template <class Stats>
+  void cone_candidates(const PreparedCone& cone, std::vector<uint32_t>& ids, Stats& stats) const {
+    if (bvh_.root_is_leaf) {
+      if constexpr (Stats::counting) stats.add(Counter::bound_box);
+      if (bvh_.root_count > 0 && cone.overlaps(bvh_.root_box))
+        cone_leaf(bvh_.root_first, bvh_.root_count, ids, stats);
+      return;
+    }
+    uint32_t stack[kStackSize];
+    int sp = 0;
+    uint32_t index = 0;
+    for (;;) {
+      const WideNode<W>& n = bvh_.nodes[index];
+      if constexpr (Stats::counting) {
+        stats.add(Counter::node);
+        stats.add(Counter::bound_box, n.child_count());
+      }
+      for (int i = 0; i < W; ++i) {
+        if (!(n.lo[0][i] <= n.hi[0][i])) continue;  // an empty slot
+        const Box3 box{{n.lo[0][i], n.lo[1][i], n.lo[2][i]}, {n.hi[0][i], n.hi[1][i], n.hi[2][i]}};
+        if (!cone.overlaps(box)) continue;
+        if (n.count[i] == 0) stack[sp++] = n.child[i];
+        else cone_leaf(n.child[i], n.count[i], ids, stats);
+      }
+      if (sp == 0) return;
+      index = stack[--sp];
+    }
+  }
+
   // The batch queries in packets (StrategyBase's packet hook).
   uint32_t packet_size() const { return packet_; }
   template <class Stats>
@@ -205,6 +237,14 @@ class WideBvhStrategy final : public BvhQueries<WideBvhStrategy<W, L>> {
       if constexpr (Stats::counting) count_misses(block, missed, stats);
     }
     return false;
+  }
+
+  template <class Stats>
+  void cone_leaf(uint32_t first, uint32_t count, std::vector<uint32_t>& ids, Stats& stats) const {
+    if constexpr (Stats::counting) stats.add(Counter::leaf);
+    for (uint32_t p = first; p < first + count; ++p)
+      if (p >= block_slots_ || (blocks_[p / kLeafBlock].item_mask >> (p % kLeafBlock) & 1u))
+        ids.push_back(items_.prim_of(bvh_.prims[p]));
   }
 
   template <bool Any, class Stats>
