@@ -8,6 +8,7 @@ namespace {
 constexpr std::array<Counter, kQueryTypeCount> kRayCounters = {
     Counter::eye,          Counter::shadow, Counter::reflection, Counter::refraction,
     Counter::light_sample, Counter::glossy, Counter::diffuse, Counter::formfactor,
+    Counter::cone,
 };
 
 }  // namespace

@@ -12,7 +12,7 @@ namespace cb {
 
 // Order matters only inside this file; names are what is stable (the `rays` counter's names).
 enum class QueryType : uint8_t {
-  eye, shadow, reflection, refraction, light_sample, glossy, diffuse, formfactor,
+  eye, shadow, reflection, refraction, light_sample, glossy, diffuse, formfactor, cone,
   count_
 };
 

@@ -9,7 +9,7 @@ constexpr std::array<CounterName, kCounterCount> kNames = {{
     {"rays", "eye"},          {"rays", "eye_hit"},       {"rays", "shadow"},
     {"rays", "reflection"},   {"rays", "refraction"},    {"rays", "light_sample"},
     {"rays", "glossy"},       {"rays", "diffuse"},       {"rays", "shadow_segment"},
-    {"rays", "formfactor"},
+    {"rays", "formfactor"},   {"rays", "cone"},
     {"tests", "bound_box"},
     {"tests", "bound_sphere"}, {"tests", "node"},         {"tests", "leaf"},
     {"tests", "empty_leaf"},  {"tests", "cell_step"},    {"tests", "prim_sphere"},

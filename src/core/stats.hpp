@@ -16,9 +16,10 @@ enum class Counter : uint8_t {
   // rays: traced, by why they were spawned. `shadow` and `light_sample` count one ray per light
   // (or light sample) per shaded point; `shadow_segment` counts each further segment of such a
   // ray, traced past a transmissive blocker; `formfactor` counts the visibility rays between
-  // two radiosity patches.
+  // two radiosity patches; `cone` counts cone queries (scene/cone_query.hpp), each one query
+  // like a ray.
   eye, eye_hit, shadow, reflection, refraction, light_sample, glossy, diffuse, shadow_segment,
-  formfactor,
+  formfactor, cone,
   // tests: bounding volumes and traversal work
   bound_box, bound_sphere, node, leaf, empty_leaf, cell_step,
   // tests: exact ray/primitive tests and their hits. A test is counted by the kernel it runs:
@@ -55,7 +56,7 @@ struct Counters {
   bool operator==(const Counters&) const = default;
   uint64_t prim_tests() const;  // sum of prim_* (Havran's N_IT numerator)
   uint64_t bound_tests() const;  // bound_box + bound_sphere
-  uint64_t rays() const;        // every ray of every type, shadow segments included
+  uint64_t rays() const;        // every query of every type (cones too), shadow segments included
 };
 
 // {"rays": {...}, "tests": {...}}: every counter, zeros included, so files are comparable. The

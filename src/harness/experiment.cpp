@@ -237,7 +237,8 @@ std::vector<SceneSpec> parse_scene(const JsonAt& s, const std::filesystem::path&
 }
 
 WorkloadSpec parse_workload(const JsonAt& w) {
-  w.expect_keys({"type", "resolution", "samples", "seed", "max_depth", "cutoff", "patches", "shots"},
+  w.expect_keys({"type", "resolution", "samples", "seed", "max_depth", "cutoff", "patches", "shots",
+                 "spread"},
                 {"type"});
   WorkloadSpec out;
   const std::string type = w["type"].as_string();
@@ -248,9 +249,15 @@ WorkloadSpec parse_workload(const JsonAt& w) {
   else if (type == "whitted") out.type = WorkloadType::whitted;
   else if (type == "spd") out.type = WorkloadType::spd;
   else if (type == "formfactor") out.type = WorkloadType::formfactor;
+  else if (type == "cone") out.type = WorkloadType::cone;
   else
     w["type"].fail("unknown workload '" + printable(type) +
-                   "' (known: eye, shadow, diffuse, reflection, whitted, spd, formfactor)");
+                   "' (known: eye, shadow, diffuse, reflection, whitted, spd, formfactor, cone)");
+  if (w.has("spread")) {
+    if (out.type != WorkloadType::cone) w.fail("'spread' is for cone workloads");
+    out.spread = w["spread"].as_number();
+    if (!(out.spread > 0 && out.spread <= 1000)) w["spread"].fail("expected a number in (0, 1000]");
+  }
   if (out.type == WorkloadType::formfactor) {
     if (w.has("resolution") || w.has("seed") || w.has("max_depth") || w.has("cutoff"))
       w.fail("a formfactor workload takes 'patches', 'shots' and 'samples' only");
@@ -290,6 +297,7 @@ WorkloadSpec parse_workload(const JsonAt& w) {
   }
   out.name = type + "-" + std::to_string(out.width) + "x" + std::to_string(out.height);
   if (out.type == WorkloadType::diffuse) out.name += "-s" + std::to_string(out.samples);
+  if (out.type == WorkloadType::cone && out.spread != 1.0) out.name += "-k" + size_text(out.spread);
   if (out.type == WorkloadType::whitted) {
     out.name += "-d" + std::to_string(out.max_depth);
     if (out.cutoff > 0) out.name += "-c" + size_text(out.cutoff);

@@ -40,7 +40,7 @@ struct StrategySpec {
   std::vector<nlohmann::json> variants;
 };
 
-enum class WorkloadType { eye, shadow, diffuse, reflection, whitted, spd, formfactor };
+enum class WorkloadType { eye, shadow, diffuse, reflection, whitted, spd, formfactor, cone };
 
 struct WorkloadSpec {
   WorkloadType type = WorkloadType::eye;
@@ -52,8 +52,11 @@ struct WorkloadSpec {
   // formfactor: the visibility rays of progressive radiosity's first `shots` shots on a mesh of
   // about `patches` patches: from each shooting patch (spread evenly over the mesh) to every other.
   int patches = 400, shots = 8;
+  // cone: one cone per pixel from the eye along the pixel's eye ray, whose cross-section is
+  // `spread` times the disc of the pixel's area (ray_sets.hpp).
+  double spread = 1.0;
   std::string name;  // "eye-64x64", "shadow-64x64", "diffuse-64x64-s1", "whitted-64x64-d5", "spd-512x512",
-                     // "formfactor-p400-x8-s4"
+                     // "formfactor-p400-x8-s4", "cone-64x64" ("cone-64x64-k4" for spread 4)
 };
 
 enum class Mode { count, time, both };

@@ -1,5 +1,7 @@
 #include "harness/trace.hpp"
 
+#include <algorithm>
+
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
@@ -29,7 +31,16 @@ void for_chunks(std::size_t n, int threads, const Body& body) {
 
 void size_buffers(const RaySet& rays, TraceBuffers& out) {
   if (rays.query == Query::closest) out.hits.resize(rays.rays.size());
-  else out.blocked.resize(rays.rays.size());
+  else if (rays.query == Query::any) out.blocked.resize(rays.rays.size());
+  else out.fragments.resize(rays.cones.size());
+}
+
+// The cones of [b, e), each answer into its own buffer (kept between passes, so a timed pass
+// reuses the last one's memory).
+template <class... C>
+void cone_chunk(const Strategy& s, const RaySet& rays, std::size_t b, std::size_t e,
+                TraceBuffers& out, C&... counters) {
+  for (std::size_t i = b; i < e; ++i) s.cone(rays.cones[i], out.fragments[i], counters...);
 }
 
 RenderResult render_pass(const Strategy& s, const RaySet& rays, int threads, bool count) {
@@ -53,6 +64,26 @@ nlohmann::json mismatch_detail(const Ray& r, std::size_t index, nlohmann::json g
           {"expected", std::move(expected)}};
 }
 
+nlohmann::json fragments_json(const std::vector<ConeFragment>& fragments) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const ConeFragment& f : fragments)
+    out.push_back({{"prim", f.prim}, {"fraction", f.fraction}, {"depth", f.depth}});
+  return out;
+}
+
+nlohmann::json cone_mismatch_detail(const ConeQuery& q, std::size_t index,
+                                    const std::vector<ConeFragment>& got,
+                                    const std::vector<ConeFragment>& expected) {
+  auto vec = [](const DVec3& v) { return nlohmann::json{v.x, v.y, v.z}; };
+  return {{"cone", index},
+          {"apex", vec(q.cone.apex)},
+          {"axis", vec(q.cone.axis)},
+          {"tan_half_angle", q.cone.tan_half_angle},
+          {"start_radius", q.cone.start_radius},
+          {"got", fragments_json(got)},
+          {"expected", fragments_json(expected)}};
+}
+
 }  // namespace
 
 void trace_timed(const Strategy& s, const RaySet& rays, int threads, TraceBuffers& out) {
@@ -63,6 +94,11 @@ void trace_timed(const Strategy& s, const RaySet& rays, int threads, TraceBuffer
     return;
   }
   size_buffers(rays, out);
+  if (rays.query == Query::cone) {
+    for_chunks(rays.cones.size(), threads,
+               [&](std::size_t b, std::size_t e) { cone_chunk(s, rays, b, e, out); });
+    return;
+  }
   const std::span<const Ray> all(rays.rays);
   for_chunks(all.size(), threads, [&](std::size_t b, std::size_t e) {
     if (rays.query == Query::closest)
@@ -79,8 +115,17 @@ Counters trace_counted(const Strategy& s, const RaySet& rays, int threads, Trace
     return out.render_counters = r.counters;
   }
   size_buffers(rays, out);
-  const std::span<const Ray> all(rays.rays);
   tbb::enumerable_thread_specific<Counters> per_thread;
+  if (rays.query == Query::cone) {
+    for_chunks(rays.cones.size(), threads, [&](std::size_t b, std::size_t e) {
+      cone_chunk(s, rays, b, e, out, per_thread.local());
+    });
+    Counters total;
+    for (const Counters& c : per_thread) total += c;
+    total[rays.ray_type] += rays.cones.size();
+    return total;
+  }
+  const std::span<const Ray> all(rays.rays);
   for_chunks(all.size(), threads, [&](std::size_t b, std::size_t e) {
     Counters& c = per_thread.local();
     if (rays.query == Query::closest)
@@ -104,6 +149,16 @@ Mismatches count_mismatches(const RaySet& rays, const TraceBuffers& out) {
         const uint64_t a = out.render_counters.value[i], b = rays.expected_rays.value[i];
         m.prim += a > b ? a - b : b - a;
       }
+  } else if (rays.query == Query::cone) {
+    for (std::size_t i = 0; i < rays.cones.size(); ++i) {
+      const auto& got = out.fragments[i];
+      const auto& want = rays.expected_fragments[i];
+      if (got == want) continue;
+      const bool same_prims = std::equal(got.begin(), got.end(), want.begin(), want.end(),
+                                         [](const auto& a, const auto& b) { return a.prim == b.prim; });
+      ++(same_prims ? m.t : m.prim);
+      if (m.first.is_null()) m.first = cone_mismatch_detail(rays.cones[i], i, got, want);
+    }
   } else if (rays.query == Query::closest) {
     for (std::size_t i = 0; i < rays.rays.size(); ++i) {
       const Hit& h = out.hits[i];

@@ -17,7 +17,7 @@
 
 namespace cb {
 
-enum class Query : uint8_t { closest, any };
+enum class Query : uint8_t { closest, any, cone };
 
 // The rays of one workload on one scene, with the reference answers every strategy must give.
 struct RaySet {
@@ -27,18 +27,23 @@ struct RaySet {
   std::vector<Ray> rays;
   std::vector<Hit> expected_hits;        // Query::closest
   std::vector<uint8_t> expected_blocked;  // Query::any
+  std::vector<ConeQuery> cones;           // Query::cone, with their answers
+  std::vector<std::vector<ConeFragment>> expected_fragments;
   // Render workloads: the settings, the scene, and the reference render's ray counters (the
   // renderer spawns rays from hits, so every exact strategy traces exactly these rays).
   std::optional<RenderSettings> render;
   const Scene* scene = nullptr;
   Counters expected_rays;
 
-  uint64_t ray_count() const { return render ? expected_rays.rays() : rays.size(); }
+  uint64_t ray_count() const {
+    return render ? expected_rays.rays() : query == Query::cone ? cones.size() : rays.size();
+  }
 };
 
 struct TraceBuffers {
   std::vector<Hit> hits;
   std::vector<uint8_t> blocked;
+  std::vector<std::vector<ConeFragment>> fragments;
   Counters render_counters;  // render workloads: the last render's counters
   QueryCounters render_by_query;  // and the same split by query type
 };
@@ -51,9 +56,10 @@ void trace_timed(const Strategy& s, const RaySet& rays, int threads, TraceBuffer
 Counters trace_counted(const Strategy& s, const RaySet& rays, int threads, TraceBuffers& out);
 
 // Rays whose answer differs from the reference. `prim`: another primitive (or none) for closest
-// hits, the other answer for occlusion, and for renders the summed difference of the ray
-// counters; `t`: the same primitive at a different distance (an exact strategy has neither;
-// Embree, not exact, has t differences in the last bits).
+// hits, the other answer for occlusion, another set of primitives for cones, and for renders
+// the summed difference of the ray counters; `t`: the same primitive at a different distance,
+// or for cones the same primitives with another coverage or depth (an exact strategy has
+// neither; Embree, not exact, has t differences in the last bits).
 struct Mismatches {
   uint64_t prim = 0, t = 0;
   // The first ray that differs, for finding the defect: {"ray" (index), "org", "dir", "tmin",

@@ -232,6 +232,23 @@ TEST(Experiment, SpdScenesSkipWithAReasonWhenAbsent) {
 // Every experiment file the project ships, and the golden definition, load with today's names.
 // A build without Embree (the sanitizer presets) refuses the files that compare with it, and
 // only for that reason.
+TEST(Experiment, ConeSpreadIsForConeWorkloadsAndBounded) {
+  nlohmann::json doc = test::tiny_experiment();
+  doc["workloads"] = {{{"type", "eye"}, {"resolution", {8, 8}}, {"spread", 2}}};
+  EXPECT_NE(test::experiment_error(doc).find("'spread' is for cone workloads"), std::string::npos)
+      << test::experiment_error(doc);
+  for (const double bad : {0.0, -1.0, 2000.0}) {
+    doc["workloads"] = {{{"type", "cone"}, {"resolution", {8, 8}}, {"spread", bad}}};
+    EXPECT_NE(test::experiment_error(doc).find("expected a number in (0, 1000]"), std::string::npos)
+        << bad << ": " << test::experiment_error(doc);
+  }
+  doc["workloads"] = {{{"type", "cone"}, {"resolution", {8, 8}}}};
+  const Experiment e = test::experiment_from(doc);
+  EXPECT_EQ(e.workloads[0].type, WorkloadType::cone);
+  EXPECT_EQ(e.workloads[0].name, "cone-8x8");
+  EXPECT_EQ(e.workloads[0].spread, 1.0);
+}
+
 TEST(Experiment, RaySetsAreBoundedByThePixelLimit) {
   nlohmann::json doc = test::tiny_experiment();
   doc["workloads"] = {{{"type", "eye"}, {"resolution", {16384, 16384}}}};

@@ -72,6 +72,58 @@ TEST(Trace, AMismatchIsCountedAndTheFirstOneDescribed) {
   EXPECT_EQ(float(m.first["tmin"].get<double>()), eye.rays[first].tmin);
 }
 
+// Cone workloads: every strategy with a cone walk gives the reference's fragments, counted
+// under `cone`, the same on any thread count; a differing fragment is a mismatch, described.
+TEST(Trace, ConeWorkloadsMatchTheReferenceOnAnyThreadCount) {
+  nlohmann::json doc = test::tiny_experiment({300}, 16);
+  doc["workloads"] = {{{"type", "cone"}, {"resolution", {16, 16}}},
+                      {{"type", "cone"}, {"resolution", {12, 12}}, {"spread", 8}}};
+  const Experiment e = test::experiment_from(doc);
+  EXPECT_EQ(e.workloads[1].name, "cone-12x12-k8");
+  const auto work = prepare_scene(e, expand_cells(e).scenes[0]);
+  for (const char* name : {"brute", "bvh", "grid", "octree", "hybrid", "kdtree"}) {
+    const auto s = make_strategy(name, nlohmann::json::object(), *work->prims);
+    for (const RaySet& cones : work->ray_sets) {
+      ASSERT_EQ(cones.query, Query::cone);
+      TraceBuffers out;
+      const Counters one = trace_counted(*s, cones, 1, out);
+      EXPECT_EQ(one[Counter::cone], cones.cones.size());
+      EXPECT_EQ(one[Counter::eye], 0u);
+      EXPECT_EQ(one.rays(), cones.ray_count());
+      EXPECT_GT(one.prim_tests(), 0u);
+      const Mismatches m = count_mismatches(cones, out);
+      EXPECT_EQ(m.prim + m.t, 0u) << name << " " << cones.name << ": " << m.first.dump();
+      TraceBuffers two;
+      EXPECT_EQ(trace_counted(*s, cones, 2, two), one) << name;
+      TraceBuffers timed;
+      trace_timed(*s, cones, 2, timed);
+      EXPECT_EQ(count_mismatches(cones, timed).prim + count_mismatches(cones, timed).t, 0u);
+    }
+  }
+  // Wider cones meet more: the spread-8 cones average more fragments than the pixel's.
+  auto mean = [](const RaySet& r) {
+    double n = 0;
+    for (const auto& f : r.expected_fragments) n += double(f.size());
+    return n / double(r.cones.size());
+  };
+  EXPECT_GT(mean(work->ray_sets[1]), 2.0 * mean(work->ray_sets[0]));
+  // A changed coverage is a t mismatch, a dropped fragment a prim one; the first is described.
+  TraceBuffers out;
+  const auto bvh = make_strategy("bvh", nlohmann::json::object(), *work->prims);
+  trace_counted(*bvh, work->ray_sets[1], 1, out);
+  std::size_t first = 0;
+  while (first < out.fragments.size() && out.fragments[first].size() < 2) ++first;
+  ASSERT_LT(first, out.fragments.size());
+  out.fragments[first][0].fraction *= 0.5;
+  out.fragments.back().clear();
+  const Mismatches m = count_mismatches(work->ray_sets[1], out);
+  EXPECT_EQ(m.t, 1u);
+  EXPECT_EQ(m.prim, work->ray_sets[1].expected_fragments.back().empty() ? 0u : 1u);
+  ASSERT_FALSE(m.first.is_null());
+  EXPECT_EQ(m.first["cone"], first);
+  EXPECT_EQ(m.first["got"][0]["prim"], m.first["expected"][0]["prim"]);
+}
+
 TEST(Trace, RayCountersNameTheWorkload) {
   const Experiment e = test::experiment_from(test::tiny_experiment({200}, 16));
   const auto work = prepare_scene(e, expand_cells(e).scenes[0]);
