@@ -50,7 +50,6 @@ PreparedCone::PreparedCone(const ConeQuery& query, const Box3& scene)
     empty_ = true;
     return;
   }
-  profile_ = {query_.tmin, query_.tmax, c.start_radius, c.tan_half_angle};
   // The solid lies between its two end discs; a disc of radius r across unit axis n reaches
   // r sqrt(1 - n_a^2) along axis a.
   DVec3 blo(kInf), bhi(-kInf);
@@ -66,15 +65,6 @@ PreparedCone::PreparedCone(const ConeQuery& query, const Box3& scene)
   box_ = outward(blo, bhi);
 }
 
-bool PreparedCone::overlaps_ball(const DVec3& centre, double radius) const {
-  const ConeSpec& c = query_.cone;
-  const DVec3 d = centre - c.apex;
-  const double along = glm::dot(d, c.axis);
-  const double across = glm::length(d - along * c.axis);
-  const double scale = glm::length(d) + radius + c.radius_at(profile_.t1);
-  return profile_.distance(along, across) <= radius + kSlack * scale;
-}
-
 bool PreparedCone::overlaps(const Box3& box) const {
   if (empty_ || box.empty()) return false;
   for (int a = 0; a < 3; ++a)
@@ -84,12 +74,12 @@ bool PreparedCone::overlaps(const Box3& box) const {
   const double slack = kSlack * (std::fabs(lo) + std::fabs(hi)) + 1e-30;
   if (hi < query_.tmin - slack || lo > query_.tmax + slack) return false;
   const DVec3 blo(box.lo), bhi(box.hi);
-  return overlaps_ball(0.5 * (blo + bhi), 0.5 * glm::length(bhi - blo));
+  return cone_may_meet_ball(query_, 0.5 * (blo + bhi), 0.5 * glm::length(bhi - blo));
 }
 
 bool PreparedCone::overlaps_sphere(const Vec3& centre, float radius) const {
   if (empty_ || !(radius >= 0.0f)) return false;
-  return overlaps_ball(DVec3(centre), double(radius));
+  return cone_may_meet_ball(query_, DVec3(centre), double(radius));
 }
 
 void finish_cone(const PrimitiveSet& prims, const PreparedCone& cone,

@@ -35,10 +35,7 @@ class PreparedCone {
   bool overlaps_sphere(const Vec3& centre, float radius) const;
 
  private:
-  bool overlaps_ball(const DVec3& centre, double radius) const;
-
-  ConeQuery query_;   // the checked query, its tmax cut to the scene
-  ConeProfile profile_;
+  ConeQuery query_;  // the checked query, its tmax cut to the scene
   Box3 box_;
   bool empty_ = false;
 };

@@ -48,11 +48,32 @@ bool faces_apex(const DVec3& v0, const DVec3& v1, const DVec3& v2, Side side, co
   return side == Side::front ? f > 0.0 : f < 0.0;
 }
 
+}  // namespace
+
+bool cone_may_meet_ball(const ConeQuery& q, const DVec3& centre, double radius) {
+  const DVec3 d = centre - q.cone.apex;
+  const double along = glm::dot(d, q.cone.axis);
+  const double across = glm::length(d - along * q.cone.axis);
+  const ConeProfile profile{q.tmin, std::min(q.tmax, along + radius), q.cone.start_radius,
+                            q.cone.tan_half_angle};
+  if (!(profile.t1 >= profile.t0)) return false;
+  const double slack = 1e-9 * (glm::length(d) + radius + profile.r0 + profile.k * profile.t1);
+  return profile.distance(along, across) <= radius + slack;
+}
+
+namespace {
+
 bool polygon_fragment(std::span<const PrimitiveSet::TriangleData> triangles,
                       const ConeQuery& q, ConeFragment& out) {
   double fraction = 0.0, depth = std::numeric_limits<double>::infinity();
   for (const PrimitiveSet::TriangleData& t : triangles) {
     const std::array<DVec3, 3> v{DVec3(t.v0), DVec3(t.v1), DVec3(t.v2)};
+    // The exact coverage only for a triangle whose bounding ball meets the solid: the rest
+    // cover nothing (a gear's 142 triangles, most far off the cone).
+    const DVec3 centre = (v[0] + v[1] + v[2]) / 3.0;
+    const double radius = std::max({glm::length(v[0] - centre), glm::length(v[1] - centre),
+                                    glm::length(v[2] - centre)});
+    if (!cone_may_meet_ball(q, centre, radius)) continue;
     if (!faces_apex(v[0], v[1], v[2], t.side, q.cone.apex)) continue;
     const ConeCoverage c = polygon_coverage_and_depth(q.cone, v, q.tmin, q.tmax);
     if (c.fraction > kConeNoCoverage) fraction += c.fraction, depth = std::min(depth, c.depth);

@@ -64,6 +64,11 @@ struct ConeProfile {
   std::optional<double> nearest_t(double t, double s, double rho) const;
 };
 
+// Whether a ball may meet the cone's solid on the range: the exact test with a relative slack
+// of 1e-9 against rounding, so that it never rejects a ball that meets the solid (the
+// strategies' culling tests and the polygons' triangle by triangle test).
+bool cone_may_meet_ball(const ConeQuery& query, const DVec3& centre, double radius);
+
 // Coverage at or below this is rounding, not area: the exact polygon coverage of a polygon that
 // only touches the cone (at a vertex, along an edge, edge-on) comes out of the clip and the
 // area sums as a few ulps of the disc, never near 1e-12 (the clipped coordinates stay within
