@@ -101,7 +101,7 @@ def main():
     held_out = {s: best_weight([g for k, g in groups.items() if k[0] != s]) for s in scenes}
 
     lines = ["# BVH quality metrics against time per ray", "",
-             f"From {rc.csv_path(a.results)} (scripts/bvh_quality.py): per scene, workload and tree "
+             f"From {os.path.basename(rc.csv_path(a.results))} (scripts/bvh_quality.py): per scene, workload and tree "
              f"kind, the correlation over its builders (at least {MIN_POINTS}) of time per ray at one "
              "thread with each metric of the built binary tree. `SAH+wEPO` uses the one weight that "
              f"gives the highest mean Pearson correlation over all {len(groups)} groups, w = {w:g} "
