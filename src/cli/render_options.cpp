@@ -30,7 +30,7 @@ const Row kRows[] = {
     {"--threads", &RenderSettings::threads, nullptr, "worker threads (0 = all)"},
     {"--no-count", &RenderSettings::count, "/settings/counting",
      "time the non-counting variant (no test counts)"},
-    {"--integrator", &RenderSettings::integrator, "/integrator", "whitted, distributed or path"},
+    {"--integrator", &RenderSettings::integrator, "/integrator", "whitted, distributed, path or cone"},
     {"--spp", &RenderSettings::spp, "/spp", "samples per pixel (stratified; 1 = the pixel centre)"},
     {"--light-samples", &RenderSettings::light_samples, "/light_samples",
      "samples per area light and hit (0 = each light's own)"},
@@ -47,6 +47,7 @@ const std::pair<const char*, IntegratorKind> kIntegrators[] = {
     {"whitted", IntegratorKind::whitted},
     {"distributed", IntegratorKind::distributed},
     {"path", IntegratorKind::path},
+    {"cone", IntegratorKind::cone},
 };
 
 std::string integrator_name(IntegratorKind kind) {

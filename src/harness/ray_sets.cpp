@@ -1,15 +1,13 @@
 #include "harness/ray_sets.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <map>
-#include <numbers>
 #include <thread>
 
 #include "core/error.hpp"
 #include "gen/random.hpp"
 #include "io/scene_limits.hpp"
 #include "radiosity/form_factors.hpp"
+#include "render/pixel_cone.hpp"
 #include "render/spawn.hpp"
 #include "render/surface.hpp"
 #include "render/whitted.hpp"
@@ -108,28 +106,16 @@ RaySet formfactor_rays(const Scene& scene, const WorkloadSpec& w) {
   return set;
 }
 
-// One cone per pixel from the eye along the pixel's eye ray (from the hither plane on), of the
-// pixel's solid angle times spread^2: at angle theta off the view axis a pixel of side d on the
-// image plane at unit distance spans d^2 cos^3(theta), so the half angle is
-// spread d cos^1.5(theta) / sqrt(pi).
+// One cone per pixel (render/pixel_cone.hpp), the cone integrator's eye cones.
 RaySet cone_set(const Scene& scene, const WorkloadSpec& w, const Strategy& reference) {
   RaySet set;
   set.query = Query::cone;
   set.ray_type = Counter::cone;
   const CameraFrame frame(scene.camera, w.width, w.height);
-  const double side = 2.0 * double(std::max(frame.scale_x, frame.scale_y)) /
-                      double(std::max(1, std::max(w.width, w.height) - 1));
   set.cones.reserve(std::size_t(w.width) * w.height);
   try {
     for (int y = 0; y < w.height; ++y)
-      for (int x = 0; x < w.width; ++x) {
-        const Ray r = frame.eye_ray(float(x), float(y));
-        const double cos_theta = std::clamp(double(glm::dot(r.dir, frame.forward)), 0.0, 1.0);
-        const double half = w.spread * side * std::pow(cos_theta, 1.5) / std::sqrt(std::numbers::pi);
-        ConeQuery q = cone_from_angle(DVec3(r.org), DVec3(r.dir), std::atan(half) * 180.0 / std::numbers::pi);
-        q.tmin = double(r.tmin);
-        set.cones.push_back(q);
-      }
+      for (int x = 0; x < w.width; ++x) set.cones.push_back(pixel_cone(frame, x, y, w.spread));
   } catch (const UsageError& e) {
     throw UsageError("workload " + w.name + ": " + e.what());
   }

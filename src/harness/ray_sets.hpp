@@ -2,7 +2,7 @@
 // exactly the same rays: eye rays through pixel centres; shadow rays from the eye-ray hits to
 // each point light; diffuse rays, cosine-distributed about the normal at each eye-ray hit from
 // a counter-based generator keyed by pixel and sample; reflection rays, the eye ray's mirror
-// image at each eye-ray hit; cones, one per pixel from the eye (cone_set in ray_sets.cpp).
+// image at each eye-ray hit; cones, one per pixel from the eye (render/pixel_cone.hpp).
 // Secondary rays leave the surface with
 // the renderer's error-bound offset (render/spawn.hpp). The hits they start from, and every
 // workload's reference answers, come from one reference strategy (all strategies agree).

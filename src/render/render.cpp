@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "render/camera_sample.hpp"
+#include "render/cone_integrator.hpp"
 #include "render/distributed.hpp"
 #include "render/effects_plan.hpp"
 #include "render/path.hpp"
@@ -42,6 +43,9 @@ void check_settings(const RenderSettings& s) {
   if (s.reflection_map_width < 2) throw UsageError("render: reflection_map_width must be >= 2");
   if (s.spd && (s.integrator != IntegratorKind::whitted || s.spp != 1))
     throw UsageError("render: SPD mode is Whitted with one ray per pixel corner");
+  if (s.integrator == IntegratorKind::cone && s.spp != 1)
+    throw UsageError("render: the cone integrator traces one cone per pixel (spp 1, not " +
+                     std::to_string(s.spp) + ")");
   if (s.diffuse_radiance && (s.integrator != IntegratorKind::whitted || s.spd))
     throw UsageError("render: a radiosity solution is rendered by the Whitted integrator, "
                      "without SPD mode");
@@ -195,6 +199,11 @@ RenderResult render(const Scene& scene, const Strategy& strategy, const RenderSe
       const DistributedIntegrator integrator(scene, surfaces, strategy, plan, settings);
       result = render_with(integrator, strategy, settings, width, height, scene);
       result.by_query += integrator.setup_counters();
+      break;
+    }
+    case IntegratorKind::cone: {
+      const ConeIntegrator integrator(scene, surfaces, strategy, plan, settings);
+      result = render_with(integrator, strategy, settings, width, height, scene);
       break;
     }
     case IntegratorKind::path: {

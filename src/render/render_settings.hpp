@@ -14,6 +14,7 @@ enum class IntegratorKind : uint8_t {
   whitted,      // recursive ray tracing, one ray per pixel centre (SPD: four corners)
   distributed,  // Cook et al. 1984: pixel, area-light, lobe and lens sampling
   path,         // Kajiya 1986: path tracing with next-event estimation and Russian roulette
+  cone,         // Amanatides 1984: one cone per pixel, its fragments composited front to back
 };
 
 struct RenderSettings {

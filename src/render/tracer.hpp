@@ -16,6 +16,9 @@ struct Tracer {
   bool occluded(const Ray& r, Counters& c) const {
     return count ? strategy.occluded(r, c) : strategy.occluded(r);
   }
+  void cone(const ConeQuery& q, std::vector<ConeFragment>& out, Counters& c) const {
+    count ? strategy.cone(q, out, c) : strategy.cone(q, out);
+  }
   // An eye ray that is sample `sample` of the grid announced by Strategy::prepare_eye_rays.
   bool intersect_eye(uint32_t sample, const Ray& r, Hit& h, Counters& c) const {
     return count ? strategy.intersect_eye(sample, r, h, c) : strategy.intersect_eye(sample, r, h);
