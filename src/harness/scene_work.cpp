@@ -48,9 +48,9 @@ BuiltStrategy build_cell_strategy(const Experiment& e, const Cell& cell, const P
   for (int k = 0; k < e.build_repetitions; ++k) ms.push_back(build_once());
   b.build_ms = median_of(ms);
   b.info = b.strategy->info();
-  const StrategyEntry& entry = find_strategy(spec.name);
-  if (e.quality && entry.quality)
-    b.info.update(entry.quality(prims, params_of(entry, spec.variants[cell.variant])));
+  if (e.quality)
+    if (const StrategyEntry& entry = find_strategy(spec.name); entry.quality)
+      b.info.update(entry.quality(prims, params_of(entry, spec.variants[cell.variant])));
   return b;
 }
 

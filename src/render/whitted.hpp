@@ -44,13 +44,6 @@ class WhittedIntegrator : public IntegratorBase {
   static constexpr uint32_t kNoSample = 0xffffffffu;
   EyeSample trace_eye(const Ray& ray, QueryCounters& counters, uint32_t sample = kNoSample) const;
 
-  // The colour at a primitive hit as an eye ray would see it (local illumination, shadow rays
-  // and the specular ray tree below it), the tree's weights starting at `weight` (adaptive
-  // depth control): the cone integrator shades each fragment so.
-  Vec3 shade_hit(const Ray& ray, const Hit& hit, float weight, QueryCounters& counters) const {
-    return shade(ray, hit, Path{1, weight}, counters);
-  }
-
   Vec3 ambient() const { return ambient_; }
   const std::vector<PointLight>& lights() const { return lights_; }
 
