@@ -34,7 +34,29 @@ void axial_extent(const Box3& box, const ConeSpec& cone, double& lo, double& hi)
   }
 }
 
+// The box of the solid between the discs at t0 and t1 (a disc of radius r across unit axis n
+// reaches r sqrt(1 - n_a^2) along axis a), padded outward.
+Box3 solid_box(const ConeSpec& c, double t0, double t1) {
+  DVec3 lo(kInf), hi(-kInf);
+  for (const double t : {t0, t1}) {
+    const DVec3 centre = c.apex + t * c.axis;
+    const double r = c.radius_at(t);
+    for (int a = 0; a < 3; ++a) {
+      const double reach = r * std::sqrt(std::max(0.0, 1.0 - c.axis[a] * c.axis[a]));
+      lo[a] = std::min(lo[a], centre[a] - reach);
+      hi[a] = std::max(hi[a], centre[a] + reach);
+    }
+  }
+  return outward(lo, hi);
+}
+
 }  // namespace
+
+Box3 PreparedCone::bounds_between(double t0, double t1) const {
+  t0 = std::max(t0, query_.tmin), t1 = std::min(t1, query_.tmax);
+  if (empty_ || !(t0 <= t1)) return Box3{};
+  return solid_box(query_.cone, t0, t1);
+}
 
 PreparedCone::PreparedCone(const ConeQuery& query, const Box3& scene)
     : query_(checked_cone(query)) {
@@ -50,19 +72,7 @@ PreparedCone::PreparedCone(const ConeQuery& query, const Box3& scene)
     empty_ = true;
     return;
   }
-  // The solid lies between its two end discs; a disc of radius r across unit axis n reaches
-  // r sqrt(1 - n_a^2) along axis a.
-  DVec3 blo(kInf), bhi(-kInf);
-  for (const double t : {query_.tmin, query_.tmax}) {
-    const DVec3 centre = c.apex + t * c.axis;
-    const double r = c.radius_at(t);
-    for (int a = 0; a < 3; ++a) {
-      const double reach = r * std::sqrt(std::max(0.0, 1.0 - c.axis[a] * c.axis[a]));
-      blo[a] = std::min(blo[a], centre[a] - reach);
-      bhi[a] = std::max(bhi[a], centre[a] + reach);
-    }
-  }
-  box_ = outward(blo, bhi);
+  box_ = solid_box(c, query_.tmin, query_.tmax);
 }
 
 bool PreparedCone::overlaps(const Box3& box) const {

@@ -30,6 +30,11 @@ class PreparedCone {
   const ConeQuery& query() const { return query_; }
   bool empty() const { return empty_; }  // the range misses the scene's box
   const Box3& bounds() const { return box_; }  // the solid's box on the cut range
+  // The box of the solid's part at axial distances in [t0, t1] (within the cut range; empty
+  // when they miss it), padded outward like bounds().
+  Box3 bounds_between(double t0, double t1) const;
+  // The solid's largest radius on the cut range.
+  double max_radius() const { return query_.cone.radius_at(query_.tmax); }
 
   bool overlaps(const Box3& box) const;
   bool overlaps_sphere(const Vec3& centre, float radius) const;
