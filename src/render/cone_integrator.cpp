@@ -31,6 +31,22 @@ bool shading_hit(const PrimitiveSet& prims, const ConeQuery& q, uint32_t id, Ray
   return false;
 }
 
+float curvature_of(const Scene& scene, uint32_t id) {
+  const PrimRef ref = scene.prims[id];
+  if (ref.type == PrimType::sphere) return 1.0f / scene.spheres[ref.index].radius;
+  if (ref.type != PrimType::triangle) return 0.0f;
+  const Triangle& t = scene.triangles[ref.index];
+  if (!t.has_normals) return 0.0f;
+  float most = 0.0f;
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3;
+    const float edge = glm::length(t.v[j] - t.v[i]);
+    if (edge > 0.0f)
+      most = std::max(most, glm::length(glm::normalize(t.n[j]) - glm::normalize(t.n[i])) / edge);
+  }
+  return std::isfinite(most) ? most : 0.0f;
+}
+
 // A child cone from a surface point: apex at the spawned ray's origin, along its direction,
 // starting with the parent's radius there.
 ConeQuery child_cone(const SurfacePoint& s, Vec3 dir, double radius, double tan_half_angle) {
@@ -51,6 +67,8 @@ ConeIntegrator::ConeIntegrator(const Scene& scene, const SurfaceGeometry& surfac
     : IntegratorBase(scene, surfaces, strategy, plan, settings),
       cutoff_(std::max(settings.cutoff, kMinChildWeight)),
       prims_(scene) {
+  curvature_.resize(scene.primitive_count());
+  for (uint32_t id = 0; id < curvature_.size(); ++id) curvature_[id] = curvature_of(scene, id);
   // A strategy without a cone walk refuses here, in one line, before any tile starts.
   std::vector<ConeFragment> probe;
   ConeQuery q;
@@ -152,12 +170,11 @@ Vec3 ConeIntegrator::shade(const ConeQuery& q, const Ray& ray, const Hit& hit, i
                           counters);
   if (!m.raytrace) return color;
 
-  // The cone's radius at the shading point, and the curvature that spreads what it spawns:
-  // a ball of radius R turns the normal by r / R across a footprint of radius r.
+  // The cone's radius at the shading point, and the curvature that spreads what it spawns: the
+  // normal turns by r times it across a footprint of radius r (r / R on a ball).
   const double axial = glm::dot(DVec3(s.p) - q.cone.apex, q.cone.axis);
   const double radius = q.cone.radius_at(std::max(0.0, axial));
-  const double curvature =
-      type == PrimType::sphere ? 1.0 / double(prims_.sphere(hit.prim).radius) : 0.0;
+  const double curvature = curvature_[hit.prim];
   const double tan = q.cone.tan_half_angle;
   // A child starts on its parent's surface, whose start disc the parent cuts: a plane, and a
   // ball that the child leaves, cannot meet it again, so the child leaves it out; a refraction

@@ -8,6 +8,8 @@
 // approximate. Area lights cast soft shadows by one shadow cone each; point lights by rays.
 #pragma once
 
+#include <vector>
+
 #include "render/camera_sample.hpp"
 #include "render/integrator_base.hpp"
 #include "render/whitted.hpp"
@@ -63,6 +65,10 @@ class ConeIntegrator : public IntegratorBase {
 
   float cutoff_;
   PrimitiveSet prims_;  // the fragments' own primitive tests, for their shading points
+  // Per primitive, how fast its shading normal turns per unit length (1/R on a ball; on a patch
+  // the largest turn of its vertex normals along an edge over the edge's length; 0 elsewhere):
+  // what spreads the cones a fragment spawns.
+  std::vector<float> curvature_;
 };
 
 }  // namespace cb
