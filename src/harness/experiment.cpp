@@ -250,9 +250,11 @@ WorkloadSpec parse_workload(const JsonAt& w) {
   else if (type == "spd") out.type = WorkloadType::spd;
   else if (type == "formfactor") out.type = WorkloadType::formfactor;
   else if (type == "cone") out.type = WorkloadType::cone;
+  else if (type == "cone-render") out.type = WorkloadType::cone_render;
   else
     w["type"].fail("unknown workload '" + printable(type) +
-                   "' (known: eye, shadow, diffuse, reflection, whitted, spd, formfactor, cone)");
+                   "' (known: eye, shadow, diffuse, reflection, whitted, spd, formfactor, cone, "
+                   "cone-render)");
   if (w.has("spread")) {
     if (out.type != WorkloadType::cone) w.fail("'spread' is for cone workloads");
     out.spread = w["spread"].as_number();
@@ -287,8 +289,9 @@ WorkloadSpec parse_workload(const JsonAt& w) {
     w.fail(std::to_string(rays) + " rays per set (width x height" +
            (per_pixel > 1 ? " x samples" : "") + "), more than the limit of " +
            std::to_string(cap));
+  const bool tree = out.type == WorkloadType::whitted || out.type == WorkloadType::cone_render;
   if (w.has("max_depth") || w.has("cutoff")) {
-    if (out.type != WorkloadType::whitted) w.fail("'max_depth' and 'cutoff' are for whitted workloads");
+    if (!tree) w.fail("'max_depth' and 'cutoff' are for whitted and cone-render workloads");
     if (w.has("max_depth")) out.max_depth = int(w["max_depth"].as_integer_in(1, 64));
     if (w.has("cutoff")) {
       out.cutoff = w["cutoff"].as_number();
@@ -298,7 +301,7 @@ WorkloadSpec parse_workload(const JsonAt& w) {
   out.name = type + "-" + std::to_string(out.width) + "x" + std::to_string(out.height);
   if (out.type == WorkloadType::diffuse) out.name += "-s" + std::to_string(out.samples);
   if (out.type == WorkloadType::cone && out.spread != 1.0) out.name += "-k" + size_text(out.spread);
-  if (out.type == WorkloadType::whitted) {
+  if (tree) {
     out.name += "-d" + std::to_string(out.max_depth);
     if (out.cutoff > 0) out.name += "-c" + size_text(out.cutoff);
   }

@@ -40,15 +40,17 @@ struct StrategySpec {
   std::vector<nlohmann::json> variants;
 };
 
-enum class WorkloadType { eye, shadow, diffuse, reflection, whitted, spd, formfactor, cone };
+// cone_render: a render by the cone integrator (render/cone_integrator.hpp), as whitted is by
+// the Whitted tracer.
+enum class WorkloadType { eye, shadow, diffuse, reflection, whitted, spd, formfactor, cone, cone_render };
 
 struct WorkloadSpec {
   WorkloadType type = WorkloadType::eye;
   int width = 64, height = 64;
   int samples = 1;  // diffuse: rays per eye hit; formfactor: rays per patch pair
   uint64_t seed = 1;
-  int max_depth = 5;    // whitted: deepest ray (the eye ray is depth 1)
-  double cutoff = 0.0;  // whitted: adaptive depth control
+  int max_depth = 5;    // whitted, cone_render: deepest ray or cone (the eye's is depth 1)
+  double cutoff = 0.0;  // whitted, cone_render: adaptive depth control
   // formfactor: the visibility rays of progressive radiosity's first `shots` shots on a mesh of
   // about `patches` patches: from each shooting patch (spread evenly over the mesh) to every other.
   int patches = 400, shots = 8;
@@ -56,7 +58,8 @@ struct WorkloadSpec {
   // `spread` times the disc of the pixel's area (ray_sets.hpp).
   double spread = 1.0;
   std::string name;  // "eye-64x64", "shadow-64x64", "diffuse-64x64-s1", "whitted-64x64-d5", "spd-512x512",
-                     // "formfactor-p400-x8-s4", "cone-64x64" ("cone-64x64-k4" for spread 4)
+                     // "formfactor-p400-x8-s4", "cone-64x64" ("cone-64x64-k4" for spread 4),
+                     // "cone-render-32x32-d5"
 };
 
 enum class Mode { count, time, both };

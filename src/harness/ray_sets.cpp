@@ -131,7 +131,8 @@ RaySet render_set(const Scene& scene, const WorkloadSpec& w, const Strategy& ref
   settings.width = w.width;
   settings.height = w.height;
   settings.spd = w.type == WorkloadType::spd;
-  if (w.type == WorkloadType::whitted) {
+  if (w.type == WorkloadType::cone_render) settings.integrator = IntegratorKind::cone;
+  if (w.type == WorkloadType::whitted || w.type == WorkloadType::cone_render) {
     settings.max_depth = w.max_depth;
     settings.cutoff = float(w.cutoff);
   }
@@ -208,6 +209,7 @@ std::vector<RaySet> make_ray_sets(const std::vector<WorkloadSpec>& workloads, co
         fill_reference(set, reference);
         break;
       case WorkloadType::whitted:
+      case WorkloadType::cone_render:
       case WorkloadType::spd: set = render_set(scene, w, reference); break;
       case WorkloadType::cone: set = cone_set(scene, w, reference); break;
     }

@@ -242,11 +242,17 @@ TEST(Experiment, ConeSpreadIsForConeWorkloadsAndBounded) {
     EXPECT_NE(test::experiment_error(doc).find("expected a number in (0, 1000]"), std::string::npos)
         << bad << ": " << test::experiment_error(doc);
   }
-  doc["workloads"] = {{{"type", "cone"}, {"resolution", {8, 8}}}};
+  doc["workloads"] = {{{"type", "cone"}, {"resolution", {8, 8}}},
+                      {{"type", "cone-render"}, {"resolution", {8, 8}}, {"max_depth", 3}}};
   const Experiment e = test::experiment_from(doc);
   EXPECT_EQ(e.workloads[0].type, WorkloadType::cone);
   EXPECT_EQ(e.workloads[0].name, "cone-8x8");
   EXPECT_EQ(e.workloads[0].spread, 1.0);
+  EXPECT_EQ(e.workloads[1].type, WorkloadType::cone_render);
+  EXPECT_EQ(e.workloads[1].name, "cone-render-8x8-d3");
+  doc["workloads"] = {{{"type", "cone"}, {"resolution", {8, 8}}, {"max_depth", 3}}};
+  EXPECT_NE(test::experiment_error(doc).find("are for whitted and cone-render workloads"),
+            std::string::npos);
 }
 
 TEST(Experiment, RaySetsAreBoundedByThePixelLimit) {

@@ -124,6 +124,27 @@ TEST(Trace, ConeWorkloadsMatchTheReferenceOnAnyThreadCount) {
   EXPECT_EQ(m.first["got"][0]["prim"], m.first["expected"][0]["prim"]);
 }
 
+// A cone render as a workload: every strategy with a cone walk traces the reference's cones and
+// rays (the render's ray counters), the same on any thread count.
+TEST(Trace, ConeRenderWorkloadsMatchTheReference) {
+  nlohmann::json doc = test::tiny_experiment({300}, 12);
+  doc["workloads"] = {{{"type", "cone-render"}, {"resolution", {12, 12}}, {"max_depth", 3}}};
+  const Experiment e = test::experiment_from(doc);
+  const auto work = prepare_scene(e, expand_cells(e).scenes[0]);
+  const RaySet& render = work->ray_sets[0];
+  ASSERT_TRUE(render.render.has_value());
+  EXPECT_EQ(render.expected_rays[Counter::eye], 0u);
+  EXPECT_GE(render.expected_rays[Counter::cone], 144u);
+  for (const char* name : {"bvh", "grid", "kdtree"}) {
+    const auto s = make_strategy(name, nlohmann::json::object(), *work->prims);
+    TraceBuffers one, two;
+    const Counters c1 = trace_counted(*s, render, 1, one);
+    EXPECT_EQ(count_mismatches(render, one).prim, 0u) << name;
+    EXPECT_EQ(trace_counted(*s, render, 2, two), c1) << name;
+    EXPECT_GT(c1.prim_tests(), 0u);
+  }
+}
+
 TEST(Trace, RayCountersNameTheWorkload) {
   const Experiment e = test::experiment_from(test::tiny_experiment({200}, 16));
   const auto work = prepare_scene(e, expand_cells(e).scenes[0]);
