@@ -4,21 +4,24 @@
 # (parity and stability), `golden` (count regression). Run one case with the executable's
 # --gtest_filter.
 
+# The support every test program links, compiled once (an object library, so that the global
+# test environment tbb_workers_joined.cpp registers is in every program). Tests of the command
+# line run the real binary (run_cli.cpp).
+add_library(cb_test_support OBJECT support/test_support.cpp support/parity.cpp support/run_cli.cpp
+  support/tbb_workers_joined.cpp)
+target_include_directories(cb_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(cb_test_support PUBLIC cullbench_lib TBB::tbb GTest::gtest)
+target_compile_definitions(cb_test_support PUBLIC CB_CLI_PATH="$<TARGET_FILE:cullbench>")
+add_dependencies(cb_test_support cullbench)
+
 function(cb_test_dir dir label)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
   if(NOT srcs)
     return()
   endif()
   string(REPLACE "/" "_" name ${dir})
-  add_executable(test_${name} ${srcs} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/support/parity.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/support/run_cli.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/support/tbb_workers_joined.cpp)
-  target_include_directories(test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-  target_link_libraries(test_${name} PRIVATE cullbench_lib TBB::tbb GTest::gtest GTest::gtest_main)
-  # Tests of the command line run the real binary.
-  target_compile_definitions(test_${name} PRIVATE CB_CLI_PATH="$<TARGET_FILE:cullbench>")
-  add_dependencies(test_${name} cullbench)
+  add_executable(test_${name} ${srcs})
+  target_link_libraries(test_${name} PRIVATE cb_test_support GTest::gtest_main)
   add_test(NAME ${name} COMMAND test_${name} --gtest_brief=1)
   set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT 600)
 endfunction()
