@@ -80,8 +80,9 @@ bool exercise(const Scene& scene, const std::string& strategy, const nlohmann::j
   if (scene.primitive_count() > kMaxConePrims) return true;
   test::ConeParityReport cones;
   try {
-    cones = test::check_cone_parity(scene, test::random_cones(scene, 9, kCones), strategy,
-                                    with_small_caps(strategy, params));
+    const std::vector<ConeQuery> queries = test::random_cones(scene, 9, kCones);
+    cones = test::check_cone_parity(scene, queries, test::brute_cone_answers(scene, queries),
+                                    strategy, with_small_caps(strategy, params));
   } catch (const UsageError&) {
     return true;  // as above, or a scene too large for finite cones about it
   }

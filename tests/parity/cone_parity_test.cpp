@@ -51,8 +51,10 @@ std::vector<Config> configs() {
 
 void expect_cone_parity(const Scene& scene, const std::vector<ConeQuery>& cones) {
   const uint64_t all_tests = uint64_t(cones.size()) * scene.primitive_count();
+  const auto expected = brute_cone_answers(scene, cones);
   for (const Config& config : configs()) {
-    const ConeParityReport r = check_cone_parity(scene, cones, config.strategy, config.params);
+    const ConeParityReport r =
+        check_cone_parity(scene, cones, expected, config.strategy, config.params);
     ASSERT_GT(r.fragments, r.cones);  // a real workload: most cones meet something
     EXPECT_EQ(r.mismatch, 0u) << config.strategy << " " << config.params.dump() << ": "
                               << r.first_failure;

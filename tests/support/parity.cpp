@@ -190,16 +190,26 @@ std::vector<ConeQuery> random_cones(const Scene& scene, uint32_t seed, int n) {
   return out;
 }
 
+std::vector<std::vector<ConeFragment>> brute_cone_answers(const Scene& scene,
+                                                          const std::vector<ConeQuery>& cones) {
+  const PrimitiveSet prims(scene);
+  const auto brute = make_strategy("brute", nullptr, prims);
+  std::vector<std::vector<ConeFragment>> out(cones.size());
+  for (std::size_t i = 0; i < cones.size(); ++i) brute->cone(cones[i], out[i]);
+  return out;
+}
+
 ConeParityReport check_cone_parity(const Scene& scene, const std::vector<ConeQuery>& cones,
+                                   const std::vector<std::vector<ConeFragment>>& expected,
                                    const std::string& strategy, const nlohmann::json& params) {
   const PrimitiveSet prims(scene);
-  const auto reference = make_strategy("brute", nullptr, prims);
   const auto tested = test::make_test_strategy(strategy, params, prims);
   ConeParityReport rep;
-  std::vector<ConeFragment> want, got, counted;
-  for (const ConeQuery& q : cones) {
+  std::vector<ConeFragment> got, counted;
+  for (std::size_t i = 0; i < cones.size(); ++i) {
+    const ConeQuery& q = cones[i];
+    const std::vector<ConeFragment>& want = expected[i];
     ++rep.cones;
-    reference->cone(q, want);
     rep.fragments += want.size();
     tested->cone(q, got);
     Counters c1, c2;

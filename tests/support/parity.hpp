@@ -45,10 +45,15 @@ struct ConeParityReport {
   std::string first_failure;
 };
 
-// Compares `strategy`'s cone answers with brute force's, fragment for fragment (bit for bit),
-// for both variants; each fragment must be one hit_* of the counting variant, whose counts are
-// the same run twice.
+// Brute force's answer to each cone.
+std::vector<std::vector<ConeFragment>> brute_cone_answers(const Scene& scene,
+                                                          const std::vector<ConeQuery>& cones);
+
+// Compares `strategy`'s cone answers with brute force's (`expected`: brute_cone_answers),
+// fragment for fragment (bit for bit), for both variants; each fragment must be one hit_* of the
+// counting variant, whose counts are the same run twice.
 ConeParityReport check_cone_parity(const Scene& scene, const std::vector<ConeQuery>& cones,
+                                   const std::vector<std::vector<ConeFragment>>& expected,
                                    const std::string& strategy, const nlohmann::json& params);
 
 }  // namespace cb::test
