@@ -219,10 +219,10 @@ inline bool worth_blocks(const PrimitiveSet& prims, std::span<const uint32_t> re
   return triangles >= 2 || spheres >= 2 || cones >= 2;
 }
 
-// The leaves of a WideBvh laid out for leaf_triangles=simd: bvh.prims[0, block_slots) are the
-// leaves worth blocks, in `blocks` (slot = block * 4 + lane); bvh.prims[block_slots, end) are
-// the others, tested by the scalar leaf loop from `scalar` (their triangle copies, parallel to
-// that range). A leaf is one or the other by where it starts.
+// A tree's leaves laid out for SIMD leaf tests: refs[0, block_slots) are the leaves worth
+// blocks, in `blocks` (slot = block * 4 + lane); refs[block_slots, end) are the others, tested
+// by the scalar leaf loop from `scalar` (their triangle copies, parallel to that range). A leaf
+// is one or the other by where it starts.
 struct LeafBlocks {
   std::vector<TriangleBlock> blocks;
   uint32_t block_slots = 0;
@@ -230,80 +230,39 @@ struct LeafBlocks {
   std::size_t block_leaves = 0, scalar_leaves = 0, block_cones = 0;  // for the layout info
 };
 
-// Renumbers `bvh` so that its leaves are laid out as above — leaves in blocks packed as the
-// header says, leaf counts in lanes (padding lanes and a quad's second lane hold 0 or the
-// quad's id and are never visited as items); the other leaves after them, unpadded, counts in
-// references — and returns the blocks and the copies.
+// One leaf of a tree: where its first reference and its count are kept.
+struct LeafRange {
+  uint32_t* first;
+  uint32_t* count;
+};
+
+// Renumbers the leaves (`refs`, and each leaf's first and count) so that they are laid out as
+// above — leaves in blocks packed as the header says, leaf counts in lanes (padding lanes and a
+// quad's second lane hold 0 or the quad's id and are never visited as items); the other leaves
+// after them, unpadded, counts in references — and returns the blocks and the copies. Leaves go
+// into blocks in the order given.
+LeafBlocks block_leaves(const PrimitiveSet& prims, const LeafItems& items,
+                        std::vector<uint32_t>& refs, std::span<const LeafRange> leaves);
+
+// ... for a WideBvh, its leaves in node order.
 template <int W>
 LeafBlocks block_leaves(const PrimitiveSet& prims, const LeafItems& items, WideBvh<W>& bvh) {
-  enum class Slot : uint8_t { padding, item, quad_second };
-  std::vector<uint32_t> padded, rest;
-  std::vector<Slot> slot;
-  std::vector<uint32_t*> rest_firsts;  // the leaves in `rest`: offset there, until it is placed
-  reserve_huge(padded, bvh.prims.size() + bvh.prims.size() / 4);
-  reserve_huge(slot, bvh.prims.size() + bvh.prims.size() / 4);
-  auto pad_to_block = [&] {
-    while (padded.size() % kLeafBlock != 0) padded.push_back(0u), slot.push_back(Slot::padding);
-  };
-  LeafBlocks out;
-  // Moves a leaf to the end of `padded` (count becomes its number of lanes) or of `rest`.
-  auto relocate = [&](uint32_t& first, uint32_t& count) {
-    const auto refs = std::span<const uint32_t>(bvh.prims).subspan(first, count);
-    if (!worth_blocks(prims, refs)) {
-      ++out.scalar_leaves;
-      first = uint32_t(rest.size());
-      rest.insert(rest.end(), refs.begin(), refs.end());
-      rest_firsts.push_back(&first);
-      return;
-    }
-    ++out.block_leaves;
-    const std::size_t lanes = leaf_lanes(prims, refs);
-    const std::size_t lane = padded.size() % kLeafBlock;
-    if (lane != 0 && (lanes > kLeafBlock || lane + lanes > kLeafBlock)) pad_to_block();
-    const std::size_t at = padded.size();
-    for (const uint32_t id : refs) {
-      const bool quad = is_block_quad(prims, id);
-      if (quad && padded.size() % kLeafBlock == kLeafBlock - 1) pad_to_block();
-      padded.push_back(id), slot.push_back(Slot::item);
-      if (quad) padded.push_back(id), slot.push_back(Slot::quad_second);
-    }
-    first = uint32_t(at);
-    count = uint32_t(padded.size() - at);
-  };
+  std::vector<LeafRange> leaves;
   if (bvh.root_is_leaf) {
-    relocate(bvh.root_first, bvh.root_count);
+    leaves.push_back({&bvh.root_first, &bvh.root_count});
   } else {
     for (WideNode<W>& n : bvh.nodes)
       for (int i = 0; i < W; ++i)
-        if (n.count[i] > 0) relocate(n.child[i], n.count[i]);
+        if (n.count[i] > 0) leaves.push_back({&n.child[i], &n.count[i]});
   }
-  pad_to_block();
-  const std::vector<LeafTriangle> tris = leaf_triangles(prims, padded);
-  reserve_huge(out.blocks, padded.size() / kLeafBlock);
-  out.blocks.resize(padded.size() / kLeafBlock);
-  for (std::size_t p = 0; p < padded.size(); ++p) {
-    // A padding lane stays zero: never valid, it is never tested.
-    if (slot[p] != Slot::item) continue;
-    TriangleBlock& b = out.blocks[p / kLeafBlock];
-    const uint32_t lane = uint32_t(p % kLeafBlock), id = padded[p];
-    b.item_mask |= uint8_t(1u << lane);
-    if (LeafItems::is_triangle_of(id))
-      b.set_split_lane(lane, items.triangle_of(id));
-    else if (is_block_quad(prims, id))
-      b.set_quad_lanes(lane, prims.polygon_triangles(id));
-    else if (is_sphere_ref(prims, id))
-      b.set_sphere_lane(lane, prims.sphere(id));
-    else if (is_cone_ref(prims, id))
-      b.set_cone_lane(lane, prims.cone(id)), ++out.block_cones;
-    else
-      b.set_lane(lane, tris[p]);
-  }
-  out.block_slots = uint32_t(padded.size());
-  for (uint32_t* first : rest_firsts) *first += out.block_slots;
-  out.scalar = leaf_triangles(prims, rest);
-  padded.insert(padded.end(), rest.begin(), rest.end());
-  bvh.prims = std::move(padded);
-  return out;
+  return block_leaves(prims, items, bvh.prims, leaves);
+}
+
+// Whether reference `p` of a laid-out leaf is one of its items (not padding, not a quad's
+// second lane).
+inline bool is_leaf_item(const std::vector<TriangleBlock>& blocks, uint32_t block_slots,
+                         uint32_t p) {
+  return p >= block_slots || (blocks[p / kLeafBlock].item_mask >> (p % kLeafBlock) & 1u);
 }
 
 // The ray's constants of the pass, splatted once per ray rather than once per leaf (for the

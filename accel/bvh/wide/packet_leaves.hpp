@@ -171,7 +171,7 @@ struct PacketLeaves {
             // A split polygon's triangle, a quad the pass could not reject, or a polygon
             // tested by id: the whole test, by reference.
             bool f = false;
-            hit = tree.template item<Any>(ref, pr[i], best[i], stats, f);
+            hit = tree.leaf_tests().template item<Any>(ref, pr[i], best[i], stats, f);
             if constexpr (!Any) hit = f;
           }
           if constexpr (Any) {

@@ -11,9 +11,7 @@
 #include "accel/bvh/wide/wide_bvh.hpp"
 #include "accel/bvh/wide/packet.hpp"
 #include "accel/bvh/wide/leaf_blocks.hpp"
-#include "accel/bvh/wide/leaf_cones.hpp"
-#include "accel/bvh/wide/leaf_spheres.hpp"
-#include "accel/bvh/wide/leaf_triangles.hpp"
+#include "accel/bvh/wide/leaf_tests.hpp"
 #include "accel/bvh/wide/child_boxes.hpp"
 #include "accel/bvh/wide/packet_leaves.hpp"
 #include "accel/common/memory_info.hpp"
@@ -126,155 +124,31 @@ class WideBvhStrategy final : public BvhQueries<WideBvhStrategy<W, L>> {
     float tnear;
   };
 
-  // One leaf item that is not tested from a triangle copy: through LeafItems (by id).
-  template <bool Any, class Stats>
-  bool item(uint32_t ref, const PreparedRay& r, Hit& best, Stats& stats, bool& found) const {
-    if constexpr (Any) {
-      return items_.occludes(prims_, ref, r, stats);
-    } else {
-      found |= items_.intersect(prims_, ref, r, best, stats);
-      return false;
-    }
+  // The leaves' tests (bvh/wide/leaf_tests.hpp), over this tree's layout.
+  LeafTests<V4> leaf_tests() const {
+    return {prims_, items_, bvh_.prims.data(), blocks_.data(), block_slots_,
+            leaf_tris_.empty() ? nullptr : leaf_tris_.data()};
   }
 
-  // The tests of the block's `lanes` the pass rejected, counted as the kernel counts a miss.
-  template <class Stats>
-  static void count_misses(const TriangleBlock& block, uint32_t lanes, Stats& stats) {
-    const uint32_t polygons = lanes & (block.polygon_mask | block.quad_mask);
-    const uint32_t spheres = lanes & block.sphere_mask, cones = lanes & block.cone_mask;
-    stats.add(Counter::prim_triangle,
-              uint32_t(std::popcount(lanes & ~polygons & ~spheres & ~cones)));
-    stats.add(Counter::prim_polygon, uint32_t(std::popcount(polygons)));
-    stats.add(Counter::prim_sphere, uint32_t(std::popcount(spheres)));
-    stats.add(Counter::prim_cone, uint32_t(std::popcount(cones)));
-  }
-
-  // The leaf from its blocks: the scalar loop below, item for item, except that the triangles,
-  // spheres and cones the SIMD passes reject are only counted (see bvh/wide/leaf_blocks.hpp for why
-  // that is exact).
+  // A leaf laid out in blocks (the packets' lone rays call this directly).
   template <bool Any, class Stats>
   bool block_leaf(uint32_t first, uint32_t count, const PreparedRay& r, const LeafRay<V4>& lr,
                   Hit& best, Stats& stats, bool& found) const {
-    for (uint32_t p = first, end = first + count; p < end;) {
-      const uint32_t lo = p % kLeafBlock, hi = std::min(kLeafBlock, lo + (end - p));
-      const uint32_t base = p - lo;
-      p += hi - lo;
-      const TriangleBlock& block = blocks_[base / kLeafBlock];
-      const uint32_t valid = ((1u << hi) - 1) & ~((1u << lo) - 1);
-      const uint32_t tri = block.triangle_mask & valid, sph = block.sphere_mask & valid;
-      const uint32_t filtered = block.pass_mask() & valid;
-      uint32_t missed = 0;  // item lanes
-      LaneEdges edges;  // filled only when a triangle lane needs the scalar second half
-      if (filtered) {
-        const BlockEdges<V4> e(block, lr);
-        missed = e.misses(block, r, filtered);
-        if (tri & ~missed) edges.store(e);
-        // A quad is a miss when both its lanes are; it is then its first lane.
-        const uint32_t quads = block.quad_mask;
-        missed = (missed & ~(quads | quads << 1)) | (quads & missed & missed >> 1);
-      }
-      // The sphere pass only where it tests two or more spheres at once: a lone sphere runs the
-      // scalar first half (the same kernel) instead, without the lane stores.
-      const bool sphere_pass = std::popcount(sph) >= 2;
-      LaneSpheres spheres;  // filled only when a sphere lane needs the scalar second half
-      if (sphere_pass) {
-        const BlockSpheres<V4> s(block, r, lr);
-        const uint32_t sphere_missed = s.certain_misses() & sph;
-        if (sph & ~sphere_missed) spheres.store(s);
-        missed |= sphere_missed;
-      }
-      // The cone pass likewise, in double over 4 lanes (bvh/wide/leaf_cones.hpp).
-      const uint32_t con = block.cone_mask & valid;
-      const bool cone_pass = std::popcount(con) >= 2;
-      LaneCones cones;  // filled only when a cone lane needs the scalar second half
-      if (cone_pass) {
-        const BlockCones<D4> c(block, r);
-        const uint32_t cone_missed = c.certain_misses() & con;
-        if (con & ~cone_missed) cones.store(c);
-        missed |= cone_missed;
-      }
-      uint32_t todo = valid & block.item_mask & ~missed;
-      while (todo) {
-        const uint32_t i = uint32_t(__builtin_ctz(todo));
-        todo &= todo - 1;
-        if constexpr (Stats::counting) {
-          // Rejected lanes before this one: counted now, so that an occluder stops the count
-          // exactly where the scalar loop stops.
-          const uint32_t before = missed & ((1u << i) - 1);
-          count_misses(block, before, stats);
-          missed &= ~before;
-        }
-        const uint32_t ref = bvh_.prims[base + i];
-        if (tri >> i & 1) {
-          const LeafTriangle l = block.lane(i);
-          const LaneTriangle t{l.v0, l.v1, l.v2, l.side, l.is_polygon, edges.lane(i)};
-          if constexpr (Any) {
-            if (occludes_counted_triangle(t, r, stats)) return true;
-          } else {
-            found |= intersect_leaf_triangle(t, ref, r, best, stats);
-          }
-        } else if (sph >> i & 1) {
-          const SphereDisc s = sphere_pass ? spheres.lane(i, lr.a)
-                                           : sphere_disc(block.sphere_center(i),
-                                                         block.sphere_radius(i), r);
-          if constexpr (Any) {
-            if (occludes_leaf_sphere(s, block.side[i], r, stats)) return true;
-          } else {
-            found |= intersect_leaf_sphere(s, block.side[i], ref, r, best, stats);
-          }
-        } else if (con >> i & 1) {
-          const ConeFrame f = block.cone_frame(i);
-          const ConeQuadratic q = cone_pass ? cones.lane(i) : cone_quadratic(f, r);
-          if constexpr (Any) {
-            if (occludes_leaf_cone(f, q, r, stats)) return true;
-          } else {
-            found |= intersect_leaf_cone(f, q, ref, r, best, stats);
-          }
-        } else if (item<Any>(ref, r, best, stats, found)) {
-          return true;
-        }
-      }
-      if constexpr (Stats::counting) count_misses(block, missed, stats);
-    }
-    return false;
+    return leaf_tests().template block_leaf<Any>(first, count, r, lr, best, stats, found);
   }
 
   template <class Stats>
   void cone_leaf(uint32_t first, uint32_t count, std::vector<uint32_t>& ids, Stats& stats) const {
     if constexpr (Stats::counting) stats.add(Counter::leaf);
     for (uint32_t p = first; p < first + count; ++p)
-      if (p >= block_slots_ || (blocks_[p / kLeafBlock].item_mask >> (p % kLeafBlock) & 1u))
-        ids.push_back(items_.prim_of(bvh_.prims[p]));
+      if (is_leaf_item(blocks_, block_slots_, p)) ids.push_back(items_.prim_of(bvh_.prims[p]));
   }
 
   template <bool Any, class Stats>
   bool leaf(uint32_t first, uint32_t count, const PreparedRay& r, const LeafRay<V4>& lr,
             Hit& best, Stats& stats, bool& found) const {
     if constexpr (Stats::counting) stats.add(Counter::leaf);
-    if (first < block_slots_) return block_leaf<Any>(first, count, r, lr, best, stats, found);
-    const LeafTriangle* tris = leaf_tris_.empty() ? nullptr : leaf_tris_.data() + (first - block_slots_);
-    for (uint32_t i = 0; i < count; ++i) {
-      const uint32_t ref = bvh_.prims[first + i];
-      if (tris && tris[i].is_triangle) {
-        if constexpr (Any) {
-          if (occludes_counted_triangle(tris[i], r, stats)) return true;
-        } else {
-          found |= intersect_leaf_triangle(tris[i], ref, r, best, stats);
-        }
-        continue;
-      }
-      if (tris && tris[i].is_sphere) {
-        const SphereDisc s = sphere_disc(tris[i].v0, tris[i].v1.x, r);
-        if constexpr (Any) {
-          if (occludes_leaf_sphere(s, tris[i].side, r, stats)) return true;
-        } else {
-          found |= intersect_leaf_sphere(s, tris[i].side, ref, r, best, stats);
-        }
-        continue;
-      }
-      if (item<Any>(ref, r, best, stats, found)) return true;
-    }
-    return false;
+    return leaf_tests().template leaf<Any>(first, count, r, lr, best, stats, found);
   }
 
   template <bool Any, class Stats>
