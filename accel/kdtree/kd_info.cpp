@@ -36,10 +36,16 @@ nlohmann::json KdTree::info() const {
   for (const KdLeaf& l : tree_.leaves) empty += l.count == 0;
   const std::size_t node_bytes =
       tree_.nodes.size() * sizeof(KdNode) + tree_.leaves.size() * sizeof(KdLeaf);
-  const std::size_t ref_bytes = tree_.ids.size() * sizeof(uint32_t);
-  nlohmann::json info = cell_info({"kdtree", params_, tree_.nodes.size(), node_bytes + ref_bytes,
-                                   depth, build_ms_, tree_.ids.size(), prims_.size(), pad_});
-  add_memory_info(info, {node_bytes, ref_bytes, 0}, prims_.size());
+  // Held: the tree as built and its leaves laid out for the tests (slots, padded references,
+  // blocks and copies).
+  const std::size_t layout_node_bytes = slots_.size() * sizeof(KdLeaf);
+  const std::size_t ref_bytes = (tree_.ids.size() + refs_.size()) * sizeof(uint32_t);
+  const std::size_t copy_bytes =
+      items_.bytes() + blocks_.size() * sizeof(TriangleBlock) + leaf_tris_.size() * sizeof(LeafTriangle);
+  const std::size_t bytes = node_bytes + layout_node_bytes + ref_bytes + copy_bytes;
+  nlohmann::json info = cell_info({"kdtree", params_, tree_.nodes.size(), bytes, depth, build_ms_,
+                                   tree_.ids.size(), prims_.size(), pad_});
+  add_memory_info(info, {node_bytes + layout_node_bytes, ref_bytes, copy_bytes}, prims_.size());
   const double root_area = box_.surface_area();
   const double sah = tree_.nodes.empty() || !(root_area > 0.0)
                          ? 0.0
@@ -49,6 +55,10 @@ nlohmann::json KdTree::info() const {
                {"empty_leaves", empty},
                {"leaf_depth_histogram", histogram},
                {"max_depth", max_depth_},
+               {"leaf_test", blocks_.empty() ? "none (no leaf with two triangles, spheres or cones)"
+                                             : V4::name},
+               {"block_leaves", block_leaves_},
+               {"split_polygon_triangles", items_.triangles()},
                {"sah_cost", sah}});
   return info;
 }

@@ -11,6 +11,7 @@
 #include "accel/common/overlap.hpp"
 #include "accel/common/param_checks.hpp"
 #include "accel/kdtree/kd_build.hpp"
+#include "scene/polygon_bvh.hpp"
 
 namespace cb {
 namespace {
@@ -73,8 +74,96 @@ KdTree::KdTree(const PrimitiveSet& prims, const Params& params)
     if (median) build_kd_median(prims, box_, m, limits, tree_);
     else build_kd_sah(prims, box_, costs, limits, tree_);
   }
+  const std::string polygons = params.get<std::string>("polygons");
+  lay_out_leaves(polygons == "triangles" ? 0
+                 : polygons == "large"   ? kPolygonBvhMinTriangles
+                                         : UINT32_MAX);
   build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                   .count();
+}
+
+namespace {
+
+// Each leaf's box, by leaf index.
+std::vector<Box3> leaf_boxes(const KdTreeData& tree, const Box3& root) {
+  std::vector<Box3> boxes(tree.leaves.size());
+  if (tree.nodes.empty()) return boxes;
+  std::vector<std::pair<uint32_t, Box3>> stack{{0u, root}};
+  while (!stack.empty()) {
+    const auto [n, box] = stack.back();
+    stack.pop_back();
+    const KdNode& node = tree.nodes[n];
+    if (node.is_leaf()) {
+      boxes[node.index()] = box;
+      continue;
+    }
+    stack.push_back({n + 1, below_box(box, node.axis(), node.split)});
+    stack.push_back({node.index(), above_box(box, node.axis(), node.split)});
+  }
+  return boxes;
+}
+
+}  // namespace
+
+void KdTree::lay_out_leaves(uint32_t split_polygons_over) {
+  // Item numbers: primitive i is item i; a split polygon's triangles follow, numbered once each
+  // however many leaves refer to them (LeafItems copies each once).
+  std::vector<BuildItem> items;
+  std::vector<uint32_t> first_part;  // by primitive: its first triangle's item, if split
+  const auto split = [&](uint32_t id) {
+    return prims_.type(id) == PrimType::polygon &&
+           prims_.polygon_triangles(id).size() > split_polygons_over;
+  };
+  for (uint32_t id = 0; id < prims_.size(); ++id) {
+    if (!split(id)) continue;
+    if (items.empty()) {
+      items.reserve(prims_.size());
+      for (uint32_t i = 0; i < prims_.size(); ++i) items.push_back({i, BuildItem::kWhole});
+      first_part.assign(prims_.size(), 0);
+    }
+    first_part[id] = uint32_t(items.size());
+    for (uint32_t k = 0; k < prims_.polygon_triangles(id).size(); ++k) items.push_back({id, k});
+  }
+  slots_ = tree_.leaves;
+  if (items.empty()) {
+    refs_ = tree_.ids;
+  } else {
+    // A split polygon's leaf refers to those of its triangles that meet the leaf's padded box
+    // (the test that put the polygon there): a hit on the polygon is on one of them.
+    const std::vector<Box3> boxes = leaf_boxes(tree_, box_);
+    refs_.clear();
+    refs_.reserve(tree_.ids.size());
+    for (std::size_t l = 0; l < slots_.size(); ++l) {
+      const KdLeaf built = tree_.leaves[l];
+      const Box3 box = padded(boxes[l], pad_);
+      slots_[l].begin = uint32_t(refs_.size());
+      for (uint32_t k = built.begin; k < built.begin + built.count; ++k) {
+        const uint32_t id = tree_.ids[k];
+        if (!split(id)) {
+          refs_.push_back(id);
+          continue;
+        }
+        const auto tris = prims_.polygon_triangles(id);
+        const std::size_t at = refs_.size();
+        for (uint32_t part = 0; part < tris.size(); ++part)
+          if (triangle_box_overlap(tris[part].v0, tris[part].v1, tris[part].v2, box))
+            refs_.push_back(first_part[id] + part);
+        // More than a polygon's own BVH starts at: the polygon's test (walking that BVH) is
+        // cheaper than its triangles one by one, on shadow rays leaving the polygon above all.
+        if (refs_.size() - at > kPolygonBvhMinTriangles) refs_.resize(at), refs_.push_back(id);
+      }
+      slots_[l].count = uint32_t(refs_.size()) - slots_[l].begin;
+    }
+    items_ = LeafItems(prims_, items, refs_);
+  }
+  std::vector<LeafRange> leaves;
+  leaves.reserve(slots_.size());
+  for (KdLeaf& l : slots_) leaves.push_back({&l.begin, &l.count});
+  LeafBlocks laid_out = block_leaves(prims_, items_, refs_, leaves);
+  blocks_ = std::move(laid_out.blocks);
+  block_slots_ = laid_out.block_slots;
+  leaf_tris_ = std::move(laid_out.scalar);
+  block_leaves_ = laid_out.block_leaves;
 }
 
 StrategyEntry kdtree_entry() {
@@ -102,6 +191,15 @@ StrategyEntry kdtree_entry() {
             "deepest leaf (the root is depth 0), at most 60; 0: 8 + 1.3 floor(log2 N), rounded "
             "(pbrt's rule after Havran)"},
            mailbox_spec(true),
+           {"polygons", "large",
+            "what a leaf refers to of a polygon it holds: the whole polygon, whose test walks its "
+            "triangles (whole), or those of its triangles that meet the leaf's box, each tested "
+            "on its own, unless more than 8 do (triangles; large: only polygons of more than 8 "
+            "triangles, such as the 144-gon gear faces). The tree is the same; so is every hit. "
+            "A split polygon's tests "
+            "count as prim_triangle/hit_triangle, one per triangle tested, plus one prim_polygon "
+            "when a hit on a shared edge is settled, as the bvh's",
+            {"whole", "triangles", "large"}},
            {"max_nodes", int64_t(1) << 24,
             "cap on nodes (8 B each, plus 8 B per leaf); a build above it stops with an error"},
            max_refs_spec("leaf")},

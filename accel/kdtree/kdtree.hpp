@@ -2,9 +2,12 @@
 // heuristic over sorted event lists with perfect splits (Wald & Havran 2006) or by spatial
 // median splits, and traversed front to back with an explicit stack (Havran's recursive
 // traversal, 2000). Primitives near a split plane are referenced on both sides (padded exact
-// overlap, as in the octree), so the leaves' parameter intervals may be decided in float.
+// overlap, as in the octree), so the leaves' parameter intervals may be decided in float. The
+// leaves are tested as the default bvh's are: laid out in SIMD blocks of 4 that reject certain
+// misses at once (accel/bvh/wide/leaf_tests.hpp), with the same tests and counts as one by one.
 #pragma once
 
+#include "accel/bvh/wide/leaf_tests.hpp"
 #include "accel/common/dda.hpp"
 #include "accel/common/leaf_intersect.hpp"
 #include "accel/common/mailboxed_strategy.hpp"
@@ -31,16 +34,45 @@ class KdTree final : public MailboxedStrategy<KdTree> {
  private:
   friend class MailboxedStrategy<KdTree>;
 
+  using V4 = DefaultLanes<4>;  // the lanes of the leaf blocks' pass
+
+  LeafTests<V4> leaf_tests() const {
+    return {prims_, items_, refs_.data(), blocks_.data(), block_slots_, leaf_tris_.data()};
+  }
+
   template <class Mailbox, class Stats>
   bool closest_with(const PreparedRay& r, Hit& hit, Stats& stats) const {
-    const auto along = [&](float tmax, auto&& visit) { return walk(r, tmax, stats, visit); };
-    return closest_in_leaves<Mailbox>(prims_, tree_.ids.data(), r, hit, stats, along);
+    Mailbox mb;
+    const LeafRay<V4> lr(r);
+    const LeafTests<V4> tests = leaf_tests();
+    bool found = false;
+    walk(r, hit.t, stats, [&](const KdLeaf& leaf, float t_exit) {
+      count_leaf(leaf.count, stats);
+      tests.template leaf<false>(leaf.begin, leaf.count, r, lr, hit, stats, found,
+                                 MailboxSkip<Mailbox>{mb});
+      // A primitive of this leaf may be hit beyond it, where a later leaf may hold a nearer
+      // one: the hit is kept as a bound and accepted once the walk has passed it.
+      return hit.t <= t_exit;
+    });
+    return found;
   }
   template <class Mailbox, class Stats>
   bool any_with(const PreparedRay& r, Stats& stats) const {
-    const auto along = [&](float tmax, auto&& visit) { return walk(r, tmax, stats, visit); };
-    return any_in_leaves<Mailbox>(prims_, tree_.ids.data(), r, stats, along);
+    Mailbox mb;
+    const LeafRay<V4> lr(r);
+    const LeafTests<V4> tests = leaf_tests();
+    Hit unused;
+    bool found = false;
+    return walk(r, r.tmax, stats, [&](const KdLeaf& leaf, float) {
+      count_leaf(leaf.count, stats);
+      return tests.template leaf<true>(leaf.begin, leaf.count, r, lr, unused, stats, found,
+                                       MailboxSkip<Mailbox>{mb});
+    });
   }
+
+  // Lays the leaves out for the tests: slots_, refs_, items_, blocks_ and leaf_tris_ from
+  // tree_, a polygon of more than `split_polygons_over` triangles as its triangles.
+  void lay_out_leaves(uint32_t split_polygons_over);
 
   // The ray's origin and reciprocal direction as plain arrays (glm's operator[] is a switch),
   // and which axes it crosses planes on, gathered once per query.
@@ -96,7 +128,7 @@ class KdTree final : public MailboxedStrategy<KdTree> {
         }
         node = &tree_.nodes[n];
       }
-      if (visit(tree_.leaves[node->index()], te)) return true;
+      if (visit(slots_[node->index()], te)) return true;
       if (sp == 0) return false;
       --sp;
       n = stack[sp].node, ts = stack[sp].ts, te = stack[sp].te;
@@ -108,10 +140,10 @@ class KdTree final : public MailboxedStrategy<KdTree> {
                  Stats& stats) const {
     const KdNode& node = tree_.nodes[n];
     if (node.is_leaf()) {
-      const KdLeaf& leaf = tree_.leaves[node.index()];
+      const KdLeaf& leaf = slots_[node.index()];
       count_leaf(leaf.count, stats);
-      ids.insert(ids.end(), tree_.ids.begin() + leaf.begin,
-                 tree_.ids.begin() + leaf.begin + leaf.count);
+      for (uint32_t p = leaf.begin; p < leaf.begin + leaf.count; ++p)
+        if (is_leaf_item(blocks_, block_slots_, p)) ids.push_back(items_.prim_of(refs_[p]));
       return;
     }
     if constexpr (Stats::counting) {
@@ -131,7 +163,17 @@ class KdTree final : public MailboxedStrategy<KdTree> {
   double traversal_cost_ = 0.0, intersection_cost_ = 0.0;  // the SAH's (reported for both)
   double build_ms_ = 0.0;
   Box3 box_;
-  KdTreeData tree_;
+  KdTreeData tree_;  // as built
+  // The leaves as the queries test them (accel/bvh/wide/leaf_blocks.hpp): the tree's leaves
+  // renumbered into refs_ (slots_ parallel to tree_.leaves), those worth it in blocks_, the
+  // others' copies in leaf_tris_; items_ has the split polygons' triangles.
+  LeafItems items_;
+  std::vector<KdLeaf> slots_;
+  std::vector<uint32_t> refs_;
+  std::vector<TriangleBlock> blocks_;
+  uint32_t block_slots_ = 0;
+  std::vector<LeafTriangle> leaf_tris_;
+  std::size_t block_leaves_ = 0;
 };
 
 StrategyEntry kdtree_entry();

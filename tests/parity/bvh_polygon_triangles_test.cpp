@@ -1,5 +1,5 @@
-// Parity with brute force of the BVH with polygons split into triangles (polygons=triangles /
-// large): the hit must be brute force's (polygon id, triangle index, t, u, v bit for bit, which
+// Parity with brute force of the BVH and the kd-tree with polygons split into triangles
+// (polygons=triangles / large): the hit must be brute force's (polygon id, triangle index, t, u, v bit for bit, which
 // check_parity compares), also on rays through the edges and vertices that a polygon's
 // triangles share, where exact ties between triangles of one polygon and between coincident
 // polygons have to resolve as brute force resolves them.
@@ -26,6 +26,13 @@ std::vector<nlohmann::json> split_settings() {
   out.push_back({{"width", 8}, {"polygons", "triangles"}, {"leaf_triangles", "inline"}});
   out.push_back({{"width", 8}, {"polygons", "triangles"}, {"leaf_triangles", "simd"}});
   return out;
+}
+
+// The kd-tree's: its leaves refer to a polygon's triangles, the tree is built on whole polygons.
+std::vector<nlohmann::json> kd_split_settings() {
+  return {{{"polygons", "triangles"}},
+          {{"polygons", "large"}, {"mailbox", false}},
+          {{"polygons", "triangles"}, {"builder", {{"name", "median"}, {"leaf_size", 1}}}}};
 }
 
 // A concave comb with integer vertices in z = 0 (20 vertices, 18 triangles: above the size at
@@ -154,6 +161,7 @@ TEST(BvhPolygonTriangles, RaysThroughSharedEdgesAndVertices) {
   EXPECT_EQ(hits, int(rays.size()));
   EXPECT_GT(ties, 10);
   for (const auto& params : split_settings()) CB_EXPECT_PARITY(scene, rays, "bvh", params);
+  for (const auto& params : kd_split_settings()) CB_EXPECT_PARITY(scene, rays, "kdtree", params);
   for (const char* polygons : {"triangles", "large"})
     CB_EXPECT_PARITY(scene, rays, "bvh-sphere", (nlohmann::json{{"polygons", polygons}}));
 }
@@ -167,6 +175,7 @@ TEST(BvhPolygonTriangles, CoincidentPolygonsTieToTheLowerId) {
   const PrimitiveSet prims(scene);
   const std::vector<Ray> rays = shared_edge_rays(prims, 5, 20);
   for (const auto& params : split_settings()) CB_EXPECT_PARITY(scene, rays, "bvh", params);
+  for (const auto& params : kd_split_settings()) CB_EXPECT_PARITY(scene, rays, "kdtree", params);
 }
 
 TEST(BvhPolygonTriangles, RandomRaysThroughSharedEdges) {
@@ -175,6 +184,8 @@ TEST(BvhPolygonTriangles, RandomRaysThroughSharedEdges) {
     const PrimitiveSet prims(scene);
     const std::vector<Ray> rays = shared_edge_rays(prims, seed, 40);
     for (const auto& params : split_settings()) CB_EXPECT_PARITY(scene, rays, "bvh", params);
+    for (const auto& params : kd_split_settings()) CB_EXPECT_PARITY(scene, rays, "kdtree", params);
+  for (const auto& params : kd_split_settings()) CB_EXPECT_PARITY(scene, rays, "kdtree", params);
     CB_EXPECT_PARITY(scene, rays, "bvh-sphere", (nlohmann::json{{"polygons", "triangles"}}));
   }
 }
@@ -189,6 +200,10 @@ TEST(BvhPolygonTriangles, RandomScenes) {
     for (const auto& params : split_settings()) {
       CB_EXPECT_PARITY(s, rays, "bvh", params);
       CB_EXPECT_PARITY(s, eye, "bvh", params);
+    }
+    for (const auto& params : kd_split_settings()) {
+      CB_EXPECT_PARITY(s, rays, "kdtree", params);
+      CB_EXPECT_PARITY(s, eye, "kdtree", params);
     }
   }
 }
@@ -211,18 +226,22 @@ TEST(BvhPolygonTriangles, ARayLeavingAGearFaceDoesNotHitItAgain) {
   }
   CB_EXPECT_PARITY(scene, std::vector<Ray>{r}, "bvh-sphere", (nlohmann::json{{"polygons", "large"}}));
   CB_EXPECT_PARITY(scene, std::vector<Ray>{r}, "bvh", (nlohmann::json{{"builder", "median"}}));
+  for (const auto& params : kd_split_settings())
+    CB_EXPECT_PARITY(scene, std::vector<Ray>{r}, "kdtree", params);
 }
 
 TEST(BvhPolygonTriangles, SpdScenes) {
   CB_REQUIRE_SPD(spd);
   expect_spd_parity(spd, "bvh", split_settings(), false);
   expect_spd_parity(spd, "bvh-sphere", {{{"polygons", "triangles"}}}, false);
+  expect_spd_parity(spd, "kdtree", kd_split_settings(), false);
 }
 
 TEST(BvhPolygonTriangles, SpdScenesAtStandardSize) {
   CB_REQUIRE_SPD(spd);
   expect_spd_parity(spd, "bvh", {{{"width", 8}, {"polygons", "triangles"}},
                                  {{"width", 2}, {"polygons", "triangles"}}}, true);
+  expect_spd_parity(spd, "kdtree", {{{"polygons", "triangles"}}}, true);
 }
 
 }  // namespace

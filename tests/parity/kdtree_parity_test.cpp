@@ -33,6 +33,8 @@ const std::vector<json>& settings() {
       {{"builder", {{"name", "median"}, {"leaf_size", 1}}}, {"max_depth", 10}},
       {{"builder", {{"name", "median"}, {"axis", "round-robin"}, {"leaf_size", 8}}},
        {"mailbox", true}},
+      {{"polygons", "whole"}},
+      {{"polygons", "triangles"}, {"mailbox", false}},
   };
   return all;
 }

@@ -64,7 +64,16 @@ TEST(KdTree, InfoFiguresAndLayout) {
     // 8 + 1.3 floor(log2 500) = 18.4, rounded.
     EXPECT_EQ(i["max_depth"], 18);
     EXPECT_LE(i["depth"].get<int>(), 18);
-    EXPECT_EQ(i["bytes"], nodes * 8 + leaves * 8 + i["references"].get<uint64_t>() * 4);
+    // Held: the tree as built (8-byte nodes and leaves, 4-byte ids) and its leaves laid out
+    // for the tests (8-byte slots, the ids again with the blocks' padding and split polygons'
+    // triangles, 160-byte blocks of four and 40-byte copies of the others' triangles).
+    const json& m = i["memory"];
+    const uint64_t refs = i["references"];
+    EXPECT_EQ(m["nodes"], nodes * 8 + 2 * leaves * 8);
+    EXPECT_GE(m["references"].get<uint64_t>(), 2 * refs * 4);
+    EXPECT_GE(m["primitive_copies"].get<uint64_t>(), (m["references"].get<uint64_t>() / 4 - refs) * 40);
+    EXPECT_EQ(i["bytes"], m["nodes"].get<uint64_t>() + m["references"].get<uint64_t>() +
+                              m["primitive_copies"].get<uint64_t>());
     EXPECT_GE(i["references"].get<uint64_t>(), p.size());
     EXPECT_GT(i["sah_cost"].get<double>(), 0.0);
     // Depth first: every interior node's below child is the next node, its above child later.
