@@ -3,11 +3,14 @@
 // handed down to the children by a stable filter, only the primitives that straddle the plane
 // being clipped again (perfect splits) and their few new events sorted and merged in.
 //
-// Membership is decided as in the octree: a primitive is in a child when it overlaps the
-// child's padded box (exactly), so primitives touching or lying in the plane are referenced on
-// both sides, and the cost estimate counts them so. The events are the primitives' parts inside
-// the padded node box, which lets most primitives be placed from their events alone: one that
-// ends more than the padding before the plane cannot reach the padded box beyond it.
+// Membership: a primitive is in a child when it overlaps the child's padded box (exactly), as
+// in the octree, except where all it has beyond the plane is within the padding of it: then it
+// is on its own side only (one lying in the plane: below). A primitive touching the plane at a
+// vertex or an edge, as a mesh's triangles do at every plane through their shared vertices, is
+// so referenced once, not on both sides. That is exact because the walk (kdtree.hpp) visits
+// both children wherever the ray passes within twice the padding of the plane, where such a
+// sliver lies, and the cost estimate counts them so. The events are the primitives' parts
+// inside the padded node box, which lets most primitives be placed from their events alone.
 //
 // Large nodes build their two subtrees in parallel (oneTBB), the above one into a tree of its
 // own spliced in after the below one, so the arrays are those of the serial build, node for
@@ -112,11 +115,11 @@ struct SahBuilder {
   static double area_of_box(const Box3& box) { return AreaOnAxis(box, 0)(box.extent()[0]); }
 
   // The cheapest plane strictly inside the node, if it beats a leaf. At each event position p
-  // three planes are candidates: p itself, where whatever touches the plane is on both sides
-  // (the padded assignment puts it there), and p -/+ 2 pad when no other event is that close,
-  // which leave what starts (or ends) at p wholly on one side: the empty-space cuts at a
-  // primitive's bounds. Primitives without events (in the list through the padding of the
-  // overlap test, nothing of them inside the padded box) count on both sides.
+  // three planes are candidates: p itself, where what ends or lies at p is below and what
+  // starts there above (assign_sides), and p -/+ 2 pad when no other event is that close: the
+  // empty-space cuts at a primitive's bounds. Primitives without events (in the list through
+  // the padding of the overlap test, nothing of them inside the padded box) count on both
+  // sides.
   Split best_split(const Box3& box, const NodeLists& node) const {
     const std::size_t count = node.ids.size(), with_events = node.with_events;
     const double others = double(count - with_events);
@@ -127,7 +130,9 @@ struct SahBuilder {
     for (int a = 0; a < 3; ++a) {
       const AreaOnAxis area_of(box, a);
       const auto consider = [&](float q, double below, double above) {
-        if (!(q > box.lo[a] && q < box.hi[a])) return;
+        // A plane within reach of the node's faces (twice the padding) separates nothing the
+        // walk does not visit on both sides.
+        if (!(q > box.lo[a] + delta && q < box.hi[a] - delta)) return;
         const double c = split_cost(box, area_of, area, a, q, below + others, above + others);
         if (c < best.cost) best = {a, q, c};
       };
@@ -147,7 +152,7 @@ struct SahBuilder {
         const float next = i < size ? list[i].pos : kInf;
         const double nl_after = nl + starts + planars, nr_after = nr - ends - planars;
         if (prev < p - 2.0f * delta) consider(p - delta, nl, nr);
-        consider(p, nl + planars + starts, nr_after + planars + ends);
+        consider(p, nl + planars, nr_after);
         if (next > p + 2.0f * delta) consider(p + delta, nl_after, nr_after);
         nl = nl_after, nr = nr_after, prev = p;
       }
@@ -156,8 +161,9 @@ struct SahBuilder {
   }
 
   // side[id] for every primitive of the list: from its events on the split axis when it ends
-  // (or starts) more than the padding away from the plane, by the exact test otherwise; how
-  // many primitives each child gets, and how many of those only on its side have events.
+  // (or starts) within the padding beyond the plane or anywhere before it, by the exact test
+  // otherwise; how many primitives each child gets, and how many of those only on its side
+  // have events.
   void assign_sides(const Box3& box, const Split& s, const NodeLists& node, Scratch& sc,
                     std::size_t (&in_child_count)[2], std::size_t (&only_with_events)[2]) const {
     for (const uint32_t id : node.ids) sc.lo[id] = kInf, sc.hi[id] = -kInf;
@@ -166,12 +172,11 @@ struct SahBuilder {
       if (e.type() != KdEvent::start) sc.hi[e.prim()] = e.pos;
     }
     const Box3 b = below_box(box, s.axis, s.pos), a = above_box(box, s.axis, s.pos);
-    const float margin = 2.0f * limits.pad;
     for (const uint32_t id : node.ids) {
       const float lo = sc.lo[id], hi = sc.hi[id];
       const bool has_events = lo <= hi;
-      if (has_events && hi < s.pos - margin) sc.side[id] = kBelow;
-      else if (has_events && lo > s.pos + margin) sc.side[id] = kAbove;
+      if (has_events && hi <= s.pos + limits.pad) sc.side[id] = kBelow;
+      else if (has_events && lo >= s.pos - limits.pad) sc.side[id] = kAbove;
       else
         sc.side[id] = uint8_t((in_child(prims, id, b, limits.pad) ? kBelow : 0) |
                               (in_child(prims, id, a, limits.pad) ? kAbove : 0));

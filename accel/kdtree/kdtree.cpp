@@ -60,6 +60,8 @@ KdTree::KdTree(const PrimitiveSet& prims, const Params& params)
   const auto start = std::chrono::steady_clock::now();
   pad_ = overlap_pad(prims.scene_bounds());
   box_ = padded(prims.scene_bounds(), pad_);
+  reach_ = 2.0f * pad_;
+  clip_box_ = padded(box_, pad_);
   const int depth = int(int_param("kdtree", params, "max_depth", 0, kKdMaxDepth));
   max_depth_ = depth > 0 ? depth : automatic_depth(prims.size());
   const KdLimits limits{max_depth_,

@@ -1,9 +1,11 @@
 // `kdtree`: an axis-aligned BSP tree (Bentley 1975; Kaplan 1985), built by the surface area
 // heuristic over sorted event lists with perfect splits (Wald & Havran 2006) or by spatial
 // median splits, and traversed front to back with an explicit stack (Havran's recursive
-// traversal, 2000). Primitives near a split plane are referenced on both sides (padded exact
-// overlap, as in the octree), so the leaves' parameter intervals may be decided in float. The
-// leaves are tested as the default bvh's are: laid out in SIMD blocks of 4 that reject certain
+// traversal, 2000). A primitive is in each child its part within the padding of the child's box
+// meets (padded exact overlap, as in the octree), except a sliver within the padding beyond a
+// split plane, and the walk visits each child the ray passes within twice the padding of
+// (walk, below), so the leaves' parameter intervals may be decided in float. The leaves are
+// tested as the default bvh's are: laid out in SIMD blocks of 4 that reject certain
 // misses at once (accel/bvh/wide/leaf_tests.hpp), with the same tests and counts as one by one.
 #pragma once
 
@@ -11,6 +13,7 @@
 #include "accel/common/dda.hpp"
 #include "accel/common/leaf_intersect.hpp"
 #include "accel/common/mailboxed_strategy.hpp"
+#include "accel/common/overlap.hpp"
 #include "accel/kdtree/kd_node.hpp"
 #include "accel/registry.hpp"
 
@@ -46,13 +49,13 @@ class KdTree final : public MailboxedStrategy<KdTree> {
     const LeafRay<V4> lr(r);
     const LeafTests<V4> tests = leaf_tests();
     bool found = false;
-    walk(r, hit.t, stats, [&](const KdLeaf& leaf, float t_exit) {
+    walk(r, hit.t, stats, [&](const KdLeaf& leaf, float bound) {
       count_leaf(leaf.count, stats);
       tests.template leaf<false>(leaf.begin, leaf.count, r, lr, hit, stats, found,
                                  MailboxSkip<Mailbox>{mb});
       // A primitive of this leaf may be hit beyond it, where a later leaf may hold a nearer
-      // one: the hit is kept as a bound and accepted once the walk has passed it.
-      return hit.t <= t_exit;
+      // one: the hit is kept as a bound and accepted once no later leaf can hold a nearer one.
+      return hit.t < bound;
     });
     return found;
   }
@@ -75,63 +78,88 @@ class KdTree final : public MailboxedStrategy<KdTree> {
   void lay_out_leaves(uint32_t split_polygons_over);
 
   // The ray's origin and reciprocal direction as plain arrays (glm's operator[] is a switch),
-  // and which axes it crosses planes on, gathered once per query.
+  // which axes it crosses planes on, and on those the parameter distance it takes to move
+  // `reach` along the axis, gathered once per query.
   struct RayAxes {
-    float org[3], inv[3];
+    float org[3], inv[3], margin[3];
     bool crosses[3];
     bool negative[3];
-    explicit RayAxes(const PreparedRay& r)
+    RayAxes(const PreparedRay& r, float reach)
         : org{r.org.x, r.org.y, r.org.z}, inv{r.inv_dir.x, r.inv_dir.y, r.inv_dir.z} {
-      for (int a = 0; a < 3; ++a) crosses[a] = crosses_planes(r, a), negative[a] = r.sign[a];
-    }
-    // The distance to the plane x[a] = split. A direction component with no finite reciprocal
-    // never crosses it: -inf when the origin is on the side the ray is taken to go on to (the
-    // above side for a +0 component, the below side for -0; an origin in the plane counts as
-    // above), +inf otherwise, as the octree's split_distances.
-    float plane_distance(int a, float split) const {
-      if (crosses[a]) return (split - org[a]) * inv[a];
-      return ((org[a] >= split) != negative[a]) ? -kInf : kInf;
+      for (int a = 0; a < 3; ++a) {
+        crosses[a] = crosses_planes(r, a), negative[a] = r.sign[a];
+        margin[a] = crosses[a] ? reach * std::abs(inv[a]) : 0.0f;
+      }
     }
   };
 
-  // Visits the leaves along [r.tmin, tmax] front to back: visit(leaf, t_exit) -> stop. Each
-  // interior node splits its interval [ts, te] at the plane's distance tp: the child the ray is
-  // in at ts first ("passed": tp <= ts puts it on the side the ray goes on to), the other one
-  // only when the plane is crossed strictly inside (ts, te). A ray touching the other child at
-  // one point only (starting on the plane, or leaving the node on it) skips it: primitives
-  // within the padding of the plane are in both children.
+  // Visits the leaves along [r.tmin, tmax] front to back: visit(leaf, bound) -> stop, where no
+  // leaf still to come holds a primitive hit before `bound`. A primitive is in every leaf its
+  // part within the padding of the leaf's box could be hit in, except where that part is only
+  // a sliver within the padding beyond a split plane (kd_sah.cpp): so each child is visited
+  // where the ray passes within twice the padding (reach_) of it, which the rounding of the
+  // plane distances cannot undo. An interior node splits the interval [ts, te] at the plane's
+  // distance tp: the near child on [ts, tp + m], the far one on [tp - m, te], m the ray's
+  // parameter distance for reach_ along the axis; a ray parallel to the plane is in the child
+  // its origin is within reach_ of, or in both. Each pending child keeps the least start of
+  // those under it (`bound`): a hit before it cannot be beaten by a later leaf.
   template <class Stats, class Visit>
   bool walk(const PreparedRay& r, float tmax, Stats& stats, Visit&& visit) const {
     float ts, te;
-    if (tree_.nodes.empty() || !clip_to_box(box_, r, tmax, ts, te)) return false;
+    if (tree_.nodes.empty() || !clip_to_box(clip_box_, r, tmax, ts, te)) return false;
     struct Pending {
       uint32_t node;
-      float ts, te;
+      float ts, te, bound;
     };
     Pending stack[kKdMaxDepth + 1];
     int sp = 0;
-    const RayAxes ray(r);
+    float bound = kInf;  // the least start pending
+    const RayAxes ray(r, reach_);
     uint32_t n = 0;
     for (;;) {
       const KdNode* node = &tree_.nodes[n];
       while (!node->is_leaf()) {
         if constexpr (Stats::counting) stats.add(Counter::node);
         const int a = node->axis();
-        const float tp = ray.plane_distance(a, node->split);
-        const bool passed = tp <= ts;
-        const bool above_first = passed != ray.negative[a];
         const uint32_t below = n + 1, above = node->index();
-        n = above_first ? above : below;
-        if (!passed && tp < te) {
-          stack[sp++] = {above_first ? below : above, tp, te};
-          te = tp;
+        // The plane's distance tp and the margin m around it. A ray parallel to the plane is on
+        // one side of it (tp = -inf: the side it is taken to go on to, the above side for a +0
+        // component and the below side for -0; +inf: the other), or within reach_ of it: both.
+        float tp, m;
+        if (ray.crosses[a]) {
+          tp = (node->split - ray.org[a]) * ray.inv[a], m = ray.margin[a];
+        } else if (std::abs(ray.org[a] - node->split) <= reach_) {
+          tp = 0.0f, m = kInf;
+        } else {
+          tp = ((ray.org[a] >= node->split) != ray.negative[a]) ? -kInf : kInf, m = 0.0f;
         }
+        const float near_end = tp + m, far_start = tp - m;
+        // Branches, not selects, on the comparisons and on the direction's sign: the next
+        // node's load is then speculated rather than waiting for them (measured: selects there
+        // double the walk's time). NaN (an overflowing distance less an infinite margin)
+        // visits: the safe side.
+        const auto step = [&](uint32_t near, uint32_t far) __attribute__((always_inline)) {
+          if (ts > near_end) {
+            n = far;
+          } else if (far_start > te) {
+            n = near;
+          } else {
+            const float start = far_start > ts ? far_start : ts;
+            bound = start < bound ? start : bound;
+            stack[sp++] = {far, start, te, bound};
+            te = near_end < te ? near_end : te;
+            n = near;
+          }
+        };
+        if (ray.negative[a]) step(above, below);
+        else step(below, above);
         node = &tree_.nodes[n];
       }
-      if (visit(slots_[node->index()], te)) return true;
+      if (visit(slots_[node->index()], bound)) return true;
       if (sp == 0) return false;
       --sp;
       n = stack[sp].node, ts = stack[sp].ts, te = stack[sp].te;
+      bound = sp > 0 ? stack[sp - 1].bound : kInf;
     }
   }
 
@@ -152,13 +180,17 @@ class KdTree final : public MailboxedStrategy<KdTree> {
     }
     Box3 below = box, above = box;
     below.hi[node.axis()] = above.lo[node.axis()] = node.split;
-    if (cone.overlaps(below)) cone_node(n + 1, below, cone, ids, stats);
-    if (cone.overlaps(above)) cone_node(node.index(), above, cone, ids, stats);
+    // Within reach of a child, as the ray walk (a primitive's sliver beyond a plane is not in
+    // the child past it).
+    if (cone.overlaps(padded(below, reach_))) cone_node(n + 1, below, cone, ids, stats);
+    if (cone.overlaps(padded(above, reach_))) cone_node(node.index(), above, cone, ids, stats);
   }
 
   const PrimitiveSet& prims_;
   nlohmann::json params_;
   float pad_ = 0.0f;
+  float reach_ = 0.0f;  // how near a child the walks visit it: twice the padding
+  Box3 clip_box_;       // the root box padded by the padding again: where rays are walked
   int max_depth_ = 0;
   double traversal_cost_ = 0.0, intersection_cost_ = 0.0;  // the SAH's (reported for both)
   double build_ms_ = 0.0;

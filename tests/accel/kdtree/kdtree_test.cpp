@@ -131,6 +131,29 @@ TEST(KdTree, AcceptsAHitOnlyOnceTheWalkHasPassedIt) {
   }
 }
 
+// A Sierpinski tetrahedron's triangles meet only at shared vertices and edges, and its SAH
+// planes all go through vertices: with a primitive touching a plane kept on its own side, each
+// triangle is in one leaf (the median builder's planes cut triangles, and it keeps touching
+// ones on both sides). Answers stay brute force's: rays aimed at the vertices and edges on
+// those planes.
+TEST(KdTree, TrianglesTouchingASplitPlaneAreReferencedOnce) {
+  const Scene s = generate("tetra", {4, 1, "triangle"});
+  ASSERT_GT(s.triangles.size(), 100u);
+  const PrimitiveSet p(s);
+  const json sah = make_kd(p, json::object()).info();
+  ASSERT_GT(sah["interior_nodes"].get<uint64_t>(), 100u);
+  EXPECT_EQ(sah["references"].get<uint64_t>(), p.size());
+  const json median = make_kd(p, {{"builder", "median"}}).info();
+  EXPECT_GT(median["references"].get<uint64_t>(), 2 * p.size());
+  std::vector<Ray> rays = test::camera_rays(s, 24, 24);
+  const Vec3 eye = s.camera.from;
+  for (const Triangle& t : s.triangles)
+    for (const Vec3& target : {t.v[0], 0.5f * (t.v[0] + t.v[1]), t.v[1]})
+      rays.push_back(Ray{eye, 0.0f, glm::normalize(target - eye), kInf});
+  for (const json& params : {json::object(), json{{"mailbox", false}}})
+    CB_EXPECT_PARITY(s, rays, "kdtree", params);
+}
+
 // The same input gives the same tree and, ray by ray, the same counts.
 TEST(KdTree, BuildsAndCountsAreDeterministic) {
   const Scene s = test::spanning_scene(3);
