@@ -48,6 +48,8 @@ bool box_box_overlap(const Box3& a, const Box3& b) {
 }
 
 bool triangle_box_overlap(const Vec3& v0, const Vec3& v1, const Vec3& v2, const Box3& box) {
+  // A vertex in the box is a common point (the test below says so too, at more cost).
+  if (box.contains(v0) || box.contains(v1) || box.contains(v2)) return true;
   const DBox b(box);
   const DVec3 v[3] = {DVec3(v0) - b.c, DVec3(v1) - b.c, DVec3(v2) - b.c};
   // The box's face normals: the triangle's bounds against the box.
@@ -142,6 +144,7 @@ bool prim_box_overlap(const PrimitiveSet& prims, uint32_t id, const Box3& box, A
       return triangle_box_overlap(t.v0, t.v1, t.v2, box);
     }
     case PrimType::polygon:
+      if (!box_box_overlap(prims.bounds(id), box)) return false;
       for (const auto& t : prims.polygon_triangles(id))
         if (triangle_box_overlap(t.v0, t.v1, t.v2, box)) return true;
       return false;

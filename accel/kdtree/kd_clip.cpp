@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include "accel/common/overlap.hpp"
+
 namespace cb {
 namespace {
 
@@ -93,8 +95,17 @@ bool clipped_bounds(const PrimitiveSet& prims, uint32_t id, const Box3& box, Box
       return clip_triangle_bounds(t.v0, t.v1, t.v2, box, out);
     }
     case PrimType::polygon: {
+      // A triangle wholly inside the box adds its own bounds, one wholly outside nothing (what
+      // clipping gives them); only those crossing a face are clipped.
       Box3 all;
       for (const auto& t : prims.polygon_triangles(id)) {
+        Box3 tb;
+        tb.extend(t.v0), tb.extend(t.v1), tb.extend(t.v2);
+        if (!box_box_overlap(tb, box)) continue;
+        if (box.contains(tb.lo) && box.contains(tb.hi)) {
+          all.extend(tb);
+          continue;
+        }
         Box3 part;
         if (clip_triangle_bounds(t.v0, t.v1, t.v2, box, part)) all.extend(part);
       }
