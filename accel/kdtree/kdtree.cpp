@@ -86,6 +86,10 @@ KdTree::KdTree(const PrimitiveSet& prims, const Params& params)
 
 namespace {
 
+// A split polygon with more triangles than this meeting a leaf is tested whole there: the
+// fastest of 4 to 128 on gears-s4's eye, shadow and mirror rays together.
+constexpr std::size_t kWholePolygonOver = 32;
+
 // Each leaf's box, by leaf index.
 std::vector<Box3> leaf_boxes(const KdTreeData& tree, const Box3& root) {
   std::vector<Box3> boxes(tree.leaves.size());
@@ -150,9 +154,9 @@ void KdTree::lay_out_leaves(uint32_t split_polygons_over) {
         for (uint32_t part = 0; part < tris.size(); ++part)
           if (triangle_box_overlap(tris[part].v0, tris[part].v1, tris[part].v2, box))
             refs_.push_back(first_part[id] + part);
-        // More than a polygon's own BVH starts at: the polygon's test (walking that BVH) is
-        // cheaper than its triangles one by one, on shadow rays leaving the polygon above all.
-        if (refs_.size() - at > kPolygonBvhMinTriangles) refs_.resize(at), refs_.push_back(id);
+        // Many of them: the polygon's own test (walking its triangles' BVH) is then cheaper
+        // than the triangles one by one, on shadow rays leaving the polygon above all.
+        if (refs_.size() - at > kWholePolygonOver) refs_.resize(at), refs_.push_back(id);
       }
       slots_[l].count = uint32_t(refs_.size()) - slots_[l].begin;
     }
@@ -196,7 +200,7 @@ StrategyEntry kdtree_entry() {
            {"polygons", "large",
             "what a leaf refers to of a polygon it holds: the whole polygon, whose test walks its "
             "triangles (whole), or those of its triangles that meet the leaf's box, each tested "
-            "on its own, unless more than 8 do (triangles; large: only polygons of more than 8 "
+            "on its own, unless more than 32 do (triangles; large: only polygons of more than 8 "
             "triangles, such as the 144-gon gear faces). The tree is the same; so is every hit. "
             "A split polygon's tests "
             "count as prim_triangle/hit_triangle, one per triangle tested, plus one prim_polygon "
