@@ -196,7 +196,7 @@ StrategyEntry kdtree_entry() {
            {"max_depth", 0,
             "deepest leaf (the root is depth 0), at most 60; 0: 8 + 1.3 floor(log2 N), rounded "
             "(pbrt's rule after Havran)"},
-           mailbox_spec(true),
+           mailbox_spec(false),
            {"polygons", "large",
             "what a leaf refers to of a polygon it holds: the whole polygon, whose test walks its "
             "triangles (whole), or those of its triangles that meet the leaf's box, each tested "

@@ -31,7 +31,7 @@ std::vector<nlohmann::json> split_settings() {
 // The kd-tree's: its leaves refer to a polygon's triangles, the tree is built on whole polygons.
 std::vector<nlohmann::json> kd_split_settings() {
   return {{{"polygons", "triangles"}},
-          {{"polygons", "large"}, {"mailbox", false}},
+          {{"polygons", "large"}, {"mailbox", true}},
           {{"polygons", "triangles"}, {"builder", {{"name", "median"}, {"leaf_size", 1}}}}};
 }
 

@@ -34,7 +34,7 @@ const std::vector<json>& settings() {
       {{"builder", {{"name", "median"}, {"axis", "round-robin"}, {"leaf_size", 8}}},
        {"mailbox", true}},
       {{"polygons", "whole"}},
-      {{"polygons", "triangles"}, {"mailbox", false}},
+      {{"polygons", "triangles"}, {"mailbox", true}},
   };
   return all;
 }

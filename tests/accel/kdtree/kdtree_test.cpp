@@ -150,7 +150,7 @@ TEST(KdTree, TrianglesTouchingASplitPlaneAreReferencedOnce) {
   for (const Triangle& t : s.triangles)
     for (const Vec3& target : {t.v[0], 0.5f * (t.v[0] + t.v[1]), t.v[1]})
       rays.push_back(Ray{eye, 0.0f, glm::normalize(target - eye), kInf});
-  for (const json& params : {json::object(), json{{"mailbox", false}}})
+  for (const json& params : {json::object(), json{{"mailbox", true}}})
     CB_EXPECT_PARITY(s, rays, "kdtree", params);
 }
 
