@@ -40,8 +40,8 @@ nlohmann::json KdTree::info() const {
   // blocks and copies).
   const std::size_t layout_node_bytes = slots_.size() * sizeof(KdLeaf);
   const std::size_t ref_bytes = (tree_.ids.size() + refs_.size()) * sizeof(uint32_t);
-  const std::size_t copy_bytes =
-      items_.bytes() + blocks_.size() * sizeof(TriangleBlock) + leaf_tris_.size() * sizeof(LeafTriangle);
+  const std::size_t copy_bytes = items_.bytes() + blocks_.size() * sizeof(TriangleBlock) +
+                                 leaf_tris_.size() * sizeof(LeafTriangle);
   const std::size_t bytes = node_bytes + layout_node_bytes + ref_bytes + copy_bytes;
   nlohmann::json info = cell_info({"kdtree", params_, tree_.nodes.size(), bytes, depth, build_ms_,
                                    tree_.ids.size(), prims_.size(), pad_});

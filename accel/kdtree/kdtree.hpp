@@ -135,9 +135,9 @@ class KdTree final : public MailboxedStrategy<KdTree> {
         }
         const float near_end = tp + m, far_start = tp - m;
         // Branches, not selects, on the comparisons and on the direction's sign: the next
-        // node's load is then speculated rather than waiting for them (measured: selects there
-        // double the walk's time). NaN (an overflowing distance less an infinite margin)
-        // visits: the safe side.
+        // node's load is then speculated rather than waiting for them (with selects the walk
+        // is far slower for the same steps). NaN (an overflowing distance less an infinite
+        // margin) visits: the safe side.
         const auto step = [&](uint32_t near, uint32_t far) __attribute__((always_inline)) {
           if (ts > near_end) {
             n = far;

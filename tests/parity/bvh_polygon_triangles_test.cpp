@@ -1,8 +1,8 @@
 // Parity with brute force of the BVH and the kd-tree with polygons split into triangles
-// (polygons=triangles / large): the hit must be brute force's (polygon id, triangle index, t, u, v bit for bit, which
-// check_parity compares), also on rays through the edges and vertices that a polygon's
-// triangles share, where exact ties between triangles of one polygon and between coincident
-// polygons have to resolve as brute force resolves them.
+// (polygons=triangles / large): the hit must be brute force's (polygon id, triangle index, t,
+// u, v bit for bit, which check_parity compares), also on rays through the edges and vertices
+// that a polygon's triangles share, where exact ties between triangles of one polygon and
+// between coincident polygons have to resolve as brute force resolves them.
 #include <gtest/gtest.h>
 
 #include <algorithm>

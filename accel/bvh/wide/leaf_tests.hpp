@@ -195,7 +195,8 @@ class LeafTests {
       }
       if constexpr (Stats::counting) {
         count_misses(block, missed, stats);
-        if constexpr (Skip::enabled) stats.add(Counter::mailbox_skip, uint32_t(std::popcount(skipped)));
+        if constexpr (Skip::enabled)
+          stats.add(Counter::mailbox_skip, uint32_t(std::popcount(skipped)));
       }
     }
     return false;

@@ -71,7 +71,8 @@ TEST(KdTree, InfoFiguresAndLayout) {
     const uint64_t refs = i["references"];
     EXPECT_EQ(m["nodes"], nodes * 8 + 2 * leaves * 8);
     EXPECT_GE(m["references"].get<uint64_t>(), 2 * refs * 4);
-    EXPECT_GE(m["primitive_copies"].get<uint64_t>(), (m["references"].get<uint64_t>() / 4 - refs) * 40);
+    const uint64_t laid_out = m["references"].get<uint64_t>() / 4 - refs;
+    EXPECT_GE(m["primitive_copies"].get<uint64_t>(), laid_out * 40);
     EXPECT_EQ(i["bytes"], m["nodes"].get<uint64_t>() + m["references"].get<uint64_t>() +
                               m["primitive_copies"].get<uint64_t>());
     EXPECT_GE(i["references"].get<uint64_t>(), p.size());
