@@ -116,7 +116,6 @@ class WideBvhStrategy final : public BvhQueries<WideBvhStrategy<W, L>> {
   friend struct PacketLeaves;
   static constexpr int kStackSize = 128 * W;
   using V4 = LeafLanes<W, L>;  // the lanes of the leaf blocks' pass
-  using D4 = DoubleLanesOf<V4>;  // ... and of its cone pass
   using LeafRayType = LeafRay<V4>;
 
   struct Entry {
